@@ -1,0 +1,29 @@
+# toonface — a C++20 engine for talking cartoon faces driven by MPEG-4 FAPs.
+# SPDX-License-Identifier: GPL-3.0-or-later
+cmake_minimum_required(VERSION 3.25)
+project(toonface VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(TOON_BUILD_TESTS "Build the doctest suites" ON)
+option(TOON_WERROR "Treat warnings as errors" ON)
+option(TOON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TOON_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+include(cmake/toon.cmake)
+
+add_subdirectory(fap)
+if(TOON_FUZZ)
+  # The fuzz build (preset "fuzz", clang) holds the libraries and the libFuzzer targets only.
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+add_subdirectory(tools)
+if(TOON_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

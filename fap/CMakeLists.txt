@@ -1,0 +1,14 @@
+# fap/ — the MPEG-4 vocabulary: FAP and feature-point tables, FAPU, visemes, expressions, frames,
+# streams, and the .fap and expression-line readers and writers. Depends on nothing.
+toon_module(fap SOURCES
+  src/expression.cpp
+  src/expression_lines.cpp
+  src/fap_file.cpp
+  src/fap_table.cpp
+  src/fapu.cpp
+  src/feature_point.cpp
+  src/file_io.cpp
+  src/frame.cpp
+  src/result.cpp
+  src/text_reader.cpp
+  src/viseme.cpp)

@@ -1,0 +1,47 @@
+// Expression lines (Tinky's format, extension .expr): one expression or frame per line as 68
+// integers, FAP 1 and FAP 2 packed into one integer each. The format is in docs/formats.md.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "toon/fap/result.h"
+#include "toon/fap/stream.h"
+
+namespace toon::fap {
+
+inline constexpr std::string_view kExpressionLinesExtension = ".expr";
+
+// One line: the frame (every FAP sent, so the mask is full) and an optional label, the text of a
+// trailing "# label" comment.
+struct ExpressionLine {
+  Frame frame;
+  std::string label;
+  friend bool operator==(const ExpressionLine&, const ExpressionLine&) = default;
+};
+
+// Parses expression-line text; `file` names the source in errors. Blank lines and lines starting
+// with '#' are skipped. Fails on the first problem with file:line:column and what was expected.
+Result<std::vector<ExpressionLine>> parseExpressionLines(std::string_view text,
+                                                         std::string_view file = "<text>");
+
+// Reads an expression-line file with memory bounded by its real content.
+Result<std::vector<ExpressionLine>> readExpressionLines(const std::string& path);
+
+// The text of expression lines, one per entry: 68 integers separated by single spaces, then
+// "  # label" where there is a label. parseExpressionLines(expressionLinesText(l)) == l.
+std::string expressionLinesText(const std::vector<ExpressionLine>& lines);
+
+// Writes expressionLinesText(lines) to path atomically.
+Status writeExpressionLines(const std::string& path, const std::vector<ExpressionLine>& lines);
+
+// The frames of a stream as expression lines (labels empty).
+std::vector<ExpressionLine> toExpressionLines(const Stream& stream);
+
+// Expression lines as a stream at `fps`. Each frame's mask holds the FAPs that differ from the
+// previous frame (from neutral for the first), which the hold rule turns back into the same values.
+Stream toStream(const std::vector<ExpressionLine>& lines, double fps);
+
+}  // namespace toon::fap

@@ -1,0 +1,17 @@
+// Whole-file writing that never leaves a half-written file behind.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "toon/fap/result.h"
+
+namespace toon::fap {
+
+// Writes `bytes` to a temporary file beside `path`, flushes it to disk, then renames it over
+// `path`, so a reader sees the old file or the new one, never a part. Fails with the system's
+// reason.
+Status writeFileAtomic(const std::string& path, std::string_view bytes);
+
+}  // namespace toon::fap

@@ -1,0 +1,372 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "toon/fap/fap_file.h"
+
+#include <array>
+#include <cerrno>
+#include <charconv>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+
+#include "text_reader.h"
+#include "toon/fap/file_io.h"
+
+namespace toon::fap {
+namespace {
+
+using detail::LineSource;
+using detail::Tokens;
+
+// Most tokens a value line can hold: frame number, FAP 1 (4), FAP 2 (6) and 66 low-level values.
+constexpr int kMaxValueTokens = 1 + 4 + 6 + (kFapCount - 2);
+constexpr int64_t kMaxFrames = 1'000'000'000;
+constexpr double kMaxFps = 1000.0;
+
+struct Token {
+  int64_t value;
+  int column;
+};
+
+class FapParser {
+ public:
+  FapParser(LineSource& lines) : lines_(lines) {}
+
+  Result<Stream> parse() {
+    std::optional<std::string_view> line = nextDataLine();
+    if (!line) return lines_.error() ? *lines_.error() : fail(1, 1, emptyMessage());
+    if (auto err = parseHeader(*line)) return *err;
+    Frame held;
+    for (;;) {
+      line = nextDataLine();
+      if (lines_.error()) return *lines_.error();
+      if (!line) break;
+      if (static_cast<int64_t>(stream_.frames.size()) == declared_frames_) {
+        return fail(lines_.lineNumber(), 1,
+                    "the header declares " + std::to_string(declared_frames_) +
+                        " frames, but more follow (expected the end of the file)");
+      }
+      if (auto err = parseMask(*line, held)) return *err;
+      const int mask_line = lines_.lineNumber();
+      line = nextDataLine();
+      if (lines_.error()) return *lines_.error();
+      if (!line) {
+        return fail(mask_line + 1, 1,
+                    "the file ends after the mask line of frame " +
+                        std::to_string(stream_.frames.size()) + "; expected its value line");
+      }
+      if (auto err = parseValues(*line, held)) return *err;
+      stream_.frames.push_back(held);
+    }
+    if (static_cast<int64_t>(stream_.frames.size()) != declared_frames_) {
+      return fail(lines_.lineNumber() + 1, 1,
+                  "the file ends after " + std::to_string(stream_.frames.size()) +
+                      " frames; the header declares " + std::to_string(declared_frames_));
+    }
+    return std::move(stream_);
+  }
+
+ private:
+  Error fail(int line, int column, std::string message) const {
+    return Error{lines_.file(), line, column, std::move(message)};
+  }
+  Error failHere(int column, std::string message) const {
+    return fail(lines_.lineNumber(), column, std::move(message));
+  }
+  std::string emptyMessage() const {
+    return "the file is empty; expected a header 'version name fps frames'";
+  }
+
+  std::optional<std::string_view> nextDataLine() {
+    while (std::optional<std::string_view> line = lines_.next()) {
+      if (!detail::isEmptyOrComment(*line)) return line;
+    }
+    return std::nullopt;
+  }
+
+  std::optional<Error> parseHeader(std::string_view line) {
+    static constexpr const char* kFields[] = {"a version number (e.g. 2.1)",
+                                              "a stream name (one word)", "the frame rate",
+                                              "the frame count"};
+    Tokens tokens(line);
+    std::array<std::string_view, 4> field;
+    std::array<int, 4> column{};
+    for (int i = 0; i < 4; ++i) {
+      field[static_cast<size_t>(i)] = tokens.next();
+      column[static_cast<size_t>(i)] = tokens.column();
+      if (field[static_cast<size_t>(i)].empty()) {
+        return failHere(tokens.column(), std::string("header: expected ") + kFields[i] +
+                                             " (the header is 'version name fps frames')");
+      }
+    }
+    if (std::string_view extra = tokens.next(); !extra.empty()) {
+      return failHere(tokens.column(),
+                      "header: expected the end of the line after the frame "
+                      "count, found " +
+                          detail::quoted(extra) + " (a name must be one word)");
+    }
+    if (!detail::parseNumber(field[0])) {
+      return failHere(column[0], "header: expected a version number (e.g. 2.1), found " +
+                                     detail::quoted(field[0]));
+    }
+    const std::optional<double> fps = detail::parseNumber(field[2]);
+    if (!fps || *fps <= 0.0 || *fps > kMaxFps) {
+      return failHere(column[2], "header: expected a frame rate above 0 and at most 1000, found " +
+                                     detail::quoted(field[2]));
+    }
+    const std::optional<int64_t> frames = detail::parseInteger(field[3]);
+    if (!frames || *frames < 0 || *frames > kMaxFrames) {
+      return failHere(column[3], "header: expected a frame count from 0 to 1000000000, found " +
+                                     detail::quoted(field[3]));
+    }
+    for (char c : field[1]) {
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+        return failHere(column[1], "header: the stream name " + detail::quoted(field[1]) +
+                                       " holds a control character");
+      }
+    }
+    stream_.version = std::string(field[0]);
+    stream_.name = std::string(field[1]);
+    stream_.fps = *fps;
+    declared_frames_ = *frames;
+    return std::nullopt;
+  }
+
+  std::optional<Error> parseMask(std::string_view line, Frame& frame) {
+    Tokens tokens(line);
+    int count = 0;
+    frame.mask.reset();
+    for (std::string_view t = tokens.next(); !t.empty(); t = tokens.next()) {
+      if (t.size() != 1 || (t[0] != '0' && t[0] != '1')) {
+        return failHere(tokens.column(), "mask of frame " + std::to_string(stream_.frames.size()) +
+                                             ": expected 0 or 1, found " + detail::quoted(t));
+      }
+      if (count == kFapCount + 1) {
+        return failHere(tokens.column(), "mask of frame " + std::to_string(stream_.frames.size()) +
+                                             ": expected 68 flags (or Greta's 69), found more");
+      }
+      // Greta writes a 69th flag; it stands for no FAP and is ignored.
+      if (t[0] == '1' && count < kFapCount) frame.mask.set(static_cast<size_t>(count));
+      ++count;
+    }
+    if (count < kFapCount) {
+      return failHere(tokens.column(), "mask of frame " + std::to_string(stream_.frames.size()) +
+                                           ": expected 68 flags, found " + std::to_string(count));
+    }
+    return std::nullopt;
+  }
+
+  std::optional<Error> parseValues(std::string_view line, Frame& frame) {
+    const size_t frame_index = stream_.frames.size();
+    std::array<Token, kMaxValueTokens> tok;
+    int n = 0;
+    Tokens tokens(line);
+    for (std::string_view t = tokens.next(); !t.empty(); t = tokens.next()) {
+      if (n == kMaxValueTokens) {
+        return failHere(tokens.column(), "values of frame " + std::to_string(frame_index) +
+                                             ": too many values for its mask");
+      }
+      const std::optional<int64_t> v = detail::parseInteger(t);
+      if (!v) {
+        return failHere(tokens.column(), "values of frame " + std::to_string(frame_index) +
+                                             ": expected an integer, found " + detail::quoted(t));
+      }
+      tok[static_cast<size_t>(n++)] = Token{*v, tokens.column()};
+    }
+    const int end_column = tokens.column();
+
+    // Frame numbers count up by one from the first frame's.
+    if (n == 0)
+      return failHere(end_column,
+                      "expected the frame number of frame " + std::to_string(frame_index));
+    const int64_t expected_number = stream_.first_frame + static_cast<int64_t>(frame_index);
+    if (frame_index == 0) {
+      if (tok[0].value < 0 || tok[0].value > kMaxFrames) {
+        return failHere(tok[0].column, "expected a frame number from 0 to 1000000000, found " +
+                                           std::to_string(tok[0].value));
+      }
+      stream_.first_frame = tok[0].value;
+    } else if (tok[0].value != expected_number) {
+      return failHere(tok[0].column, "expected frame number " + std::to_string(expected_number) +
+                                         " (frames count up by one), found " +
+                                         std::to_string(tok[0].value));
+    }
+
+    // The layout of FAP 1 and FAP 2 follows from the count: 4 and 6 fields (standard) or one each
+    // (Greta).
+    const bool has_viseme = frame.mask[0];
+    const bool has_expression = frame.mask[1];
+    const int low = static_cast<int>(frame.mask.count()) - has_viseme - has_expression;
+    int viseme_fields = has_viseme ? 4 : 0;
+    int expression_fields = has_expression ? 6 : 0;
+    const int got = n - 1;
+    if (got != low + viseme_fields + expression_fields) {
+      const int greta_v = has_viseme ? 1 : 0;
+      const int greta_e = has_expression ? 1 : 0;
+      bool matched = false;
+      for (int v : {viseme_fields, greta_v}) {
+        for (int e : {expression_fields, greta_e}) {
+          if (!matched && got == low + v + e) {
+            viseme_fields = v;
+            expression_fields = e;
+            matched = true;
+          }
+        }
+      }
+      if (!matched) {
+        const int want = low + viseme_fields + expression_fields;
+        const int column = got > want ? tok[static_cast<size_t>(want + 1)].column : end_column;
+        return failHere(column, "values of frame " + std::to_string(frame_index) +
+                                    ": the mask sends " + std::to_string(want) + " values, found " +
+                                    std::to_string(got));
+      }
+    }
+
+    int k = 1;
+    auto field = [&](int64_t lo, int64_t hi, const char* what,
+                     uint8_t& out) -> std::optional<Error> {
+      const Token& t = tok[static_cast<size_t>(k++)];
+      if (t.value < lo || t.value > hi) {
+        return failHere(t.column, std::string(what) + " must be " + std::to_string(lo) + ".." +
+                                      std::to_string(hi) + ", found " + std::to_string(t.value));
+      }
+      out = static_cast<uint8_t>(t.value);
+      return std::nullopt;
+    };
+    auto flag = [&](const char* what, bool& out) -> std::optional<Error> {
+      uint8_t b = 0;
+      if (auto err = field(0, 1, what, b)) return err;
+      out = b != 0;
+      return std::nullopt;
+    };
+    if (viseme_fields == 4) {
+      VisemeFap v;
+      if (auto e = field(0, kVisemeCount - 1, "viseme_select1", v.select1)) return e;
+      if (auto e = field(0, kVisemeCount - 1, "viseme_select2", v.select2)) return e;
+      if (auto e = field(0, kBlendMax, "viseme_blend", v.blend)) return e;
+      if (auto e = flag("viseme_def", v.def)) return e;
+      frame.viseme = v;
+    } else if (viseme_fields == 1) {
+      VisemeFap v;  // Greta: one viseme, shown alone
+      if (auto e = field(0, kVisemeCount - 1, "viseme", v.select1)) return e;
+      frame.viseme = v;
+    }
+    if (expression_fields == 6) {
+      ExpressionFap x;
+      if (auto e = field(0, kExpressionCount - 1, "expression_select1", x.select1)) return e;
+      if (auto e = field(0, kIntensityMax, "expression_intensity1", x.intensity1)) return e;
+      if (auto e = field(0, kExpressionCount - 1, "expression_select2", x.select2)) return e;
+      if (auto e = field(0, kIntensityMax, "expression_intensity2", x.intensity2)) return e;
+      if (auto e = flag("init_face", x.init_face)) return e;
+      if (auto e = flag("expression_def", x.def)) return e;
+      frame.expression = x;
+    } else if (expression_fields == 1) {
+      ExpressionFap x;  // Greta: one expression at full intensity
+      if (auto e = field(0, kExpressionCount - 1, "expression", x.select1)) return e;
+      x.intensity1 = x.select1 == 0 ? 0 : kIntensityMax;
+      frame.expression = x;
+    }
+    const auto table = fapTable();
+    for (int f = 2; f < kFapCount; ++f) {
+      if (!frame.mask[static_cast<size_t>(f)]) continue;
+      const Token& t = tok[static_cast<size_t>(k++)];
+      const FapInfo& info = table[static_cast<size_t>(f)];
+      if (t.value < -info.limit || t.value > info.limit) {
+        return failHere(t.column, std::string(info.name) + " (FAP " + std::to_string(f + 1) +
+                                      ") must be within ±" + std::to_string(info.limit) +
+                                      ", found " + std::to_string(t.value));
+      }
+      frame.values[static_cast<size_t>(f)] = static_cast<int32_t>(t.value);
+    }
+    return std::nullopt;
+  }
+
+  LineSource& lines_;
+  Stream stream_;
+  int64_t declared_frames_ = 0;
+};
+
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+
+void appendInt(std::string& out, int64_t v) {
+  char buf[24];
+  auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, p);
+}
+
+}  // namespace
+
+Result<Stream> parseFap(std::string_view text, std::string_view file) {
+  LineSource lines(text, file);
+  return FapParser(lines).parse();
+}
+
+Result<Stream> readFap(const std::string& path) {
+  std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
+  if (!f) return Error{path, 0, 0, std::string("cannot open: ") + std::strerror(errno)};
+  LineSource lines(f.get(), path);
+  return FapParser(lines).parse();
+}
+
+std::string fapText(const Stream& stream) {
+  std::string out;
+  out.reserve(64 + stream.frames.size() * 400);
+  // The header fields must stay one word each and numbers, or the file would not read back.
+  const bool version_ok = detail::parseNumber(stream.version).has_value();
+  out += version_ok ? stream.version : std::string("2.1");
+  out += ' ';
+  std::string name = stream.name.empty() ? std::string("toonface") : stream.name;
+  for (char& c : name) {
+    if (detail::isBlank(c) || c == '\n' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      c = '_';
+    }
+  }
+  if (name[0] == '#') name[0] = '_';
+  out += name;
+  out += ' ';
+  char buf[32];
+  auto [p, ec] = std::to_chars(buf, buf + sizeof buf, stream.fps);
+  out.append(buf, p);
+  out += ' ';
+  appendInt(out, static_cast<int64_t>(stream.frames.size()));
+  out += '\n';
+  int64_t number = stream.first_frame;
+  for (const Frame& frame : stream.frames) {
+    for (int i = 0; i < kFapCount; ++i) {
+      if (i > 0) out += ' ';
+      out += frame.mask[static_cast<size_t>(i)] ? '1' : '0';
+    }
+    out += '\n';
+    appendInt(out, number++);
+    auto put = [&](int64_t v) {
+      out += ' ';
+      appendInt(out, v);
+    };
+    if (frame.mask[0]) {
+      put(frame.viseme.select1);
+      put(frame.viseme.select2);
+      put(frame.viseme.blend);
+      put(frame.viseme.def);
+    }
+    if (frame.mask[1]) {
+      put(frame.expression.select1);
+      put(frame.expression.intensity1);
+      put(frame.expression.select2);
+      put(frame.expression.intensity2);
+      put(frame.expression.init_face);
+      put(frame.expression.def);
+    }
+    for (int i = 2; i < kFapCount; ++i) {
+      if (frame.mask[static_cast<size_t>(i)]) put(frame.values[static_cast<size_t>(i)]);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+Status writeFap(const std::string& path, const Stream& stream) {
+  return writeFileAtomic(path, fapText(stream));
+}
+
+}  // namespace toon::fap

@@ -1,0 +1,24 @@
+# tests/ — doctest suites mirroring the modules, run by ctest (tools/test).
+find_package(doctest CONFIG QUIET)
+toon_require("doctest" "doctest-dev" doctest_FOUND)
+include(doctest)
+
+add_executable(toon_tests
+  main.cpp
+  fap/expression_lines.test.cpp
+  fap/fap_file.test.cpp
+  fap/tables.test.cpp
+  fap/fapu.test.cpp)
+target_link_libraries(toon_tests PRIVATE toon::fap doctest::doctest toon_options)
+target_compile_definitions(toon_tests PRIVATE
+  TOON_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+  TOON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+doctest_discover_tests(toon_tests)
+
+# The fuzz targets also build here with g++ and replay their corpus and every crash once fixed,
+# so they keep compiling and the bugs they found stay fixed.
+add_subdirectory(fuzz)
+
+# The command line, run as a user would.
+add_test(NAME cli.fap COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fap.sh $<TARGET_FILE:toonface>
+  ${PROJECT_SOURCE_DIR}/../shared/mpeg4-samples)

@@ -1,0 +1,22 @@
+# libFuzzer targets, one per reader. With TOON_FUZZ (preset "fuzz", clang) they are real fuzzers;
+# in the ordinary build the same sources link a small main that replays the corpus, as a test.
+set(TOON_FUZZ_TARGETS fuzz_fap_file fuzz_expression_lines)
+set(TOON_SAMPLES ${PROJECT_SOURCE_DIR}/../shared/mpeg4-samples)
+
+foreach(target ${TOON_FUZZ_TARGETS})
+  if(TOON_FUZZ)
+    add_executable(${target} ${target}.cpp)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(${target} PRIVATE toon::fap toon_options)
+  else()
+    add_executable(${target}_replay ${target}.cpp replay_main.cpp)
+    target_link_libraries(${target}_replay PRIVATE toon::fap toon_options)
+    add_test(NAME fuzz.replay.${target} COMMAND ${target}_replay
+      ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target} ${TOON_SAMPLES})
+  endif()
+endforeach()
+if(TOON_FUZZ)
+  # The fuzz libraries must carry the sanitizers' coverage too.
+  target_compile_options(toon_fap PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+endif()

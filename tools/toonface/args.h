@@ -1,0 +1,45 @@
+// A small argument reader for the subcommands: positionals, --flags and --options with values.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace toon::cli {
+
+class Args {
+ public:
+  // `program` is the command prefix used in messages ("toonface fap info").
+  Args(std::string program, std::vector<std::string> words);
+
+  const std::string& program() const { return program_; }
+  void setProgram(std::string program) { program_ = std::move(program); }
+
+  // Removes and returns the next positional word, or nullopt.
+  std::optional<std::string> shift();
+  // True (and removes it) where --name appears.
+  bool flag(std::string_view name);
+  // Removes --name VALUE or --name=VALUE and returns VALUE; records an error where VALUE is
+  // missing.
+  std::optional<std::string> option(std::string_view name);
+  // The remaining positional words.
+  std::vector<std::string> rest();
+  // True where -h or --help appears anywhere.
+  bool wantsHelp() const;
+
+  // After all options were taken: prints "PROGRAM: unknown option --x (see --help)" for anything
+  // left that starts with '-', and any recorded error, to stderr; true when all is well.
+  bool finish();
+
+ private:
+  std::string program_;
+  std::vector<std::string> words_;
+  std::vector<std::string> errors_;
+};
+
+// Prints "PROGRAM: message" to stderr and returns 2, the exit status for bad usage.
+int usageError(const Args& args, std::string_view message);
+
+}  // namespace toon::cli

@@ -1,0 +1,110 @@
+// toonface bench fap: .fap parsing speed against reading the same bytes and counting lines.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "bench.h"
+#include "toon/fap/fap_file.h"
+
+namespace toon::cli {
+namespace {
+
+// A stream like the Xface samples, grown to `bytes`: every low-level FAP sent, small values that
+// drift, a new mask now and then.
+fap::Stream generatedStream(size_t bytes) {
+  fap::Stream s;
+  s.name = "bench";
+  std::mt19937 rng(1234);
+  std::uniform_int_distribution<int> step(-12, 12);
+  fap::Frame f;
+  size_t size = 0;
+  for (size_t k = 0; size < bytes; ++k) {
+    f.mask.reset();
+    for (size_t i = 2; i < fap::kFapCount; ++i) {
+      const bool sent = (k / 50) % 4 != 3 || i % 3 != 0;  // every fourth second, a sparser mask
+      if (!sent) continue;
+      f.mask.set(i);
+      const int32_t limit = (fap::fapTable()[i].unit == fap::Fapu::au) ? 20000 : 600;
+      f.values[i] = std::clamp(f.values[i] + step(rng) * (limit / 100), -limit, limit);
+    }
+    s.frames.push_back(f);
+    size += 137 + 1 + 7 * f.mask.count();  // mask line + an estimate of the value line
+  }
+  return s;
+}
+
+}  // namespace
+
+int benchFap(Args& args) {
+  const std::optional<std::string> mb_text = args.option("--mb");
+  const std::optional<std::string> runs_text = args.option("--runs");
+  if (!args.finish()) return 2;
+  const double mb = mb_text ? std::atof(mb_text->c_str()) : 100.0;
+  const int runs = runs_text ? std::atoi(runs_text->c_str()) : 3;
+  if (!(mb > 0.0) || mb > 4096.0 || runs < 1) {
+    return usageError(args, "--mb must be 0..4096 and --runs at least 1");
+  }
+
+  const std::string text = fap::fapText(generatedStream(static_cast<size_t>(mb * 1e6)));
+  const char* tmpdir = std::getenv("TMPDIR");
+  std::string path = std::string(tmpdir ? tmpdir : "/tmp") + "/toonface-bench-XXXXXX.fap";
+  const int fd = ::mkstemps(path.data(), 4);
+  if (fd < 0 || ::write(fd, text.data(), text.size()) != static_cast<ssize_t>(text.size())) {
+    std::fprintf(stderr, "%s: cannot write %s\n", args.program().c_str(), path.c_str());
+    return 1;
+  }
+  ::close(fd);
+  const double megabytes = static_cast<double>(text.size()) / 1e6;
+
+  // Baseline: the same file read through stdio in 1 MiB chunks, newlines counted.
+  size_t lines = 0;
+  const double t_base = bestSeconds(runs, [&] {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    std::vector<char> buf(1 << 20);
+    size_t count = 0;
+    for (size_t n; (n = std::fread(buf.data(), 1, buf.size(), f)) > 0;) {
+      for (const char* p = buf.data();
+           (p = static_cast<const char*>(std::memchr(p, '\n', buf.data() + n - p))) != nullptr;
+           ++p) {
+        ++count;
+      }
+    }
+    std::fclose(f);
+    lines = count;
+    keep(lines);
+  });
+  size_t frames = 0;
+  bool ok = true;
+  const double t_read = bestSeconds(runs, [&] {
+    auto s = fap::readFap(path);
+    ok = ok && s.ok();
+    frames = s ? s.value().frames.size() : 0;
+    keep(frames);
+  });
+  const double t_parse = bestSeconds(runs, [&] {
+    auto s = fap::parseFap(text, path);
+    ok = ok && s.ok();
+    keep(s);
+  });
+  ::unlink(path.c_str());
+  if (!ok) {
+    std::fprintf(stderr, "%s: the generated stream did not parse\n", args.program().c_str());
+    return 1;
+  }
+  std::printf("bench fap: %.1f MB, %zu lines, %zu frames, best of %d\n", megabytes, lines, frames,
+              runs);
+  std::printf("  baseline: read + count lines   %8.1f MB/s\n", megabytes / t_base);
+  std::printf("  readFap (file)                 %8.1f MB/s   ratio %.2f\n", megabytes / t_read,
+              t_base / t_read);
+  std::printf("  parseFap (text in memory)      %8.1f MB/s   ratio %.2f\n", megabytes / t_parse,
+              t_base / t_parse);
+  return 0;
+}
+
+}  // namespace toon::cli

@@ -1,0 +1,31 @@
+// toonface bench: speed of a stage beside a baseline measured in the same run.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "bench.h"
+#include "command.h"
+
+namespace toon::cli {
+namespace {
+
+constexpr std::string_view kHelp =
+    "usage:\n"
+    "  toonface bench fap [--mb N] [--runs R]\n"
+    "      parses a generated N MB .fap stream (100) and reports MB/s beside a baseline that only\n"
+    "      reads the same file and counts its lines; best of R runs (3)\n";
+
+int run(Args& args) {
+  std::optional<std::string> what = args.shift();
+  if (!what) return usageError(args, "needs a stage to measure: fap (see --help)");
+  args.setProgram(args.program() + " " + *what);
+  if (*what == "fap") return benchFap(args);
+  return usageError(args, "unknown stage '" + *what + "'; expected fap (see --help)");
+}
+
+}  // namespace
+
+const Command& benchCommand() {
+  static const Command c{"bench", "measure a stage's speed against a baseline in the same run",
+                         kHelp, run};
+  return c;
+}
+
+}  // namespace toon::cli

@@ -1,0 +1,21 @@
+// The toonface subcommands: each lives in its own cmd_*.cpp and is listed in main.cpp.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <string_view>
+
+#include "args.h"
+
+namespace toon::cli {
+
+struct Command {
+  std::string_view name;     // "fap"
+  std::string_view summary;  // one line for `toonface --help`
+  std::string_view help;     // the whole text for `toonface NAME --help`
+  int (*run)(Args& args);    // exit status: 0 ok, 1 the work failed, 2 bad usage
+};
+
+const Command& fapCommand();
+const Command& benchCommand();
+
+}  // namespace toon::cli
