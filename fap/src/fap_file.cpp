@@ -8,6 +8,7 @@
 #include <cstring>
 #include <memory>
 
+#include "fap_parser.h"
 #include "text_reader.h"
 #include "toon/fap/file_io.h"
 
@@ -22,14 +23,92 @@ constexpr int kMaxValueTokens = 1 + 4 + 6 + (kFapCount - 2);
 constexpr int64_t kMaxFrames = 1'000'000'000;
 constexpr double kMaxFps = 1000.0;
 
-struct Token {
-  int64_t value;
-  int column;
-};
+// The common mask line, 68 or 69 one-digit flags separated by single spaces, read in one pass.
+// False where the line has any other shape (the careful reader then takes it).
+bool fastMask(std::string_view line, std::bitset<kFapCount>& mask) {
+  while (!line.empty() && detail::isBlank(line.back()))
+    line.remove_suffix(1);
+  const size_t n = line.size();
+  if (n != 2 * kFapCount - 1 && n != 2 * kFapCount + 1) return false;
+  const auto* p = reinterpret_cast<const unsigned char*>(line.data());
+  unsigned bad = 0;
+  uint64_t lo = 0;
+  uint64_t hi = 0;
+  for (size_t i = 0; i < kFapCount; ++i) {
+    const unsigned d = p[2 * i] - unsigned{'0'};
+    bad |= d & ~1u;
+    if (i < 64) {
+      lo |= uint64_t{d & 1u} << i;
+    } else {
+      hi |= uint64_t{d & 1u} << (i - 64);
+    }
+  }
+  for (size_t i = 1; i < n; i += 2)
+    bad |= p[i] ^ unsigned { ' ' };
+  if (n == 2 * kFapCount + 1) bad |= (p[n - 1] - unsigned{'0'}) & ~1u;
+  if (bad != 0) return false;
+  mask = std::bitset<kFapCount>(lo) | (std::bitset<kFapCount>(hi) << 64);
+  return true;
+}
+
+// Where the first byte of a little-endian word that is not an ASCII digit sits, in bits (64 when
+// all eight are digits). A carry out of a byte >= 0xfa can only spoil the bytes after it, which
+// do not matter.
+inline unsigned firstNonDigitBit(uint64_t w) {
+  constexpr uint64_t kHigh = 0xf0f0f0f0f0f0f0f0ull;
+  constexpr uint64_t kThrees = 0x3030303030303030ull;
+  const uint64_t bad = ((w & kHigh) ^ kThrees) | (((w + 0x0606060606060606ull) & kHigh) ^ kThrees);
+  return bad == 0 ? 64u : static_cast<unsigned>(__builtin_ctzll(bad)) & ~7u;
+}
+
+// The value of the first `digits` (1..8) ASCII digits of a little-endian word.
+inline uint64_t swarDigits(uint64_t w, unsigned digits) {
+  uint64_t v = (w - 0x3030303030303030ull) << (64 - 8 * digits);  // leading zeros below
+  v = ((v & 0x0f0f0f0f0f0f0f0full) * 2561) >> 8;
+  v = ((v & 0x00ff00ff00ff00ffull) * 6553601) >> 16;
+  return ((v & 0x0000ffff0000ffffull) * 42949672960001ull) >> 32;
+}
+
+// Blank-separated plain integers (an optional '-' and 1 to 18 digits) up to a '#' or the end of the
+// line, into out[0..max). The count, or -1 where the line holds anything else. Numbers of up to
+// eight digits are read eight bytes at a time where the buffer has them.
+int fastIntegers(std::string_view line, int64_t* out, int max) {
+  const char* p = line.data();
+  const char* const end = p + line.size();
+  int n = 0;
+  for (;;) {
+    while (p < end && detail::isBlank(*p)) ++p;
+    if (p == end || *p == '#') return n;
+    if (n == max) return -1;
+    const bool negative = *p == '-';
+    p += negative;
+    uint64_t v = 0;
+    const char* const first = p;
+    unsigned bits = 64;
+    if (end - p >= 8) {
+      uint64_t w;
+      std::memcpy(&w, p, 8);
+      bits = firstNonDigitBit(w);
+      if (bits != 0 && bits < 64) {
+        v = swarDigits(w, bits / 8);
+        p += bits / 8;
+      }
+    }
+    if (bits == 64) {  // near the end of the buffer, or a long number
+      while (p < end && static_cast<unsigned>(*p - '0') < 10u) {
+        v = v * 10 + static_cast<unsigned>(*p - '0');
+        ++p;
+      }
+    }
+    const ptrdiff_t digits = p - first;
+    if (digits == 0 || digits > 18 || (p < end && !detail::isBlank(*p))) return -1;
+    out[n++] = negative ? -static_cast<int64_t>(v) : static_cast<int64_t>(v);
+  }
+}
 
 class FapParser {
  public:
-  FapParser(LineSource& lines) : lines_(lines) {}
+  FapParser(LineSource& lines, bool fast) : lines_(lines), fast_(fast) {}
 
   Result<Stream> parse() {
     std::optional<std::string_view> line = nextDataLine();
@@ -132,6 +211,7 @@ class FapParser {
   }
 
   std::optional<Error> parseMask(std::string_view line, Frame& frame) {
+    if (fast_ && fastMask(line, frame.mask)) return std::nullopt;
     Tokens tokens(line);
     int count = 0;
     frame.mask.reset();
@@ -155,40 +235,63 @@ class FapParser {
     return std::nullopt;
   }
 
+  // Reads a value line into the held frame. The fast scan handles well-formed lines; where it
+  // meets anything else, or a check fails, the careful scan reads the line again and explains.
   std::optional<Error> parseValues(std::string_view line, Frame& frame) {
-    const size_t frame_index = stream_.frames.size();
-    std::array<Token, kMaxValueTokens> tok;
-    int n = 0;
-    Tokens tokens(line);
-    for (std::string_view t = tokens.next(); !t.empty(); t = tokens.next()) {
-      if (n == kMaxValueTokens) {
-        return failHere(tokens.column(), "values of frame " + std::to_string(frame_index) +
-                                             ": too many values for its mask");
-      }
-      const std::optional<int64_t> v = detail::parseInteger(t);
-      if (!v) {
-        return failHere(tokens.column(), "values of frame " + std::to_string(frame_index) +
-                                             ": expected an integer, found " + detail::quoted(t));
-      }
-      tok[static_cast<size_t>(n++)] = Token{*v, tokens.column()};
+    if (fast_) {
+      std::optional<Error> err = parseValuesWith(line, frame, true);
+      if (!err || !retry_) return err;
+      retry_ = false;
     }
-    const int end_column = tokens.column();
+    return parseValuesWith(line, frame, false);
+  }
+
+  std::optional<Error> parseValuesWith(std::string_view line, Frame& frame, bool fast) {
+    const size_t frame_index = stream_.frames.size();
+    std::array<int64_t, kMaxValueTokens> val;
+    std::array<int, kMaxValueTokens> col{};
+    int n = fast ? fastIntegers(line, val.data(), kMaxValueTokens) : -1;
+    int end_column = 0;
+    if (n < 0) {
+      if (fast) return retry();
+      n = 0;
+      Tokens tokens(line);
+      for (std::string_view t = tokens.next(); !t.empty(); t = tokens.next()) {
+        if (n == kMaxValueTokens) {
+          return failHere(tokens.column(), "values of frame " + std::to_string(frame_index) +
+                                               ": too many values for its mask");
+        }
+        const std::optional<int64_t> v = detail::parseInteger(t);
+        if (!v) {
+          return failHere(tokens.column(), "values of frame " + std::to_string(frame_index) +
+                                               ": expected an integer, found " + detail::quoted(t));
+        }
+        val[static_cast<size_t>(n)] = *v;
+        col[static_cast<size_t>(n++)] = tokens.column();
+      }
+      end_column = tokens.column();
+    }
+    // Errors need columns, which only the careful scan knows.
+    auto failAt = [&](int column, std::string message) -> std::optional<Error> {
+      if (fast) return retry();
+      return failHere(column, std::move(message));
+    };
 
     // Frame numbers count up by one from the first frame's.
-    if (n == 0)
-      return failHere(end_column,
-                      "expected the frame number of frame " + std::to_string(frame_index));
+    if (n == 0) {
+      return failAt(end_column,
+                    "expected the frame number of frame " + std::to_string(frame_index));
+    }
     const int64_t expected_number = stream_.first_frame + static_cast<int64_t>(frame_index);
     if (frame_index == 0) {
-      if (tok[0].value < 0 || tok[0].value > kMaxFrames) {
-        return failHere(tok[0].column, "expected a frame number from 0 to 1000000000, found " +
-                                           std::to_string(tok[0].value));
+      if (val[0] < 0 || val[0] > kMaxFrames) {
+        return failAt(col[0], "expected a frame number from 0 to 1000000000, found " +
+                                  std::to_string(val[0]));
       }
-      stream_.first_frame = tok[0].value;
-    } else if (tok[0].value != expected_number) {
-      return failHere(tok[0].column, "expected frame number " + std::to_string(expected_number) +
-                                         " (frames count up by one), found " +
-                                         std::to_string(tok[0].value));
+      stream_.first_frame = val[0];
+    } else if (val[0] != expected_number) {
+      return failAt(col[0], "expected frame number " + std::to_string(expected_number) +
+                                " (frames count up by one), found " + std::to_string(val[0]));
     }
 
     // The layout of FAP 1 and FAP 2 follows from the count: 4 and 6 fields (standard) or one each
@@ -214,22 +317,22 @@ class FapParser {
       }
       if (!matched) {
         const int want = low + viseme_fields + expression_fields;
-        const int column = got > want ? tok[static_cast<size_t>(want + 1)].column : end_column;
-        return failHere(column, "values of frame " + std::to_string(frame_index) +
-                                    ": the mask sends " + std::to_string(want) + " values, found " +
-                                    std::to_string(got));
+        const int column = got > want ? col[static_cast<size_t>(want + 1)] : end_column;
+        return failAt(column, "values of frame " + std::to_string(frame_index) +
+                                  ": the mask sends " + std::to_string(want) + " values, found " +
+                                  std::to_string(got));
       }
     }
 
     int k = 1;
     auto field = [&](int64_t lo, int64_t hi, const char* what,
                      uint8_t& out) -> std::optional<Error> {
-      const Token& t = tok[static_cast<size_t>(k++)];
-      if (t.value < lo || t.value > hi) {
-        return failHere(t.column, std::string(what) + " must be " + std::to_string(lo) + ".." +
-                                      std::to_string(hi) + ", found " + std::to_string(t.value));
+      const auto i = static_cast<size_t>(k++);
+      if (val[i] < lo || val[i] > hi) {
+        return failAt(col[i], std::string(what) + " must be " + std::to_string(lo) + ".." +
+                                  std::to_string(hi) + ", found " + std::to_string(val[i]));
       }
-      out = static_cast<uint8_t>(t.value);
+      out = static_cast<uint8_t>(val[i]);
       return std::nullopt;
     };
     auto flag = [&](const char* what, bool& out) -> std::optional<Error> {
@@ -266,21 +369,28 @@ class FapParser {
       frame.expression = x;
     }
     const auto table = fapTable();
-    for (int f = 2; f < kFapCount; ++f) {
-      if (!frame.mask[static_cast<size_t>(f)]) continue;
-      const Token& t = tok[static_cast<size_t>(k++)];
-      const FapInfo& info = table[static_cast<size_t>(f)];
-      if (t.value < -info.limit || t.value > info.limit) {
-        return failHere(t.column, std::string(info.name) + " (FAP " + std::to_string(f + 1) +
-                                      ") must be within ±" + std::to_string(info.limit) +
-                                      ", found " + std::to_string(t.value));
+    for (size_t f = 2; f < kFapCount; ++f) {
+      if (!frame.mask[f]) continue;
+      const auto i = static_cast<size_t>(k++);
+      const int32_t limit = table[f].limit;
+      if (val[i] < -limit || val[i] > limit) {
+        return failAt(col[i], std::string(table[f].name) + " (FAP " + std::to_string(f + 1) +
+                                  ") must be within ±" + std::to_string(limit) + ", found " +
+                                  std::to_string(val[i]));
       }
-      frame.values[static_cast<size_t>(f)] = static_cast<int32_t>(t.value);
+      frame.values[f] = static_cast<int32_t>(val[i]);
     }
     return std::nullopt;
   }
 
+  std::optional<Error> retry() {
+    retry_ = true;
+    return Error{};
+  }
+
   LineSource& lines_;
+  bool fast_ = true;
+  bool retry_ = false;
   Stream stream_;
   int64_t declared_frames_ = 0;
 };
@@ -298,15 +408,19 @@ void appendInt(std::string& out, int64_t v) {
 }  // namespace
 
 Result<Stream> parseFap(std::string_view text, std::string_view file) {
+  return detail::parseFapWith(text, file, true);
+}
+
+Result<Stream> detail::parseFapWith(std::string_view text, std::string_view file, bool fast) {
   LineSource lines(text, file);
-  return FapParser(lines).parse();
+  return FapParser(lines, fast).parse();
 }
 
 Result<Stream> readFap(const std::string& path) {
   std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
   if (!f) return Error{path, 0, 0, std::string("cannot open: ") + std::strerror(errno)};
   LineSource lines(f.get(), path);
-  return FapParser(lines).parse();
+  return FapParser(lines, true).parse();
 }
 
 std::string fapText(const Stream& stream) {

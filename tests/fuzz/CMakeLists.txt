@@ -4,6 +4,7 @@ set(TOON_FUZZ_TARGETS fuzz_fap_file fuzz_expression_lines)
 set(TOON_SAMPLES ${PROJECT_SOURCE_DIR}/../shared/mpeg4-samples)
 
 foreach(target ${TOON_FUZZ_TARGETS})
+  set(exe ${target})
   if(TOON_FUZZ)
     add_executable(${target} ${target}.cpp)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
@@ -14,7 +15,10 @@ foreach(target ${TOON_FUZZ_TARGETS})
     target_link_libraries(${target}_replay PRIVATE toon::fap toon_options)
     add_test(NAME fuzz.replay.${target} COMMAND ${target}_replay
       ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target} ${TOON_SAMPLES})
+    set(exe ${target}_replay)
   endif()
+  # The targets may compare a module's fast paths with its private reference implementation.
+  target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR}/fap/src)
 endforeach()
 if(TOON_FUZZ)
   # The fuzz libraries must carry the sanitizers' coverage too.
