@@ -4,6 +4,7 @@ toon_module(fap SOURCES
   src/expression.cpp
   src/expression_lines.cpp
   src/fap_file.cpp
+  src/fast_scan.cpp
   src/fap_table.cpp
   src/fapu.cpp
   src/feature_point.cpp

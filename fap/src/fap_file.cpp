@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "toon/fap/fap_file.h"
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <charconv>
@@ -9,6 +10,7 @@
 #include <memory>
 
 #include "fap_parser.h"
+#include "fast_scan.h"
 #include "text_reader.h"
 #include "toon/fap/file_io.h"
 
@@ -23,89 +25,6 @@ constexpr int kMaxValueTokens = 1 + 4 + 6 + (kFapCount - 2);
 constexpr int64_t kMaxFrames = 1'000'000'000;
 constexpr double kMaxFps = 1000.0;
 
-// The common mask line, 68 or 69 one-digit flags separated by single spaces, read in one pass.
-// False where the line has any other shape (the careful reader then takes it).
-bool fastMask(std::string_view line, std::bitset<kFapCount>& mask) {
-  while (!line.empty() && detail::isBlank(line.back()))
-    line.remove_suffix(1);
-  const size_t n = line.size();
-  if (n != 2 * kFapCount - 1 && n != 2 * kFapCount + 1) return false;
-  const auto* p = reinterpret_cast<const unsigned char*>(line.data());
-  unsigned bad = 0;
-  uint64_t lo = 0;
-  uint64_t hi = 0;
-  for (size_t i = 0; i < kFapCount; ++i) {
-    const unsigned d = p[2 * i] - unsigned{'0'};
-    bad |= d & ~1u;
-    if (i < 64) {
-      lo |= uint64_t{d & 1u} << i;
-    } else {
-      hi |= uint64_t{d & 1u} << (i - 64);
-    }
-  }
-  for (size_t i = 1; i < n; i += 2)
-    bad |= p[i] ^ unsigned { ' ' };
-  if (n == 2 * kFapCount + 1) bad |= (p[n - 1] - unsigned{'0'}) & ~1u;
-  if (bad != 0) return false;
-  mask = std::bitset<kFapCount>(lo) | (std::bitset<kFapCount>(hi) << 64);
-  return true;
-}
-
-// Where the first byte of a little-endian word that is not an ASCII digit sits, in bits (64 when
-// all eight are digits). A carry out of a byte >= 0xfa can only spoil the bytes after it, which
-// do not matter.
-inline unsigned firstNonDigitBit(uint64_t w) {
-  constexpr uint64_t kHigh = 0xf0f0f0f0f0f0f0f0ull;
-  constexpr uint64_t kThrees = 0x3030303030303030ull;
-  const uint64_t bad = ((w & kHigh) ^ kThrees) | (((w + 0x0606060606060606ull) & kHigh) ^ kThrees);
-  return bad == 0 ? 64u : static_cast<unsigned>(__builtin_ctzll(bad)) & ~7u;
-}
-
-// The value of the first `digits` (1..8) ASCII digits of a little-endian word.
-inline uint64_t swarDigits(uint64_t w, unsigned digits) {
-  uint64_t v = (w - 0x3030303030303030ull) << (64 - 8 * digits);  // leading zeros below
-  v = ((v & 0x0f0f0f0f0f0f0f0full) * 2561) >> 8;
-  v = ((v & 0x00ff00ff00ff00ffull) * 6553601) >> 16;
-  return ((v & 0x0000ffff0000ffffull) * 42949672960001ull) >> 32;
-}
-
-// Blank-separated plain integers (an optional '-' and 1 to 18 digits) up to a '#' or the end of the
-// line, into out[0..max). The count, or -1 where the line holds anything else. Numbers of up to
-// eight digits are read eight bytes at a time where the buffer has them.
-int fastIntegers(std::string_view line, int64_t* out, int max) {
-  const char* p = line.data();
-  const char* const end = p + line.size();
-  int n = 0;
-  for (;;) {
-    while (p < end && detail::isBlank(*p)) ++p;
-    if (p == end || *p == '#') return n;
-    if (n == max) return -1;
-    const bool negative = *p == '-';
-    p += negative;
-    uint64_t v = 0;
-    const char* const first = p;
-    unsigned bits = 64;
-    if (end - p >= 8) {
-      uint64_t w;
-      std::memcpy(&w, p, 8);
-      bits = firstNonDigitBit(w);
-      if (bits != 0 && bits < 64) {
-        v = swarDigits(w, bits / 8);
-        p += bits / 8;
-      }
-    }
-    if (bits == 64) {  // near the end of the buffer, or a long number
-      while (p < end && static_cast<unsigned>(*p - '0') < 10u) {
-        v = v * 10 + static_cast<unsigned>(*p - '0');
-        ++p;
-      }
-    }
-    const ptrdiff_t digits = p - first;
-    if (digits == 0 || digits > 18 || (p < end && !detail::isBlank(*p))) return -1;
-    out[n++] = negative ? -static_cast<int64_t>(v) : static_cast<int64_t>(v);
-  }
-}
-
 class FapParser {
  public:
   FapParser(LineSource& lines, bool fast) : lines_(lines), fast_(fast) {}
@@ -114,6 +33,10 @@ class FapParser {
     std::optional<std::string_view> line = nextDataLine();
     if (!line) return lines_.error() ? *lines_.error() : fail(1, 1, emptyMessage());
     if (auto err = parseHeader(*line)) return *err;
+    // Room for the declared frames, but never more than the input can hold (each frame takes at
+    // least a 135-byte mask line and a value line), so a lying header costs nothing.
+    stream_.frames.reserve(static_cast<size_t>(
+        std::min<int64_t>(declared_frames_, static_cast<int64_t>(lines_.sizeHint() / 137))));
     Frame held;
     for (;;) {
       line = nextDataLine();
@@ -211,7 +134,7 @@ class FapParser {
   }
 
   std::optional<Error> parseMask(std::string_view line, Frame& frame) {
-    if (fast_ && fastMask(line, frame.mask)) return std::nullopt;
+    if (fast_ && detail::fastMask(line, frame.mask)) return std::nullopt;
     Tokens tokens(line);
     int count = 0;
     frame.mask.reset();
@@ -250,7 +173,7 @@ class FapParser {
     const size_t frame_index = stream_.frames.size();
     std::array<int64_t, kMaxValueTokens> val;
     std::array<int, kMaxValueTokens> col{};
-    int n = fast ? fastIntegers(line, val.data(), kMaxValueTokens) : -1;
+    int n = fast ? detail::fastIntegers(line, val.data(), kMaxValueTokens) : -1;
     int end_column = 0;
     if (n < 0) {
       if (fast) return retry();

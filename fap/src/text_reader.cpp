@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "text_reader.h"
 
+#include <sys/stat.h>
+
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -13,11 +15,19 @@ constexpr size_t kChunkBytes = 1 << 20;
 }
 
 LineSource::LineSource(std::string_view text, std::string_view file)
-    : file_(file), begin_(text.data()), end_(text.data() + text.size()), eof_(true) {}
+    : file_(file),
+      begin_(text.data()),
+      end_(text.data() + text.size()),
+      eof_(true),
+      size_hint_(text.size()) {}
 
 LineSource::LineSource(std::FILE* stream, std::string_view file)
     : file_(file), stream_(stream), buffer_(kChunkBytes + kMaxLineBytes + 1) {
   begin_ = end_ = buffer_.data();
+  struct stat st;
+  if (::fstat(::fileno(stream), &st) == 0 && S_ISREG(st.st_mode)) {
+    size_hint_ = static_cast<size_t>(st.st_size);
+  }
 }
 
 bool LineSource::refill() {

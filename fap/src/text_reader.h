@@ -32,6 +32,8 @@ class LineSource {
   int lineNumber() const { return line_number_; }
   const std::optional<Error>& error() const { return error_; }
   const std::string& file() const { return file_; }
+  // The size of the whole input in bytes where known (a text, a regular file), else 0.
+  size_t sizeHint() const { return size_hint_; }
 
  private:
   bool refill();
@@ -43,6 +45,7 @@ class LineSource {
   const char* end_ = nullptr;
   bool eof_ = false;
   int line_number_ = 0;
+  size_t size_hint_ = 0;
   std::optional<Error> error_;
 };
 

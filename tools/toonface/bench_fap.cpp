@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -15,28 +16,33 @@
 namespace toon::cli {
 namespace {
 
-// A stream like the Xface samples, grown to `bytes`: every low-level FAP sent, small values that
-// drift, a new mask now and then.
-fap::Stream generatedStream(size_t bytes) {
+// A stream like the Xface samples, `count` frames long: every low-level FAP sent, small values
+// that drift, a sparser mask every fourth second.
+fap::Stream generatedStream(size_t count) {
   fap::Stream s;
   s.name = "bench";
   std::mt19937 rng(1234);
   std::uniform_int_distribution<int> step(-12, 12);
   fap::Frame f;
-  size_t size = 0;
-  for (size_t k = 0; size < bytes; ++k) {
+  s.frames.reserve(count);
+  for (size_t k = 0; k < count; ++k) {
     f.mask.reset();
     for (size_t i = 2; i < fap::kFapCount; ++i) {
-      const bool sent = (k / 50) % 4 != 3 || i % 3 != 0;  // every fourth second, a sparser mask
-      if (!sent) continue;
+      if ((k / 100) % 4 == 3 && i % 3 == 0) continue;
       f.mask.set(i);
       const int32_t limit = (fap::fapTable()[i].unit == fap::Fapu::au) ? 20000 : 600;
       f.values[i] = std::clamp(f.values[i] + step(rng) * (limit / 100), -limit, limit);
     }
     s.frames.push_back(f);
-    size += 137 + 1 + 7 * f.mask.count();  // mask line + an estimate of the value line
   }
   return s;
+}
+
+// The text of a generated stream of about `bytes` bytes.
+std::string generatedText(size_t bytes) {
+  constexpr size_t kSample = 2000;
+  const size_t per_frame = fap::fapText(generatedStream(kSample)).size() / kSample;
+  return fap::fapText(generatedStream(std::max<size_t>(1, bytes / per_frame)));
 }
 
 }  // namespace
@@ -51,7 +57,7 @@ int benchFap(Args& args) {
     return usageError(args, "--mb must be 0..4096 and --runs at least 1");
   }
 
-  const std::string text = fap::fapText(generatedStream(static_cast<size_t>(mb * 1e6)));
+  const std::string text = generatedText(static_cast<size_t>(mb * 1e6));
   const char* tmpdir = std::getenv("TMPDIR");
   std::string path = std::string(tmpdir ? tmpdir : "/tmp") + "/toonface-bench-XXXXXX.fap";
   const int fd = ::mkstemps(path.data(), 4);
