@@ -59,11 +59,11 @@ Result<FapUnits> fapUnits(const FeaturePoints& points) {
     return points.position[static_cast<size_t>(*featurePointIndex({group, index}))];
   };
   FapUnits u;
-  u.irisd0 = double{at(3, 1)[1]} - double{at(3, 3)[1]};
-  u.es0 = double{at(3, 5)[0]} - double{at(3, 6)[0]};
-  u.ens0 = double{at(3, 5)[1]} - double{at(9, 15)[1]};
-  u.mns0 = double{at(9, 15)[1]} - double{at(2, 2)[1]};
-  u.mw0 = double{at(8, 3)[0]} - double{at(8, 4)[0]};
+  u.irisd0 = static_cast<double>(at(3, 1)[1]) - static_cast<double>(at(3, 3)[1]);
+  u.es0 = static_cast<double>(at(3, 5)[0]) - static_cast<double>(at(3, 6)[0]);
+  u.ens0 = static_cast<double>(at(3, 5)[1]) - static_cast<double>(at(9, 15)[1]);
+  u.mns0 = static_cast<double>(at(9, 15)[1]) - static_cast<double>(at(2, 2)[1]);
+  u.mw0 = static_cast<double>(at(8, 3)[0]) - static_cast<double>(at(8, 4)[0]);
   const struct {
     double value;
     const char* what;
