@@ -17,6 +17,7 @@ option(TOON_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 include(cmake/toon.cmake)
 
 add_subdirectory(fap)
+add_subdirectory(faces)
 if(TOON_FUZZ)
   # The fuzz build (preset "fuzz", clang) holds the libraries and the libFuzzer targets only.
   add_subdirectory(tests/fuzz)

@@ -9,11 +9,14 @@ add_executable(toon_tests
   fap/fap_file.test.cpp
   fap/fast_scan.test.cpp
   fap/tables.test.cpp
-  fap/fapu.test.cpp)
-target_link_libraries(toon_tests PRIVATE toon::fap doctest::doctest toon_options)
+  fap/fapu.test.cpp
+  face/deform.test.cpp
+  face/gltf_io.test.cpp)
+target_link_libraries(toon_tests PRIVATE toon::fap toon::face doctest::doctest toon_options)
 # Reference-vs-fast tests reach the modules' private headers.
 target_include_directories(toon_tests PRIVATE ${PROJECT_SOURCE_DIR}/fap/src)
 target_compile_definitions(toon_tests PRIVATE
+  TOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TOON_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
   TOON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 doctest_discover_tests(toon_tests)

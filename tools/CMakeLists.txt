@@ -7,3 +7,7 @@ add_executable(toonface
   toonface/bench_fap.cpp
   toonface/load_stream.cpp)
 target_link_libraries(toonface PRIVATE toon::fap toon_options)
+
+# The generator of the bundled faces (faces/models/*.glb).
+add_executable(facegen facegen/facegen.cpp facegen/preview.cpp)
+target_link_libraries(facegen PRIVATE toon::face toon_options)

@@ -1,0 +1,19 @@
+# faces/ — the face model: facial objects, feature points, glTF load/save, FAPU, the rig (feature-point
+# triangles bound per vertex) and per-frame deformation. Bundled faces live in models/.
+find_package(glm CONFIG QUIET)
+toon_require("GLM" "libglm-dev" glm_FOUND)
+find_package(TinyGLTF CONFIG QUIET)
+toon_require("tinygltf" "libtinygltf-dev" TinyGLTF_FOUND)
+find_path(TOON_NLOHMANN_JSON nlohmann/json.hpp)
+toon_require("nlohmann-json (tinygltf includes it)" "nlohmann-json3-dev" TOON_NLOHMANN_JSON)
+
+toon_module(face SOURCES
+  src/deform.cpp
+  src/face.cpp
+  src/face_check.cpp
+  src/face_edit.cpp
+  src/feature_triangles.cpp
+  src/gltf_io.cpp
+  src/rig.cpp
+  PUBLIC_DEPS toon::fap glm::glm
+  PRIVATE_DEPS TinyGLTF::TinyGLTF)

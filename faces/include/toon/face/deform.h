@@ -1,0 +1,41 @@
+// Per-frame deformation: FAP frame → feature-point displacements → vertices, plus rigid motions.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "toon/face/rig.h"
+#include "toon/fap/frame.h"
+
+namespace toon::face {
+
+// Caller-owned output of deform(): per object, #V positions and normals in rig vertex order.
+struct Pose {
+  std::vector<std::vector<glm::vec3>> positions;
+  std::vector<std::vector<glm::vec3>> normals;
+};
+
+// A pose sized for a rig, holding the neutral face.
+Pose restPose(const Rig& rig);
+
+// Displacement of every feature point for a frame, in metres: each translation FAP moves its point
+// by value × FAPU along its axis (unidirectional FAPs only for values above 0), the jaw FAPs carry
+// the chin, lower lip and mouth corners along, tongue_roll lifts the tongue's borders. Indexed by
+// rigPointIndex: the 84 and the glabella.
+std::array<glm::vec3, kRigPointCount> featureDisplacements(const Rig& rig, const fap::Frame& frame);
+
+// Deforms the face for a frame into `pose` (made by restPose): propagates feature-point motion to
+// the propagated objects, turns the eyeballs and lids, carries the lower teeth and tongue with the
+// jaw, turns the whole head about FP 7.1, and recomputes normals. Allocates nothing; with
+// normals = false only positions are written.
+void deform(const Rig& rig, const fap::Frame& frame, Pose& pose, bool normals = true);
+
+// The positions deform() writes, computed for clarity instead of speed: vertex by vertex, each
+// finding its run by search, rotations built by glm from axis and angle. Tests hold deform() to
+// it. Normals are left as they are.
+void deformReference(const Rig& rig, const fap::Frame& frame, Pose& pose);
+
+}  // namespace toon::face

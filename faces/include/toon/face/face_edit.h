@@ -1,0 +1,24 @@
+// Making a new face by moving feature points (Tinky §4), through the same triangles as the FAPs.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <span>
+
+#include <glm/glm.hpp>
+
+#include "toon/face/face.h"
+#include "toon/fap/result.h"
+
+namespace toon::face {
+
+struct PointMove {
+  fap::FeaturePointId point;
+  glm::vec3 offset{0.0f};  // metres, face space
+};
+
+// A new face whose feature points are moved by the offsets and whose meshes follow: propagated
+// objects through their feature-point triangles, eyeballs and lids with their pupil (3.5, 3.6),
+// teeth with their points (9.8–9.11), the tongue with its own. Fails where the face has no rig.
+fap::Result<Face> editedFace(const Face& face, std::span<const PointMove> moves);
+
+}  // namespace toon::face

@@ -1,0 +1,23 @@
+// Loading and saving faces as glTF 2.0 (.glb and .gltf) with tinygltf.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <string>
+
+#include "toon/face/face.h"
+#include "toon/fap/result.h"
+
+namespace toon::face {
+
+// Reads a face from a .glb or .gltf file: the default scene's nodes, their meshes (triangle
+// primitives with POSITION, optional NORMAL and TEXCOORD_0), materials (base colour and texture)
+// and the feature points, empty nodes named "fp.G.I" whose parent is the object they belong to.
+// Malformed files (bad accessors, missing buffers, NaN positions, absurd counts) fail with the file
+// and the node or accessor at fault.
+fap::Result<Face> loadFace(const std::string& path);
+
+// Writes a face as .glb (or .gltf with embedded buffers, by extension), atomically. Every node,
+// object, material, image and feature point is written; loadFace(saved) gives the same face.
+fap::Status saveFace(const std::string& path, const Face& face);
+
+}  // namespace toon::face

@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "toon/face/face_edit.h"
+
+#include <array>
+
+#include "toon/face/rig.h"
+
+namespace toon::face {
+namespace {}  // namespace
+
+fap::Result<Face> editedFace(const Face& face, std::span<const PointMove> moves) {
+  fap::Result<Rig> built = buildRig(face);
+  if (!built) return built.error();
+  const Rig& rig = built.value();
+  std::array<glm::vec3, fap::kFeaturePointCount> d{};
+  for (const PointMove& m : moves)
+    d[rigPointIndex(m.point)] += m.offset;
+
+  Face out = face;
+  auto average = [&](std::initializer_list<fap::FeaturePointId> ids) {
+    glm::vec3 s(0);
+    for (auto id : ids)
+      s += d[rigPointIndex(id)];
+    return s / static_cast<float>(ids.size());
+  };
+  for (size_t oi = 0; oi < rig.objects.size(); ++oi) {
+    const ObjectRig& o = rig.objects[oi];
+    Object& obj = out.objects[oi];
+    glm::vec3 rigid(0);
+    switch (o.motion) {
+      case ObjectMotion::eyeball:
+      case ObjectMotion::eyelid:
+        rigid = o.side == 0 ? d[rigPointIndex({3, 5})] : d[rigPointIndex({3, 6})];
+        break;
+      case ObjectMotion::jaw:
+        rigid = average({{9, 9}, {9, 11}});
+        break;
+      case ObjectMotion::fixed:
+        if (obj.kind == ObjectKind::teeth_upper) rigid = average({{9, 8}, {9, 10}});
+        break;
+      default:
+        break;
+    }
+    for (const Run& run : o.runs) {
+      if (run.point[0] == kNoPoint) continue;
+      for (uint32_t i = run.first; i < run.first + run.count; ++i) {
+        obj.positions[o.source[i]] +=
+            o.w0[i] * d[run.point[0]] + o.w1[i] * d[run.point[1]] + o.w2[i] * d[run.point[2]];
+      }
+    }
+    if (rigid != glm::vec3(0)) {
+      for (glm::vec3& p : obj.positions)
+        p += rigid;
+    }
+    // Normals from the new shape, turned from the authored ones by the change of the triangles.
+    std::vector<glm::vec3> change(obj.positions.size(), glm::vec3(0));
+    for (size_t t = 0; t + 2 < obj.indices.size(); t += 3) {
+      const uint32_t a = obj.indices[t], b = obj.indices[t + 1], c = obj.indices[t + 2];
+      const glm::vec3 now =
+          glm::cross(obj.positions[b] - obj.positions[a], obj.positions[c] - obj.positions[a]);
+      const Object& old = face.objects[oi];
+      const glm::vec3 before =
+          glm::cross(old.positions[b] - old.positions[a], old.positions[c] - old.positions[a]);
+      change[a] += now - before;
+      change[b] += now - before;
+      change[c] += now - before;
+    }
+    std::vector<glm::vec3> area(obj.positions.size(), glm::vec3(0));
+    for (size_t i = 0; i < o.source.size(); ++i)
+      area[o.source[i]] = o.area_normal[i];
+    for (size_t v = 0; v < obj.positions.size(); ++v) {
+      const float len = glm::length(area[v]);
+      const glm::vec3 n = obj.normals[v] + (len > 0 ? change[v] / len : glm::vec3(0));
+      const float l = glm::length(n);
+      if (l > 0) obj.normals[v] = n / l;
+    }
+  }
+  for (const PointMove& m : moves) {
+    auto& p = out.points.position[rigPointIndex(m.point)];
+    if (!out.points.present[rigPointIndex(m.point)]) continue;
+    p[0] += m.offset.x;
+    p[1] += m.offset.y;
+    p[2] += m.offset.z;
+  }
+  return out;
+}
+
+}  // namespace toon::face

@@ -1,0 +1,593 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The only file that includes tinygltf.
+#include "toon/face/gltf_io.h"
+
+#include <tiny_gltf.h>
+
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <map>
+#include <sstream>
+
+#include "toon/fap/file_io.h"
+
+namespace toon::face {
+namespace {
+
+using fap::Error;
+
+// No face needs more; beyond these a file is corrupt or hostile.
+constexpr size_t kMaxVertices = 4'000'000;
+constexpr size_t kMaxIndices = 24'000'000;
+constexpr size_t kMaxNodes = 100'000;
+
+bool endsWith(const std::string& s, std::string_view suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// Keeps images as their encoded bytes: toonface never decodes what it does not draw here.
+bool keepImageBytes(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                    const unsigned char* bytes, int size, void*) {
+  image->image.assign(bytes, bytes + size);
+  image->as_is = true;
+  return true;
+}
+
+// Reads a glTF node's transform.
+glm::mat4 nodeMatrix(const tinygltf::Node& n) {
+  if (n.matrix.size() == 16) {
+    glm::mat4 m;
+    for (int i = 0; i < 16; ++i)
+      glm::value_ptr(m)[i] = static_cast<float>(n.matrix[static_cast<size_t>(i)]);
+    return m;
+  }
+  glm::mat4 m(1.0f);
+  if (n.translation.size() == 3) {
+    m = glm::translate(
+        m, glm::vec3(static_cast<float>(n.translation[0]), static_cast<float>(n.translation[1]),
+                     static_cast<float>(n.translation[2])));
+  }
+  if (n.rotation.size() == 4) {
+    const glm::quat q(static_cast<float>(n.rotation[3]), static_cast<float>(n.rotation[0]),
+                      static_cast<float>(n.rotation[1]), static_cast<float>(n.rotation[2]));
+    m = m * glm::mat4_cast(q);
+  }
+  if (n.scale.size() == 3) {
+    m = glm::scale(m, glm::vec3(static_cast<float>(n.scale[0]), static_cast<float>(n.scale[1]),
+                                static_cast<float>(n.scale[2])));
+  }
+  return m;
+}
+
+bool isIdentity(const glm::mat4& m) {
+  return m == glm::mat4(1.0f);
+}
+
+// "fp.3.5" (or "FP_3_5", "fp 3.5") → dense index.
+std::optional<int> featurePointOfName(std::string_view name) {
+  if (name.size() < 5) return std::nullopt;
+  if (std::tolower(static_cast<unsigned char>(name[0])) != 'f' ||
+      std::tolower(static_cast<unsigned char>(name[1])) != 'p') {
+    return std::nullopt;
+  }
+  std::string rest(name.substr(2));
+  if (!rest.empty() && (rest[0] == '.' || rest[0] == '_' || rest[0] == ' ')) rest.erase(0, 1);
+  for (char& c : rest) {
+    if (c == '_') c = '.';
+  }
+  const std::optional<fap::FeaturePointId> id = fap::featurePointByName(rest);
+  if (!id) return std::nullopt;
+  return fap::featurePointIndex(*id);
+}
+
+class Loader {
+ public:
+  Loader(const tinygltf::Model& model, std::string file) : m_(model), file_(std::move(file)) {}
+
+  fap::Result<Face> load() {
+    face_.point_object.fill(-1);
+    if (m_.nodes.size() > kMaxNodes)
+      return fail("has " + std::to_string(m_.nodes.size()) + " nodes; at most 100000 are read");
+    if (m_.scenes.empty()) return fail("has no scene");
+    const int scene = m_.defaultScene >= 0 && m_.defaultScene < static_cast<int>(m_.scenes.size())
+                          ? m_.defaultScene
+                          : 0;
+    face_.name = m_.scenes[static_cast<size_t>(scene)].name;
+    visited_.assign(m_.nodes.size(), false);
+    for (int root : m_.scenes[static_cast<size_t>(scene)].nodes) {
+      if (auto err = addNode(root, -1, glm::mat4(1.0f))) return *err;
+    }
+    for (const tinygltf::Material& gm : m_.materials) {
+      Material mat;
+      mat.name = gm.name;
+      const auto& f = gm.pbrMetallicRoughness.baseColorFactor;
+      if (f.size() == 4) {
+        mat.base_color = glm::vec4(static_cast<float>(f[0]), static_cast<float>(f[1]),
+                                   static_cast<float>(f[2]), static_cast<float>(f[3]));
+      }
+      const int tex = gm.pbrMetallicRoughness.baseColorTexture.index;
+      if (tex >= 0 && tex < static_cast<int>(m_.textures.size())) {
+        const int src = m_.textures[static_cast<size_t>(tex)].source;
+        if (src >= 0 && src < static_cast<int>(m_.images.size())) mat.image = src;
+      }
+      face_.materials.push_back(std::move(mat));
+    }
+    for (const tinygltf::Image& gi : m_.images) {
+      face_.images.push_back(
+          Image{gi.name, gi.mimeType.empty() ? std::string("image/png") : gi.mimeType, gi.image});
+    }
+    return std::move(face_);
+  }
+
+ private:
+  Error fail(const std::string& message) const { return Error{file_, 0, 0, message}; }
+  Error failNode(int node, const std::string& message) const {
+    return fail("node " + std::to_string(node) + " '" + m_.nodes[static_cast<size_t>(node)].name +
+                "': " + message);
+  }
+
+  std::optional<Error> addNode(int index, int parent, const glm::mat4& parent_world) {
+    if (index < 0 || index >= static_cast<int>(m_.nodes.size())) {
+      return fail("a scene or node refers to node " + std::to_string(index) +
+                  ", which does not exist");
+    }
+    if (visited_[static_cast<size_t>(index)])
+      return failNode(index, "is reached twice (a cycle or a shared child)");
+    visited_[static_cast<size_t>(index)] = true;
+    const tinygltf::Node& gn = m_.nodes[static_cast<size_t>(index)];
+    Node node;
+    node.name = gn.name;
+    node.parent = parent;
+    if (!gn.matrix.empty() && gn.matrix.size() != 16)
+      return failNode(index, "matrix must have 16 numbers");
+    node.local = nodeMatrix(gn);
+    for (int i = 0; i < 16; ++i) {
+      if (!std::isfinite(glm::value_ptr(node.local)[i]))
+        return failNode(index, "transform is not finite");
+    }
+    const glm::mat4 world = parent_world * node.local;
+    const int me = static_cast<int>(face_.nodes.size());
+    if (std::optional<int> fp = featurePointOfName(gn.name)) {
+      node.feature_point = *fp;
+      const auto i = static_cast<size_t>(*fp);
+      if (face_.points.present[i])
+        return failNode(index, "feature point " + gn.name + " appears twice");
+      face_.points.present.set(i);
+      face_.points.position[i] = {world[3][0], world[3][1], world[3][2]};
+      if (parent >= 0) face_.point_object[i] = face_.nodes[static_cast<size_t>(parent)].object;
+    }
+    face_.nodes.push_back(node);
+    if (gn.mesh >= 0) {
+      if (gn.mesh >= static_cast<int>(m_.meshes.size()))
+        return failNode(index,
+                        "refers to mesh " + std::to_string(gn.mesh) + ", which does not exist");
+      Object obj;
+      obj.name = gn.name;
+      obj.kind = objectKindByName(gn.name);
+      obj.node = me;
+      if (auto err = readMesh(index, m_.meshes[static_cast<size_t>(gn.mesh)], world, obj))
+        return err;
+      face_.nodes[static_cast<size_t>(me)].object = static_cast<int>(face_.objects.size());
+      face_.objects.push_back(std::move(obj));
+    }
+    for (int child : gn.children) {
+      if (auto err = addNode(child, me, world)) return err;
+    }
+    // Points named before their object was read get it now.
+    for (size_t i = 0; i < face_.nodes.size(); ++i) {
+      const Node& n = face_.nodes[i];
+      if (n.feature_point >= 0 && n.parent == me) {
+        face_.point_object[static_cast<size_t>(n.feature_point)] =
+            face_.nodes[static_cast<size_t>(me)].object;
+      }
+    }
+    return std::nullopt;
+  }
+
+  // Checks an accessor and returns a pointer to element 0 and the stride, or an error.
+  std::optional<Error> accessorData(int node, const char* what, int index, int type,
+                                    std::initializer_list<int> components,
+                                    const unsigned char*& data, size_t& stride, size_t& count,
+                                    int& component) {
+    auto bad = [&](const std::string& why) {
+      return failNode(node, std::string(what) + " accessor " + std::to_string(index) + " " + why);
+    };
+    if (index < 0 || index >= static_cast<int>(m_.accessors.size())) return bad("does not exist");
+    const tinygltf::Accessor& a = m_.accessors[static_cast<size_t>(index)];
+    if (a.type != type) return bad("has the wrong type");
+    bool ok_component = false;
+    for (int c : components)
+      ok_component = ok_component || a.componentType == c;
+    if (!ok_component) return bad("has the wrong component type");
+    if (a.sparse.isSparse) return bad("is sparse, which faces do not use");
+    if (a.bufferView < 0 || a.bufferView >= static_cast<int>(m_.bufferViews.size()))
+      return bad("has no buffer view");
+    const tinygltf::BufferView& v = m_.bufferViews[static_cast<size_t>(a.bufferView)];
+    if (v.buffer < 0 || v.buffer >= static_cast<int>(m_.buffers.size()))
+      return bad("refers to a missing buffer");
+    const tinygltf::Buffer& b = m_.buffers[static_cast<size_t>(v.buffer)];
+    if (v.byteOffset > b.data.size() || v.byteLength > b.data.size() - v.byteOffset)
+      return bad("has a buffer view past its buffer's end");
+    const int s = a.ByteStride(v);
+    const int csize = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(a.componentType));
+    const int ncomp = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type));
+    if (s <= 0 || csize <= 0 || ncomp <= 0) return bad("has an invalid stride");
+    const size_t elem = static_cast<size_t>(csize) * static_cast<size_t>(ncomp);
+    if (a.count > kMaxVertices * 6) return bad("has an absurd count " + std::to_string(a.count));
+    if (a.count > 0) {
+      const size_t last = a.byteOffset + static_cast<size_t>(s) * (a.count - 1) + elem;
+      if (a.byteOffset > v.byteLength || last > v.byteLength)
+        return bad("reads past its buffer view");
+    }
+    data = b.data.data() + v.byteOffset + a.byteOffset;
+    stride = static_cast<size_t>(s);
+    count = a.count;
+    component = a.componentType;
+    return std::nullopt;
+  }
+
+  // Appends a primitive's triangles, over the object's vertices [base, base + count), as a submesh.
+  std::optional<Error> readIndices(int node, const tinygltf::Primitive& p, size_t base,
+                                   size_t count, Object& obj) {
+    const unsigned char* data = nullptr;
+    size_t stride = 0;
+    int component = 0;
+    Submesh sub;
+    sub.first_index = static_cast<uint32_t>(obj.indices.size());
+    sub.material =
+        p.material >= 0 && p.material < static_cast<int>(m_.materials.size()) ? p.material : -1;
+    if (p.indices >= 0) {
+      size_t icount = 0;
+      if (auto e = accessorData(
+              node, "indices", p.indices, TINYGLTF_TYPE_SCALAR,
+              {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+               TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
+              data, stride, icount, component))
+        return e;
+      if (icount % 3 != 0) return failNode(node, "has an index count that is not a multiple of 3");
+      if (obj.indices.size() + icount > kMaxIndices)
+        return failNode(node, "has more than 24000000 indices");
+      for (size_t i = 0; i < icount; ++i) {
+        uint32_t v = 0;
+        if (component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) {
+          v = data[i * stride];
+        } else if (component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) {
+          uint16_t s;
+          std::memcpy(&s, data + i * stride, 2);
+          v = s;
+        } else {
+          std::memcpy(&v, data + i * stride, 4);
+        }
+        if (v >= count)
+          return failNode(node, "index " + std::to_string(v) + " is past the " +
+                                    std::to_string(count) + " vertices");
+        obj.indices.push_back(static_cast<uint32_t>(base) + v);
+      }
+    } else {
+      if (count % 3 != 0) return failNode(node, "has a vertex count that is not a multiple of 3");
+      for (size_t i = 0; i < count; ++i)
+        obj.indices.push_back(static_cast<uint32_t>(base + i));
+    }
+    sub.index_count = static_cast<uint32_t>(obj.indices.size()) - sub.first_index;
+    obj.submeshes.push_back(sub);
+    return std::nullopt;
+  }
+
+  std::optional<Error> readMesh(int node, const tinygltf::Mesh& mesh, const glm::mat4& world,
+                                Object& obj) {
+    const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(world)));
+    // Primitives that share their vertex accessors (one per material over one vertex array, as
+    // saveFace writes them) share the object's vertices too.
+    std::map<std::map<std::string, int>, std::pair<size_t, size_t>> shared;  // base, count
+    for (const tinygltf::Primitive& p : mesh.primitives) {
+      if (p.mode != TINYGLTF_MODE_TRIANGLES && p.mode != -1)
+        return failNode(node, "has a primitive that is not a triangle list");
+      auto pos = p.attributes.find("POSITION");
+      if (pos == p.attributes.end()) return failNode(node, "has a primitive without POSITION");
+      if (auto seen = shared.find(p.attributes); seen != shared.end()) {
+        if (auto e = readIndices(node, p, seen->second.first, seen->second.second, obj)) return e;
+        continue;
+      }
+      const unsigned char* data = nullptr;
+      size_t stride = 0;
+      size_t count = 0;
+      int component = 0;
+      if (auto e = accessorData(node, "POSITION", pos->second, TINYGLTF_TYPE_VEC3,
+                                {TINYGLTF_COMPONENT_TYPE_FLOAT}, data, stride, count, component))
+        return e;
+      const size_t base = obj.positions.size();
+      if (base + count > kMaxVertices) return failNode(node, "has more than 4000000 vertices");
+      for (size_t i = 0; i < count; ++i) {
+        float xyz[3];
+        std::memcpy(xyz, data + i * stride, sizeof xyz);
+        if (!std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) || !std::isfinite(xyz[2])) {
+          return failNode(node,
+                          "POSITION " + std::to_string(i) + " is not finite (NaN or infinity)");
+        }
+        obj.positions.push_back(glm::vec3(world * glm::vec4(xyz[0], xyz[1], xyz[2], 1.0f)));
+      }
+      auto nrm = p.attributes.find("NORMAL");
+      if (nrm != p.attributes.end()) {
+        size_t ncount = 0;
+        if (auto e = accessorData(node, "NORMAL", nrm->second, TINYGLTF_TYPE_VEC3,
+                                  {TINYGLTF_COMPONENT_TYPE_FLOAT}, data, stride, ncount, component))
+          return e;
+        if (ncount != count) return failNode(node, "NORMAL and POSITION counts differ");
+        for (size_t i = 0; i < count; ++i) {
+          float xyz[3];
+          std::memcpy(xyz, data + i * stride, sizeof xyz);
+          glm::vec3 n = normal_matrix * glm::vec3(xyz[0], xyz[1], xyz[2]);
+          const float len = glm::length(n);
+          obj.normals.push_back(std::isfinite(len) && len > 0 ? n / len : glm::vec3(0, 0, 1));
+        }
+      }
+      auto uv = p.attributes.find("TEXCOORD_0");
+      if (uv != p.attributes.end()) {
+        size_t ucount = 0;
+        if (auto e = accessorData(node, "TEXCOORD_0", uv->second, TINYGLTF_TYPE_VEC2,
+                                  {TINYGLTF_COMPONENT_TYPE_FLOAT}, data, stride, ucount, component))
+          return e;
+        if (ucount != count) return failNode(node, "TEXCOORD_0 and POSITION counts differ");
+        if (obj.uvs.size() < base) obj.uvs.resize(base, glm::vec2(0));
+        for (size_t i = 0; i < count; ++i) {
+          float st[2];
+          std::memcpy(st, data + i * stride, sizeof st);
+          obj.uvs.push_back(std::isfinite(st[0]) && std::isfinite(st[1]) ? glm::vec2(st[0], st[1])
+                                                                         : glm::vec2(0));
+        }
+      } else if (!obj.uvs.empty()) {
+        obj.uvs.resize(base + count, glm::vec2(0));
+      }
+      shared[p.attributes] = {base, count};
+      if (auto e = readIndices(node, p, base, count, obj)) return e;
+    }
+    if (obj.normals.size() != obj.positions.size()) {
+      // Some primitive had no normals: compute them all from the triangles.
+      obj.normals.assign(obj.positions.size(), glm::vec3(0));
+      for (size_t t = 0; t + 2 < obj.indices.size(); t += 3) {
+        const glm::vec3& a = obj.positions[obj.indices[t]];
+        const glm::vec3 n = glm::cross(obj.positions[obj.indices[t + 1]] - a,
+                                       obj.positions[obj.indices[t + 2]] - a);
+        for (int k = 0; k < 3; ++k)
+          obj.normals[obj.indices[t + static_cast<size_t>(k)]] += n;
+      }
+      for (glm::vec3& n : obj.normals) {
+        const float len = glm::length(n);
+        n = len > 0 ? n / len : glm::vec3(0, 0, 1);
+      }
+    }
+    return std::nullopt;
+  }
+
+  const tinygltf::Model& m_;
+  std::string file_;
+  Face face_;
+  std::vector<bool> visited_;
+};
+
+// Appends bytes to the model's single buffer and returns a buffer view over them.
+int addView(tinygltf::Model& m, const void* bytes, size_t size, int target) {
+  auto& data = m.buffers[0].data;
+  while (data.size() % 4 != 0)
+    data.push_back(0);
+  tinygltf::BufferView v;
+  v.buffer = 0;
+  v.byteOffset = data.size();
+  v.byteLength = size;
+  v.target = target;
+  const auto* p = static_cast<const unsigned char*>(bytes);
+  data.insert(data.end(), p, p + size);
+  m.bufferViews.push_back(v);
+  return static_cast<int>(m.bufferViews.size()) - 1;
+}
+
+int addAccessor(tinygltf::Model& m, int view, int component, int type, size_t count) {
+  tinygltf::Accessor a;
+  a.bufferView = view;
+  a.componentType = component;
+  a.type = type;
+  a.count = count;
+  m.accessors.push_back(a);
+  return static_cast<int>(m.accessors.size()) - 1;
+}
+
+}  // namespace
+
+fap::Result<Face> loadFace(const std::string& path) {
+  tinygltf::TinyGLTF gltf;
+  gltf.SetImageLoader(keepImageBytes, nullptr);
+  tinygltf::Model model;
+  std::string err;
+  std::string warn;
+  bool ok = false;
+  if (endsWith(path, ".glb") || endsWith(path, ".GLB")) {
+    ok = gltf.LoadBinaryFromFile(&model, &err, &warn, path);
+  } else if (endsWith(path, ".gltf") || endsWith(path, ".GLTF")) {
+    ok = gltf.LoadASCIIFromFile(&model, &err, &warn, path);
+  } else {
+    return Error{path, 0, 0, "unknown format: expected a .glb or .gltf file"};
+  }
+  if (!ok) {
+    for (char& c : err) {
+      if (c == '\n' || c == '\r') c = ' ';
+    }
+    while (!err.empty() && err.back() == ' ')
+      err.pop_back();
+    return Error{path, 0, 0,
+                 "not a readable glTF file: " + (err.empty() ? std::string("unknown error") : err)};
+  }
+  Loader loader(model, path);
+  fap::Result<Face> face = loader.load();
+  if (face && face.value().name.empty()) {
+    const size_t slash = path.find_last_of('/');
+    std::string stem = path.substr(slash == std::string::npos ? 0 : slash + 1);
+    stem = stem.substr(0, stem.find_last_of('.'));
+    face.value().name = stem;
+  }
+  return face;
+}
+
+fap::Status saveFace(const std::string& path, const Face& face) {
+  const bool binary = endsWith(path, ".glb") || endsWith(path, ".GLB");
+  if (!binary && !endsWith(path, ".gltf") && !endsWith(path, ".GLTF")) {
+    return Error{path, 0, 0, "unknown format: expected a .glb or .gltf file"};
+  }
+  tinygltf::Model m;
+  m.asset.version = "2.0";
+  m.asset.generator = "toonface";
+  m.buffers.emplace_back();
+  for (const Image& img : face.images) {
+    tinygltf::Image gi;
+    gi.name = img.name;
+    gi.mimeType = img.mime_type;
+    gi.bufferView = addView(m, img.bytes.data(), img.bytes.size(), 0);
+    m.images.push_back(gi);
+    tinygltf::Texture t;
+    t.source = static_cast<int>(m.images.size()) - 1;
+    m.textures.push_back(t);
+  }
+  for (const Material& mat : face.materials) {
+    tinygltf::Material gm;
+    gm.name = mat.name;
+    gm.pbrMetallicRoughness.baseColorFactor = {mat.base_color.r, mat.base_color.g, mat.base_color.b,
+                                               mat.base_color.a};
+    gm.pbrMetallicRoughness.metallicFactor = 0.0;
+    gm.pbrMetallicRoughness.roughnessFactor = 1.0;
+    if (mat.image >= 0) gm.pbrMetallicRoughness.baseColorTexture.index = mat.image;
+    m.materials.push_back(gm);
+  }
+  // World transforms, to take positions back from face space into each node's own.
+  std::vector<glm::mat4> world(face.nodes.size());
+  for (size_t i = 0; i < face.nodes.size(); ++i)
+    world[i] = worldTransform(face, static_cast<int>(i));
+
+  tinygltf::Scene scene;
+  scene.name = face.name;
+  for (size_t i = 0; i < face.nodes.size(); ++i) {
+    const Node& n = face.nodes[i];
+    tinygltf::Node gn;
+    gn.name = n.name;
+    glm::mat4 local = n.local;
+    if (n.feature_point >= 0) {
+      // A feature point's node sits where the point is, whatever edits moved it.
+      const auto& p = face.points.position[static_cast<size_t>(n.feature_point)];
+      const glm::mat4 parent_world =
+          n.parent >= 0 ? world[static_cast<size_t>(n.parent)] : glm::mat4(1.0f);
+      const glm::vec3 in_parent =
+          glm::vec3(glm::inverse(parent_world) * glm::vec4(p[0], p[1], p[2], 1.0f));
+      local = glm::translate(glm::mat4(1.0f), in_parent);
+    }
+    if (!isIdentity(local)) {
+      gn.matrix.resize(16);
+      for (int k = 0; k < 16; ++k)
+        gn.matrix[static_cast<size_t>(k)] = glm::value_ptr(local)[k];
+    }
+    if (n.object >= 0) {
+      const Object& obj = face.objects[static_cast<size_t>(n.object)];
+      const glm::mat4 to_local = glm::inverse(world[i]);
+      const glm::mat3 normal_to_local = glm::transpose(glm::inverse(glm::mat3(to_local)));
+      const bool identity = isIdentity(world[i]);
+      std::vector<glm::vec3> pos(obj.positions);
+      std::vector<glm::vec3> nrm(obj.normals);
+      if (!identity) {
+        for (glm::vec3& p : pos)
+          p = glm::vec3(to_local * glm::vec4(p, 1.0f));
+        for (glm::vec3& v : nrm)
+          v = glm::normalize(normal_to_local * v);
+      }
+      tinygltf::Mesh mesh;
+      mesh.name = obj.name;
+      const int pv =
+          addView(m, pos.data(), pos.size() * sizeof(glm::vec3), TINYGLTF_TARGET_ARRAY_BUFFER);
+      const int pa =
+          addAccessor(m, pv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, pos.size());
+      glm::vec3 lo(1e30f);
+      glm::vec3 hi(-1e30f);
+      for (const glm::vec3& p : pos) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+      }
+      if (!pos.empty()) {
+        m.accessors[static_cast<size_t>(pa)].minValues = {lo.x, lo.y, lo.z};
+        m.accessors[static_cast<size_t>(pa)].maxValues = {hi.x, hi.y, hi.z};
+      }
+      const int nv =
+          addView(m, nrm.data(), nrm.size() * sizeof(glm::vec3), TINYGLTF_TARGET_ARRAY_BUFFER);
+      const int na =
+          addAccessor(m, nv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, nrm.size());
+      int ua = -1;
+      if (!obj.uvs.empty()) {
+        const int uv = addView(m, obj.uvs.data(), obj.uvs.size() * sizeof(glm::vec2),
+                               TINYGLTF_TARGET_ARRAY_BUFFER);
+        ua = addAccessor(m, uv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, obj.uvs.size());
+      }
+      // The indices of all primitives share one view; each primitive reads its own range.
+      const int iv = addView(m, obj.indices.data(), obj.indices.size() * sizeof(uint32_t),
+                             TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+      for (const Submesh& s : obj.submeshes) {
+        tinygltf::Primitive prim;
+        prim.mode = TINYGLTF_MODE_TRIANGLES;
+        prim.attributes["POSITION"] = pa;
+        prim.attributes["NORMAL"] = na;
+        if (ua >= 0) prim.attributes["TEXCOORD_0"] = ua;
+        prim.indices = addAccessor(m, iv, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
+                                   TINYGLTF_TYPE_SCALAR, s.index_count);
+        m.accessors[static_cast<size_t>(prim.indices)].byteOffset =
+            s.first_index * sizeof(uint32_t);
+        prim.material = s.material;
+        mesh.primitives.push_back(prim);
+      }
+      m.meshes.push_back(mesh);
+      gn.mesh = static_cast<int>(m.meshes.size()) - 1;
+    }
+    m.nodes.push_back(gn);
+  }
+  for (size_t i = 0; i < face.nodes.size(); ++i) {
+    const int parent = face.nodes[i].parent;
+    if (parent >= 0) {
+      m.nodes[static_cast<size_t>(parent)].children.push_back(static_cast<int>(i));
+    } else {
+      scene.nodes.push_back(static_cast<int>(i));
+    }
+  }
+  // Feature points without a node (added by an edit) become nodes under their object.
+  for (int i = 0; i < fap::kFeaturePointCount; ++i) {
+    if (!face.points.present[static_cast<size_t>(i)]) continue;
+    bool has_node = false;
+    for (const Node& n : face.nodes)
+      has_node = has_node || n.feature_point == i;
+    if (has_node) continue;
+    tinygltf::Node gn;
+    gn.name = "fp." + fap::featurePointName(fap::featurePointAt(i));
+    const auto& p = face.points.position[static_cast<size_t>(i)];
+    const int obj = face.point_object[static_cast<size_t>(i)];
+    const int parent = obj >= 0 ? face.objects[static_cast<size_t>(obj)].node : -1;
+    const glm::mat4 parent_world =
+        parent >= 0 ? world[static_cast<size_t>(parent)] : glm::mat4(1.0f);
+    const glm::vec3 at = glm::vec3(glm::inverse(parent_world) * glm::vec4(p[0], p[1], p[2], 1.0f));
+    gn.translation = {at.x, at.y, at.z};
+    m.nodes.push_back(gn);
+    const int me = static_cast<int>(m.nodes.size()) - 1;
+    if (parent >= 0) {
+      m.nodes[static_cast<size_t>(parent)].children.push_back(me);
+    } else {
+      scene.nodes.push_back(me);
+    }
+  }
+  m.scenes.push_back(scene);
+  m.defaultScene = 0;
+
+  std::ostringstream out;
+  tinygltf::TinyGLTF gltf;
+  if (!gltf.WriteGltfSceneToStream(&m, out, false, binary)) {
+    return Error{path, 0, 0, "tinygltf could not write the face"};
+  }
+  return fap::writeFileAtomic(path, out.str());
+}
+
+}  // namespace toon::face

@@ -1,0 +1,379 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "toon/face/rig.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "toon/face/feature_triangles.h"
+
+namespace toon::face {
+namespace {
+
+using fap::FeaturePointId;
+
+struct Barycentric {
+  float w[3];
+  float distance;  // 0 inside, else distance from the triangle in the projection
+};
+
+// Barycentric coordinates of q in triangle abc, and where q lies outside, those of the triangle's
+// closest point together with the distance to it.
+Barycentric barycentric(glm::vec2 q, glm::vec2 a, glm::vec2 b, glm::vec2 c) {
+  const glm::vec2 e0 = b - a, e1 = c - a, r = q - a;
+  const float det = e0.x * e1.y - e0.y * e1.x;
+  if (std::fabs(det) < 1e-12f) return {{1, 0, 0}, 1e30f};
+  const float wb = (r.x * e1.y - r.y * e1.x) / det;
+  const float wc = (e0.x * r.y - e0.y * r.x) / det;
+  const float wa = 1 - wb - wc;
+  constexpr float kEps = -1e-5f;
+  if (wa >= kEps && wb >= kEps && wc >= kEps) return {{wa, wb, wc}, 0.0f};
+  // Closest point on the three edges.
+  Barycentric best{{1, 0, 0}, 1e30f};
+  const glm::vec2 v[3] = {a, b, c};
+  for (int i = 0; i < 3; ++i) {
+    const glm::vec2 p0 = v[i], p1 = v[(i + 1) % 3];
+    const glm::vec2 d = p1 - p0;
+    const float len2 = glm::dot(d, d);
+    const float t = len2 > 0 ? std::clamp(glm::dot(q - p0, d) / len2, 0.0f, 1.0f) : 0.0f;
+    const float dist = glm::length(q - (p0 + t * d));
+    if (dist < best.distance) {
+      best = {{0, 0, 0}, dist};
+      best.w[i] = 1 - t;
+      best.w[(i + 1) % 3] = t;
+    }
+  }
+  return best;
+}
+
+float smoothstep01(float x) {
+  x = std::clamp(x, 0.0f, 1.0f);
+  return x * x * (3 - 2 * x);
+}
+
+bool isPropagated(ObjectKind k) {
+  switch (k) {
+    case ObjectKind::skin:
+    case ObjectKind::brow_l:
+    case ObjectKind::brow_r:
+    case ObjectKind::nose:
+    case ObjectKind::lip_upper:
+    case ObjectKind::lip_lower:
+    case ObjectKind::mouth:
+    case ObjectKind::ear_l:
+    case ObjectKind::ear_r:
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Sorts an object's vertices by the run key and writes the runs.
+void makeRuns(ObjectRig& o, const std::vector<std::array<uint8_t, 3>>& corner,
+              const std::vector<std::array<float, 3>>& weight, const Object& obj) {
+  const size_t n = obj.positions.size();
+  o.source.resize(n);
+  std::iota(o.source.begin(), o.source.end(), 0u);
+  std::stable_sort(o.source.begin(), o.source.end(),
+                   [&](uint32_t a, uint32_t b) { return corner[a] < corner[b]; });
+  o.w0.resize(n);
+  o.w1.resize(n);
+  o.w2.resize(n);
+  std::vector<uint8_t> outside(n);
+  for (uint32_t i = 0; i < n; ++i) {
+    const uint32_t s = o.source[i];
+    o.w0[i] = weight[s][0];
+    o.w1[i] = weight[s][1];
+    o.w2[i] = weight[s][2];
+    if (o.runs.empty() || corner[o.source[o.runs.back().first]] != corner[s]) {
+      o.runs.push_back(Run{i, 0, corner[s]});
+    }
+    ++o.runs.back().count;
+    outside[i] = o.outside.empty() ? 0 : o.outside[s];
+  }
+  if (!o.outside.empty()) o.outside = std::move(outside);
+}
+
+// Fills source/rest/normals/indices in the order of `source`.
+void reorder(ObjectRig& o, const Object& obj) {
+  const size_t n = obj.positions.size();
+  if (o.source.empty()) {
+    o.source.resize(n);
+    std::iota(o.source.begin(), o.source.end(), 0u);
+  }
+  std::vector<uint32_t> rig_of(n);
+  o.rest.resize(n);
+  o.rest_normals.resize(n);
+  for (uint32_t i = 0; i < n; ++i) {
+    rig_of[o.source[i]] = i;
+    o.rest[i] = obj.positions[o.source[i]];
+    o.rest_normals[i] = obj.normals[o.source[i]];
+  }
+  o.indices.resize(obj.indices.size());
+  for (size_t k = 0; k < obj.indices.size(); ++k)
+    o.indices[k] = rig_of[obj.indices[k]];
+  o.area_normal.assign(n, glm::vec3(0));
+  for (size_t t = 0; t + 2 < o.indices.size(); t += 3) {
+    const uint32_t a = o.indices[t], b = o.indices[t + 1], c = o.indices[t + 2];
+    const glm::vec3 nrm = glm::cross(o.rest[b] - o.rest[a], o.rest[c] - o.rest[a]);
+    o.area_normal[a] += nrm;
+    o.area_normal[b] += nrm;
+    o.area_normal[c] += nrm;
+  }
+}
+
+}  // namespace
+
+glm::vec2 CylinderProjection::operator()(const glm::vec3& p) const {
+  return {scale * std::atan2(p.x - x0, p.z - z0), p.y};
+}
+
+std::vector<FeaturePointId> requiredPoints() {
+  std::vector<FeaturePointId> out = {{3, 1}, {3, 3}, {3, 5}, {3, 6}, {9, 15},
+                                     {2, 2}, {8, 3}, {8, 4}, {7, 1}};
+  for (auto set : {upperFaceTriangles(), lowerFaceTriangles()}) {
+    for (const FeatureTriangle& t : set) {
+      for (FeaturePointId id : t) {
+        if (id == kGlabella) continue;
+        if (std::find(out.begin(), out.end(), id) == out.end()) out.push_back(id);
+      }
+    }
+  }
+  return out;
+}
+
+fap::Result<Rig> buildRig(const Face& face) {
+  Rig rig;
+  for (FeaturePointId id : requiredPoints()) {
+    if (!hasPoint(face, id)) {
+      return fap::Error{face.name, 0, 0,
+                        "feature point " + fap::featurePointName(id) +
+                            " is missing: add an empty node named fp." + fap::featurePointName(id) +
+                            " under the object it belongs to"};
+    }
+  }
+  auto units = fap::fapUnits(face.points);
+  if (!units) return fap::Error{face.name, 0, 0, units.error().message};
+  rig.units = units.value();
+  for (int i = 0; i < fap::kFeaturePointCount; ++i) {
+    const auto& p = face.points.position[static_cast<size_t>(i)];
+    rig.points[static_cast<size_t>(i)] = glm::vec3(p[0], p[1], p[2]);
+  }
+  glm::vec3 glabella(0);
+  for (FeaturePointId id : kGlabellaCorners)
+    glabella += rig.points[static_cast<size_t>(rigPointIndex(id))] / 4.0f;
+  rig.points[static_cast<size_t>(rigPointIndex(kGlabella))] = glabella;
+  auto P = [&](uint8_t g, uint8_t k) {
+    return rig.points[static_cast<size_t>(rigPointIndex({g, k}))];
+  };
+  rig.head_pivot = P(7, 1);
+  rig.fade_radius = static_cast<float>(0.5 * rig.units.es0);
+  if (hasPoint(face, {6, 3}) && hasPoint(face, {6, 4})) {
+    rig.tongue_half_width = 0.5f * glm::length(P(6, 3) - P(6, 4));
+  }
+
+  // The projection's axis: the face's midline, behind the face by the ears' depth (or one eye
+  // separation behind the pupils where the face has no ears).
+  CylinderProjection& proj = rig.projection;
+  proj.x0 = 0.5f * (P(3, 5).x + P(3, 6).x);
+  proj.z0 = hasPoint(face, {10, 1}) && hasPoint(face, {10, 2})
+                ? 0.5f * (P(10, 1).z + P(10, 2).z)
+                : P(3, 5).z - static_cast<float>(rig.units.es0);
+  proj.scale = static_cast<float>(rig.units.es0);
+
+  // The mouth line, corner to corner along the middle of the closed lips and on along the jaw:
+  // a vertex of the skin or of a one-piece mouth under it belongs to the lower face.
+  std::vector<glm::vec2> line;
+  for (auto [a, b] :
+       std::initializer_list<std::pair<FeaturePointId, FeaturePointId>>{{{2, 13}, {2, 13}},
+                                                                        {{8, 3}, {8, 3}},
+                                                                        {{2, 4}, {2, 4}},
+                                                                        {{2, 6}, {2, 8}},
+                                                                        {{2, 2}, {2, 3}},
+                                                                        {{2, 7}, {2, 9}},
+                                                                        {{2, 5}, {2, 5}},
+                                                                        {{8, 4}, {8, 4}},
+                                                                        {{2, 14}, {2, 14}}}) {
+    line.push_back(proj(0.5f * (rig.points[static_cast<size_t>(rigPointIndex(a))] +
+                                rig.points[static_cast<size_t>(rigPointIndex(b))])));
+  }
+  std::sort(line.begin(), line.end(), [](glm::vec2 a, glm::vec2 b) { return a.x < b.x; });
+  auto below_mouth_line = [&](glm::vec2 q) {
+    if (q.x < line.front().x || q.x > line.back().x) return false;
+    for (size_t i = 0; i + 1 < line.size(); ++i) {
+      if (q.x <= line[i + 1].x) {
+        const float t =
+            line[i + 1].x > line[i].x ? (q.x - line[i].x) / (line[i + 1].x - line[i].x) : 0;
+        return q.y < line[i].y + t * (line[i + 1].y - line[i].y);
+      }
+    }
+    return false;
+  };
+
+  struct ProjectedTriangle {
+    std::array<uint8_t, 3> point;
+    glm::vec2 corner[3];
+  };
+  auto project_set = [&](std::span<const FeatureTriangle> set) {
+    std::vector<ProjectedTriangle> out;
+    for (const FeatureTriangle& t : set) {
+      ProjectedTriangle p;
+      for (int k = 0; k < 3; ++k) {
+        p.point[static_cast<size_t>(k)] =
+            static_cast<uint8_t>(rigPointIndex(t[static_cast<size_t>(k)]));
+        p.corner[k] = proj(rig.points[p.point[static_cast<size_t>(k)]]);
+      }
+      out.push_back(p);
+    }
+    return out;
+  };
+  const std::vector<ProjectedTriangle> upper = project_set(upperFaceTriangles());
+  const std::vector<ProjectedTriangle> lower = project_set(lowerFaceTriangles());
+
+  // Eyes: the centre and radius of each eyeball object's bounding sphere.
+  for (int side = 0; side < 2; ++side) {
+    const std::optional<int> eye =
+        findObject(face, side == 0 ? ObjectKind::eyeball_l : ObjectKind::eyeball_r);
+    EyeRig& e = rig.eyes[static_cast<size_t>(side)];
+    e.pupil_centre = side == 0 ? P(3, 5) : P(3, 6);
+    if (!eye) {
+      e.centre = e.pupil_centre - glm::vec3(0, 0, 0.5f * static_cast<float>(rig.units.irisd0));
+      e.radius = 0.5f * static_cast<float>(rig.units.irisd0);
+      continue;
+    }
+    const Object& obj = face.objects[static_cast<size_t>(*eye)];
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    for (const glm::vec3& p : obj.positions) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+    e.centre = 0.5f * (lo + hi);
+    e.radius = 0.5f * std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+  }
+
+  for (size_t oi = 0; oi < face.objects.size(); ++oi) {
+    const Object& obj = face.objects[oi];
+    ObjectRig o;
+    o.object = static_cast<int>(oi);
+    const size_t n = obj.positions.size();
+    const ObjectKind k = obj.kind;
+    if (isPropagated(k)) {
+      o.motion = ObjectMotion::propagated;
+      std::vector<std::array<uint8_t, 3>> corner(n);
+      std::vector<std::array<float, 3>> weight(n);
+      o.outside.assign(n, 0);
+      for (size_t v = 0; v < n; ++v) {
+        const glm::vec2 q = proj(obj.positions[v]);
+        bool lower_face = k == ObjectKind::lip_lower;
+        if (k == ObjectKind::skin || k == ObjectKind::mouth) lower_face = below_mouth_line(q);
+        const std::vector<ProjectedTriangle>& set = lower_face ? lower : upper;
+        // Inside a triangle: its barycentrics. Else the nearest triangle's closest point, faded
+        // smoothly to nothing over fade_radius.
+        Barycentric best{{0, 0, 0}, 1e30f};
+        size_t best_t = 0;
+        float best_min = -1e30f;
+        for (size_t t = 0; t < set.size(); ++t) {
+          const Barycentric b =
+              barycentric(q, set[t].corner[0], set[t].corner[1], set[t].corner[2]);
+          const float min_w = std::min({b.w[0], b.w[1], b.w[2]});
+          if (b.distance < best.distance ||
+              (b.distance == 0 && best.distance == 0 && min_w > best_min)) {
+            best = b;
+            best_t = t;
+            best_min = min_w;
+          }
+        }
+        float fade = 1.0f;
+        if (best.distance > 0) {
+          fade = 1.0f - smoothstep01(best.distance / rig.fade_radius);
+          o.outside[v] = 1;
+        }
+        if (fade <= 0.0f) {
+          corner[v] = {kNoPoint, kNoPoint, kNoPoint};
+          weight[v] = {0, 0, 0};
+        } else {
+          corner[v] = set[best_t].point;
+          weight[v] = {best.w[0] * fade, best.w[1] * fade, best.w[2] * fade};
+        }
+      }
+      makeRuns(o, corner, weight, obj);
+    } else if (k == ObjectKind::eyeball_l || k == ObjectKind::eyeball_r) {
+      o.motion = ObjectMotion::eyeball;
+      o.side = k == ObjectKind::eyeball_l ? 0 : 1;
+      // Pupil vertices: those drawn with a material named "...pupil...".
+      std::vector<uint8_t> pupil(n, 0);
+      for (const Submesh& s : obj.submeshes) {
+        if (s.material < 0) continue;
+        std::string name = face.materials[static_cast<size_t>(s.material)].name;
+        std::transform(name.begin(), name.end(), name.begin(), [](char c) {
+          return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        });
+        if (name.find("pupil") == std::string::npos) continue;
+        for (uint32_t i = s.first_index; i < s.first_index + s.index_count; ++i)
+          pupil[obj.indices[i]] = 1;
+      }
+      o.pupil = std::move(pupil);
+    } else if (k == ObjectKind::lid_upper_l || k == ObjectKind::lid_upper_r ||
+               k == ObjectKind::lid_lower_l || k == ObjectKind::lid_lower_r) {
+      o.motion = ObjectMotion::eyelid;
+      o.side = (k == ObjectKind::lid_upper_l || k == ObjectKind::lid_lower_l) ? 0 : 1;
+      o.upper_lid = k == ObjectKind::lid_upper_l || k == ObjectKind::lid_upper_r;
+      // The lid turns most at its margin (nearest the lid's FP) and not at all at its far edge.
+      const glm::vec3 margin =
+          o.upper_lid ? (o.side == 0 ? P(3, 1) : P(3, 2)) : (o.side == 0 ? P(3, 3) : P(3, 4));
+      float far = 0;
+      for (const glm::vec3& p : obj.positions)
+        far = std::max(far, std::fabs(p.y - margin.y));
+      o.lid_weight.resize(n);
+      for (size_t v = 0; v < n; ++v) {
+        const float d = far > 0 ? std::fabs(obj.positions[v].y - margin.y) / far : 0;
+        o.lid_weight[v] = 1.0f - smoothstep01(d);
+      }
+    } else if (k == ObjectKind::teeth_lower) {
+      o.motion = ObjectMotion::jaw;
+    } else if (k == ObjectKind::tongue && rig.tongue_half_width > 0 && hasPoint(face, {6, 1}) &&
+               hasPoint(face, {6, 2})) {
+      o.motion = ObjectMotion::tongue;
+      // Tip, body and the border on the vertex's side, weighted along the tongue's length and
+      // width.
+      const glm::vec3 tip = P(6, 1), body = P(6, 2);
+      const glm::vec3 axis = tip - body;
+      const float len2 = glm::dot(axis, axis);
+      std::vector<std::array<uint8_t, 3>> corner(n);
+      std::vector<std::array<float, 3>> weight(n);
+      for (size_t v = 0; v < n; ++v) {
+        const glm::vec3 p = obj.positions[v];
+        const float t = len2 > 0 ? std::clamp(glm::dot(p - body, axis) / len2, -1.0f, 1.0f) : 0;
+        const float w_tip = smoothstep01(t);
+        const float w_body = 1.0f - smoothstep01(std::fabs(t) * 0.7f) - w_tip * 0.5f;
+        const float side = std::clamp((p.x - body.x) / rig.tongue_half_width, -1.0f, 1.0f);
+        const bool left = side >= 0;
+        corner[v] = {static_cast<uint8_t>(rigPointIndex({6, 1})),
+                     static_cast<uint8_t>(rigPointIndex({6, 2})),
+                     static_cast<uint8_t>(
+                         rigPointIndex(left ? FeaturePointId{6, 3} : FeaturePointId{6, 4}))};
+        weight[v] = {w_tip, std::max(0.0f, w_body), side * side};
+      }
+      makeRuns(o, corner, weight, obj);
+    } else {
+      o.motion = k == ObjectKind::tongue ? ObjectMotion::jaw : ObjectMotion::fixed;
+    }
+    reorder(o, obj);
+    if (o.motion == ObjectMotion::eyeball) {
+      std::vector<uint8_t> pupil(n);
+      for (size_t i = 0; i < n; ++i)
+        pupil[i] = o.pupil[o.source[i]];
+      o.pupil = std::move(pupil);
+    }
+    if (o.motion == ObjectMotion::eyelid) {
+      std::vector<float> w(n);
+      for (size_t i = 0; i < n; ++i)
+        w[i] = o.lid_weight[o.source[i]];
+      o.lid_weight = std::move(w);
+    }
+    rig.objects.push_back(std::move(o));
+  }
+  return rig;
+}
+
+}  // namespace toon::face

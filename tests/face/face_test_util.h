@@ -1,0 +1,55 @@
+// Helpers shared by the face suites: the bundled faces and their rigs, loaded once.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <doctest/doctest.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "toon/face/deform.h"
+#include "toon/face/gltf_io.h"
+
+namespace toon::test {
+
+struct LoadedFace {
+  std::string name;
+  face::Face face;
+  face::Rig rig;
+};
+
+inline std::string modelPath(const std::string& name) {
+  return std::string(TOON_SOURCE_DIR) + "/faces/models/" + name + ".glb";
+}
+
+// pip and olli, loaded and rigged once for the whole run.
+inline const std::vector<LoadedFace>& bundledFaces() {
+  static const std::vector<LoadedFace> faces = [] {
+    std::vector<LoadedFace> out;
+    for (const char* name : {"pip", "olli"}) {
+      auto f = face::loadFace(modelPath(name));
+      REQUIRE_MESSAGE(f.ok(), (f.ok() ? "" : f.error().text()));
+      auto r = face::buildRig(f.value());
+      REQUIRE_MESSAGE(r.ok(), (r.ok() ? "" : r.error().text()));
+      out.push_back({name, std::move(f.value()), std::move(r.value())});
+    }
+    return out;
+  }();
+  return faces;
+}
+
+inline fap::Frame frameWith(std::initializer_list<std::pair<fap::Fap, int32_t>> values) {
+  fap::Frame f;
+  for (auto [fap_id, v] : values)
+    fap::setValue(f, fap_id, v);
+  return f;
+}
+
+inline size_t objectOf(const face::Face& f, face::ObjectKind kind) {
+  auto i = face::findObject(f, kind);
+  REQUIRE(i.has_value());
+  return static_cast<size_t>(*i);
+}
+
+}  // namespace toon::test

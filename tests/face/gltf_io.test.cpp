@@ -1,0 +1,201 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "toon/face/gltf_io.h"
+
+#include <doctest/doctest.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "face_test_util.h"
+#include "toon/face/face_check.h"
+#include "toon/face/face_edit.h"
+
+using namespace toon;
+using namespace toon::face;
+
+namespace {
+
+std::string base64(const std::string& bytes) {
+  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) |
+                       (static_cast<unsigned char>(bytes[i + 1]) << 8) |
+                       static_cast<unsigned char>(bytes[i + 2]);
+    out += {k[v >> 18], k[(v >> 12) & 63], k[(v >> 6) & 63], k[v & 63]};
+  }
+  if (i + 1 == bytes.size()) {
+    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
+    out += {k[v >> 18], k[(v >> 12) & 63], '=', '='};
+  } else if (i + 2 == bytes.size()) {
+    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) |
+                       (static_cast<unsigned char>(bytes[i + 1]) << 8);
+    out += {k[v >> 18], k[(v >> 12) & 63], k[(v >> 6) & 63], '='};
+  }
+  return out;
+}
+
+// A one-triangle glTF with the given positions and accessor count, written to a temp file.
+std::string triangleGltf(const std::string& name, const float (&xyz)[9],
+                         const std::string& count = "3", const std::string& buffer_index = "0",
+                         const std::string& nodes = R"([{"name":"skin","mesh":0}])",
+                         const std::string& indices = "") {
+  std::string bin(reinterpret_cast<const char*>(xyz), sizeof xyz);
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("toonface-" + std::to_string(getpid()) + "-" + name + ".gltf"))
+                               .string();
+  std::ofstream out(path);
+  out << R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"scene":0,"nodes":)" << nodes
+      << R"(,"meshes":[{"primitives":[{"attributes":{"POSITION":0})" << indices << R"(}]}],)"
+      << R"("accessors":[{"bufferView":0,"componentType":5126,"count":)" << count
+      << R"(,"type":"VEC3"},{"bufferView":1,"componentType":5125,"count":3,"type":"SCALAR"}],)"
+      << R"("bufferViews":[{"buffer":)" << buffer_index
+      << R"(,"byteLength":36},{"buffer":1,"byteLength":12}],)"
+      << R"("buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,)"
+      << base64(bin) << R"("},)"
+      << R"({"byteLength":12,"uri":"data:application/octet-stream;base64,)"
+      << base64(std::string("\x00\x00\x00\x00\x01\x00\x00\x00\x07\x00\x00\x00", 12)) << R"("}]})";
+  return path;
+}
+
+void checkRejected(const std::string& path, const std::string& fragment) {
+  auto f = loadFace(path);
+  REQUIRE_FALSE(f.ok());
+  INFO(f.error().text());
+  CHECK(f.error().text().find(path) == 0);
+  CHECK(f.error().text().find(fragment) != std::string::npos);
+  CHECK(f.error().text().find('\n') == std::string::npos);
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+
+TEST_CASE("loadFace: both bundled faces have every object kind they need and all 84 points") {
+  for (const auto& lf : test::bundledFaces()) {
+    INFO(lf.name);
+    CHECK(lf.face.points.present.count() == 84);
+    for (ObjectKind k :
+         {ObjectKind::skin, ObjectKind::eyeball_l, ObjectKind::eyeball_r, ObjectKind::lid_upper_l,
+          ObjectKind::lid_lower_r, ObjectKind::brow_l, ObjectKind::nose, ObjectKind::lip_upper,
+          ObjectKind::lip_lower, ObjectKind::teeth_upper, ObjectKind::teeth_lower,
+          ObjectKind::tongue, ObjectKind::ear_l, ObjectKind::ear_r, ObjectKind::mouth_cavity,
+          ObjectKind::hair}) {
+      CHECK(findObject(lf.face, k).has_value());
+    }
+    const FaceReport report = checkFace(lf.face);
+    CHECK(report.animatable());
+    CHECK(report.missing.empty());
+  }
+  size_t pip = 0, olli = 0;
+  for (const auto& o : test::bundledFaces()[0].face.objects)
+    pip += o.positions.size();
+  for (const auto& o : test::bundledFaces()[1].face.objects)
+    olli += o.positions.size();
+  CHECK(pip > 8000);
+  CHECK(pip < 12000);
+  CHECK(olli > 25000);
+  CHECK(olli < 35000);
+}
+
+TEST_CASE("objectKindByName: Blender-style names and aliases") {
+  CHECK(objectKindByName("eye.L") == ObjectKind::eyeball_l);
+  CHECK(objectKindByName("Eyeball_R.001") == ObjectKind::eyeball_r);
+  CHECK(objectKindByName("left eye") == ObjectKind::eyeball_l);
+  CHECK(objectKindByName("Head") == ObjectKind::skin);
+  CHECK(objectKindByName("lid.upper.L") == ObjectKind::lid_upper_l);
+  CHECK(objectKindByName("teeth_lower") == ObjectKind::teeth_lower);
+  CHECK(objectKindByName("hat") == ObjectKind::extra);
+  for (int k = 1; k < kObjectKindCount; ++k) {
+    CHECK(objectKindByName(objectKindName(static_cast<ObjectKind>(k))) ==
+          static_cast<ObjectKind>(k));
+  }
+}
+
+TEST_CASE("saveFace: a face saves to .glb and .gltf and loads back the same") {
+  const Face& face = test::bundledFaces()[0].face;
+  for (const char* ext : {".glb", ".gltf"}) {
+    const std::string path = (std::filesystem::temp_directory_path() /
+                              ("toonface-save-" + std::to_string(getpid()) + ext))
+                                 .string();
+    REQUIRE(saveFace(path, face).ok());
+    auto back = loadFace(path);
+    REQUIRE(back.ok());
+    REQUIRE(back.value().objects.size() == face.objects.size());
+    for (size_t i = 0; i < face.objects.size(); ++i) {
+      CHECK(back.value().objects[i].name == face.objects[i].name);
+      CHECK(back.value().objects[i].positions == face.objects[i].positions);
+      CHECK(back.value().objects[i].indices == face.objects[i].indices);
+      CHECK(back.value().objects[i].submeshes.size() == face.objects[i].submeshes.size());
+    }
+    CHECK(back.value().points.position == face.points.position);
+    CHECK(back.value().point_object == face.point_object);
+    CHECK(back.value().materials.size() == face.materials.size());
+    CHECK(back.value().materials[1].base_color == face.materials[1].base_color);
+    std::filesystem::remove(path);
+  }
+}
+
+TEST_CASE("loadFace rejects malformed glTF with the file and what is wrong") {
+  const float ok[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  const std::string idx = R"(,"indices":1)";
+  checkRejected(triangleGltf("count", ok, "7"), "reads past its buffer view");
+  checkRejected(triangleGltf("absurd", ok, "99999999999"), "count");
+  const float nan[9] = {0, 0, 0, 1, 0, 0, 0, NAN, 0};
+  checkRejected(triangleGltf("nan", nan), "not finite");
+  checkRejected(triangleGltf("buffer", ok, "3", "5"), "buffer");
+  checkRejected(triangleGltf("index", ok, "3", "0", R"([{"name":"skin","mesh":0}])", idx),
+                "index 7 is past the 3 vertices");
+  checkRejected(
+      triangleGltf("cycle", ok, "3", "0",
+                   R"([{"name":"skin","mesh":0,"children":[1]},{"name":"x","children":[0]}])"),
+      "reached twice");
+  const std::string junk = (std::filesystem::temp_directory_path() / "toonface-junk.glb").string();
+  std::ofstream(junk) << "glTF\x02\x00\x00\x00 this is not a binary glTF";
+  checkRejected(junk, "not a readable glTF file");
+  auto missing = loadFace("/no/such/face.glb");
+  REQUIRE_FALSE(missing.ok());
+  CHECK(missing.error().text().find("/no/such/face.glb") == 0);
+}
+
+TEST_CASE("checkFace: a face without feature points says what to add") {
+  Face f = test::bundledFaces()[0].face;
+  f.points.present.reset(static_cast<size_t>(*fap::featurePointIndex({2, 1})));
+  const FaceReport r = checkFace(f);
+  CHECK_FALSE(r.animatable());
+  REQUIRE_FALSE(r.problems.empty());
+  CHECK(r.problems[0].find("fp.2.1") != std::string::npos);
+}
+
+TEST_CASE("editedFace: moving a feature point makes a new face that loads, checks and animates") {
+  const Face& face = test::bundledFaces()[0].face;
+  const PointMove moves[] = {{{4, 3}, glm::vec3(0, 0.004f, 0)}, {{8, 3}, glm::vec3(0.002f, 0, 0)}};
+  auto edited = editedFace(face, moves);
+  REQUIRE(edited.ok());
+  const size_t brow = test::objectOf(face, ObjectKind::brow_l);
+  const glm::vec3 fp = pointPosition(face, {4, 3});
+  size_t at = 0;
+  for (size_t i = 0; i < face.objects[brow].positions.size(); ++i) {
+    if (glm::length(face.objects[brow].positions[i] - fp) <
+        glm::length(face.objects[brow].positions[at] - fp))
+      at = i;
+  }
+  CHECK(glm::length(edited.value().objects[brow].positions[at] - fp - glm::vec3(0, 0.004f, 0)) <
+        1e-6f);
+  CHECK(glm::length(pointPosition(edited.value(), {4, 3}) - fp - glm::vec3(0, 0.004f, 0)) < 1e-7f);
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("toonface-edit-" + std::to_string(getpid()) + ".glb"))
+                               .string();
+  REQUIRE(saveFace(path, edited.value()).ok());
+  auto back = loadFace(path);
+  REQUIRE(back.ok());
+  CHECK(checkFace(back.value()).animatable());
+  auto rig = buildRig(back.value());
+  REQUIRE(rig.ok());
+  Pose pose = restPose(rig.value());
+  deform(rig.value(), test::frameWith({{fap::Fap::open_jaw, 400}}), pose);
+  CHECK(pose.positions[0] != rig.value().objects[0].rest);
+  std::filesystem::remove(path);
+}
