@@ -28,3 +28,5 @@ add_subdirectory(fuzz)
 # The command line, run as a user would.
 add_test(NAME cli.fap COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fap.sh $<TARGET_FILE:toonface>
   ${PROJECT_SOURCE_DIR}/../shared/mpeg4-samples)
+add_test(NAME cli.face COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/face.sh $<TARGET_FILE:toonface>
+  $<TARGET_FILE:facegen> ${PROJECT_SOURCE_DIR})

@@ -86,27 +86,126 @@ float pupilScale(const Rig& rig, const fap::Frame& f, int side) {
 }
 
 // Normals of a deformed object: the authored normal turned by the change of the triangle normals,
-// so seams and smoothing groups survive and a rest pose gives back the authored normals.
-void deformedNormals(const ObjectRig& o, const std::vector<glm::vec3>& pos,
+// so seams and smoothing groups survive and a rest pose gives back the authored normals. `m` is the
+// head's rotation, already in `pos`.
+void deformedNormals(const ObjectRig& o, const std::vector<glm::vec3>& pos, const glm::mat3& m,
                      std::vector<glm::vec3>& out) {
-  for (glm::vec3& n : out)
-    n = glm::vec3(0);
-  const size_t nt = o.indices.size();
-  for (size_t t = 0; t + 2 < nt; t += 3) {
-    const uint32_t a = o.indices[t], b = o.indices[t + 1], c = o.indices[t + 2];
-    const glm::vec3 now = glm::cross(pos[b] - pos[a], pos[c] - pos[a]);
-    const glm::vec3 before = glm::cross(o.rest[b] - o.rest[a], o.rest[c] - o.rest[a]);
-    const glm::vec3 change = now - before;
+  std::fill(out.begin(), out.end(), glm::vec3(0));
+  const size_t nt = o.indices.size() / 3;
+  const uint32_t* idx = o.indices.data();
+  for (size_t t = 0; t < nt; ++t) {
+    const uint32_t a = idx[3 * t], b = idx[3 * t + 1], c = idx[3 * t + 2];
+    const glm::vec3 change =
+        glm::cross(pos[b] - pos[a], pos[c] - pos[a]) - m * o.rest_face_normals[t];
     out[a] += change;
     out[b] += change;
     out[c] += change;
   }
-  // change sums are area-weighted differences; scale them by the rest area around each vertex.
   for (size_t i = 0; i < out.size(); ++i) {
-    const float len = glm::length(o.area_normal[i]);
-    const glm::vec3 n = o.rest_normals[i] + (len > 0 ? out[i] / len : glm::vec3(0));
-    const float l = glm::length(n);
-    out[i] = l > 0 ? n / l : o.rest_normals[i];
+    const glm::vec3 n = m * o.rest_normals[i] + out[i] * o.inv_area[i];
+    const float l2 = glm::dot(n, n);
+    out[i] = l2 > 0 ? n * (1.0f / std::sqrt(l2)) : m * o.rest_normals[i];
+  }
+}
+
+// The head's rigid motion, p ↦ m·p + t, applied to every vertex as it is written.
+struct Rigid {
+  glm::mat3 m{1.0f};
+  glm::vec3 t{0.0f};
+  bool identity = true;
+};
+
+// One run: head(rest + offset + w0·a + w1·b + w2·c) for its vertices. The triangle's
+// displacements are constants of the run, held in plain floats, and nothing aliases, so the
+// compiler vectorises the loop. Since the head turns rigidly,
+// m·(rest + offset + Σ w·d) + t = m·rest + (m·offset + t) + Σ w·(m·d).
+void propagateRun(const ObjectRig& o, const Run& run, glm::vec3 a, glm::vec3 b, glm::vec3 c,
+                  glm::vec3 offset, const Rigid& head, std::vector<glm::vec3>& out) {
+  const float* __restrict rest = &o.rest[run.first].x;
+  const float* __restrict w0 = o.w0.data() + run.first;
+  const float* __restrict w1 = o.w1.data() + run.first;
+  const float* __restrict w2 = o.w2.data() + run.first;
+  float* __restrict dst = &out[run.first].x;
+  const int n = static_cast<int>(run.count);
+  const glm::mat3& m = head.m;
+  const glm::vec3 ma = m * a, mb = m * b, mc = m * c, t = head.t + m * offset;
+  const float ax = ma.x, ay = ma.y, az = ma.z, bx = mb.x, by = mb.y, bz = mb.z;
+  const float cx = mc.x, cy = mc.y, cz = mc.z, tx = t.x, ty = t.y, tz = t.z;
+  if (head.identity) {
+    for (int i = 0; i < n; ++i) {
+      const float u = w0[i], v = w1[i], w = w2[i];
+      dst[3 * i + 0] = rest[3 * i + 0] + tx + u * ax + v * bx + w * cx;
+      dst[3 * i + 1] = rest[3 * i + 1] + ty + u * ay + v * by + w * cy;
+      dst[3 * i + 2] = rest[3 * i + 2] + tz + u * az + v * bz + w * cz;
+    }
+    return;
+  }
+  const float m00 = m[0][0], m01 = m[0][1], m02 = m[0][2], m10 = m[1][0], m11 = m[1][1];
+  const float m12 = m[1][2], m20 = m[2][0], m21 = m[2][1], m22 = m[2][2];
+  for (int i = 0; i < n; ++i) {
+    const float x = rest[3 * i], y = rest[3 * i + 1], z = rest[3 * i + 2];
+    const float u = w0[i], v = w1[i], w = w2[i];
+    dst[3 * i + 0] = m00 * x + m10 * y + m20 * z + tx + u * ax + v * bx + w * cx;
+    dst[3 * i + 1] = m01 * x + m11 * y + m21 * z + ty + u * ay + v * by + w * cy;
+    dst[3 * i + 2] = m02 * x + m12 * y + m22 * z + tz + u * az + v * bz + w * cz;
+  }
+}
+
+// p ← m·p + t for every point, vectorised like propagateRun.
+void rotateAll(const glm::mat3& m, glm::vec3 t, std::vector<glm::vec3>& points) {
+  float* __restrict p = &points[0].x;
+  const int n = static_cast<int>(points.size());
+  const float m00 = m[0][0], m01 = m[0][1], m02 = m[0][2], m10 = m[1][0], m11 = m[1][1];
+  const float m12 = m[1][2], m20 = m[2][0], m21 = m[2][1], m22 = m[2][2];
+  const float tx = t.x, ty = t.y, tz = t.z;
+  for (int i = 0; i < n; ++i) {
+    const float x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
+    p[3 * i + 0] = m00 * x + m10 * y + m20 * z + tx;
+    p[3 * i + 1] = m01 * x + m11 * y + m21 * z + ty;
+    p[3 * i + 2] = m02 * x + m12 * y + m22 * z + tz;
+  }
+}
+
+// dst = m·src + t for every point, over plain floats so that it vectorises.
+void rigidCopy(const glm::mat3& m, glm::vec3 t, const std::vector<glm::vec3>& src,
+               std::vector<glm::vec3>& dst_points) {
+  const float* __restrict p = &src[0].x;
+  float* __restrict q = &dst_points[0].x;
+  const int n = static_cast<int>(src.size());
+  const float m00 = m[0][0], m01 = m[0][1], m02 = m[0][2], m10 = m[1][0], m11 = m[1][1];
+  const float m12 = m[1][2], m20 = m[2][0], m21 = m[2][1], m22 = m[2][2];
+  const float tx = t.x, ty = t.y, tz = t.z;
+  for (int i = 0; i < n; ++i) {
+    const float x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
+    q[3 * i + 0] = m00 * x + m10 * y + m20 * z + tx;
+    q[3 * i + 1] = m01 * x + m11 * y + m21 * z + ty;
+    q[3 * i + 2] = m02 * x + m12 * y + m22 * z + tz;
+  }
+}
+
+// sin and cos of |a| <= pi/2 by their Taylor series to the 11th and 12th power (error below
+// 1e-7), so that the lid loop vectorises where the library's sinf would not.
+inline void sinCos(float a, float& s, float& c) {
+  const float a2 = a * a;
+  s = a * (1 - a2 / 6 * (1 - a2 / 20 * (1 - a2 / 42 * (1 - a2 / 72 * (1 - a2 / 110)))));
+  c = 1 - a2 / 2 * (1 - a2 / 12 * (1 - a2 / 30 * (1 - a2 / 56 * (1 - a2 / 90 * (1 - a2 / 132)))));
+}
+
+// An eyelid's vertices turned about +X through the eye's centre by angle × their weight.
+void turnLid(glm::vec3 centre, float angle, const std::vector<float>& weight,
+             const std::vector<glm::vec3>& rest, std::vector<glm::vec3>& out) {
+  const float* __restrict p = &rest[0].x;
+  const float* __restrict w = weight.data();
+  float* __restrict q = &out[0].x;
+  const int n = static_cast<int>(rest.size());
+  const float cy = centre.y, cz = centre.z;
+  for (int i = 0; i < n; ++i) {
+    float s, c;
+    sinCos(std::clamp(angle * w[i], -1.5707963f, 1.5707963f), s, c);
+    const float y = p[3 * i + 1] - cy, z = p[3 * i + 2] - cz;
+    q[3 * i + 0] = p[3 * i];
+    q[3 * i + 1] = cy + y * c - z * s;
+    q[3 * i + 2] = cz + y * s + z * c;
   }
 }
 
@@ -131,7 +230,7 @@ std::array<glm::vec3, kRigPointCount> featureDisplacements(const Rig& rig,
     if (v == 0 || info.motion != fap::Motion::translation) continue;
     if (info.direction == fap::Direction::unidirectional && v < 0) continue;
     const auto amount = static_cast<float>(v * fap::unitSize(rig.units, info.unit));
-    d[rigPointIndex(info.point)] += amount * glm::vec3(info.axis[0], info.axis[1], info.axis[2]);
+    d[rig.fap_point[i]] += amount * glm::vec3(info.axis[0], info.axis[1], info.axis[2]);
   }
   const glm::vec3 jaw = d[rigPointIndex({2, 1})];
   for (const Carry& c : kJawCarry)
@@ -150,38 +249,33 @@ std::array<glm::vec3, kRigPointCount> featureDisplacements(const Rig& rig,
 void deform(const Rig& rig, const fap::Frame& frame, Pose& pose, bool normals) {
   const std::array<glm::vec3, kRigPointCount> d = featureDisplacements(rig, frame);
   const glm::vec3 jaw = d[rigPointIndex({2, 1})];
-  const glm::mat3 head = headRotation(frame);
-  const bool head_turns = head != glm::mat3(1.0f);
+  Rigid head;
+  head.m = headRotation(frame);
+  head.identity = head.m == glm::mat3(1.0f);
+  head.t = rig.head_pivot - head.m * rig.head_pivot;
   for (size_t oi = 0; oi < rig.objects.size(); ++oi) {
     const ObjectRig& o = rig.objects[oi];
     std::vector<glm::vec3>& out = pose.positions[oi];
     std::vector<glm::vec3>& nrm = pose.normals[oi];
     const size_t n = o.rest.size();
+    // Set where the object's own motion leaves the head's rotation still to do.
+    bool turn_with_head = true;
     switch (o.motion) {
       case ObjectMotion::propagated:
       case ObjectMotion::tongue: {
         const glm::vec3 offset = o.motion == ObjectMotion::tongue ? jaw : glm::vec3(0);
-        const float* rest = &o.rest[0].x;
-        float* dst = &out[0].x;
         for (const Run& run : o.runs) {
-          const uint32_t end = run.first + run.count;
-          if (run.point[0] == kNoPoint) {
-            for (uint32_t i = run.first; i < end; ++i)
-              out[i] = o.rest[i] + offset;
-            continue;
-          }
-          // The triangle's three displacements are constants of the run: this loop vectorises.
-          const glm::vec3 a = d[run.point[0]], b = d[run.point[1]], c = d[run.point[2]];
-          const float* w0 = o.w0.data();
-          const float* w1 = o.w1.data();
-          const float* w2 = o.w2.data();
-          for (uint32_t i = run.first; i < end; ++i) {
-            dst[3 * i + 0] = rest[3 * i + 0] + offset.x + w0[i] * a.x + w1[i] * b.x + w2[i] * c.x;
-            dst[3 * i + 1] = rest[3 * i + 1] + offset.y + w0[i] * a.y + w1[i] * b.y + w2[i] * c.y;
-            dst[3 * i + 2] = rest[3 * i + 2] + offset.z + w0[i] * a.z + w1[i] * b.z + w2[i] * c.z;
+          if (run.point[0] == kNoPoint && head.identity && offset == glm::vec3(0)) {
+            std::copy_n(o.rest.begin() + run.first, run.count, out.begin() + run.first);
+          } else if (run.point[0] == kNoPoint) {
+            propagateRun(o, run, glm::vec3(0), glm::vec3(0), glm::vec3(0), offset, head, out);
+          } else {
+            propagateRun(o, run, d[run.point[0]], d[run.point[1]], d[run.point[2]], offset, head,
+                         out);
           }
         }
-        if (normals) deformedNormals(o, out, nrm);
+        if (normals) deformedNormals(o, out, head.m, nrm);
+        turn_with_head = false;
         break;
       }
       case ObjectMotion::eyeball: {
@@ -197,12 +291,14 @@ void deform(const Rig& rig, const fap::Frame& frame, Pose& pose, bool normals) {
           if (normals) std::copy(o.rest_normals.begin(), o.rest_normals.end(), nrm.begin());
           break;
         }
-        for (size_t i = 0; i < n; ++i) {
-          const glm::vec3 p =
-              o.pupil[i] && scale != 1.0f ? dilated(eye, o.rest[i], scale) : o.rest[i];
-          out[i] = move + r * (p - eye.centre);
-          if (normals) nrm[i] = r * o.rest_normals[i];
+        // move + r·(p − centre), written as one rigid transform over plain floats; then the
+        // pupil's vertices dilate where asked.
+        rigidCopy(r, move - r * eye.centre, o.rest, out);
+        if (scale != 1.0f) {
+          for (uint32_t i : o.pupil_vertices)
+            out[i] = move + r * (dilated(eye, o.rest[i], scale) - eye.centre);
         }
+        if (normals) rigidCopy(r, glm::vec3(0), o.rest_normals, nrm);
         break;
       }
       case ObjectMotion::eyelid: {
@@ -213,13 +309,10 @@ void deform(const Rig& rig, const fap::Frame& frame, Pose& pose, bool normals) {
           if (normals) std::copy(o.rest_normals.begin(), o.rest_normals.end(), nrm.begin());
           break;
         }
-        for (size_t i = 0; i < n; ++i) {
-          const float a = angle * o.lid_weight[i];
-          const float c = std::cos(a), s = std::sin(a);
-          const glm::vec3 q = o.rest[i] - eye.centre;
-          out[i] = eye.centre + glm::vec3(q.x, q.y * c - q.z * s, q.y * s + q.z * c);
-        }
-        if (normals) deformedNormals(o, out, nrm);
+        turnLid(eye.centre, angle, o.lid_weight, o.rest, out);
+        if (!head.identity) rotateAll(head.m, head.t, out);
+        if (normals) deformedNormals(o, out, head.m, nrm);
+        turn_with_head = false;
         break;
       }
       case ObjectMotion::jaw:
@@ -232,13 +325,9 @@ void deform(const Rig& rig, const fap::Frame& frame, Pose& pose, bool normals) {
         if (normals) std::copy(o.rest_normals.begin(), o.rest_normals.end(), nrm.begin());
         break;
     }
-    if (head_turns) {
-      for (size_t i = 0; i < n; ++i)
-        out[i] = rig.head_pivot + head * (out[i] - rig.head_pivot);
-      if (normals) {
-        for (size_t i = 0; i < n; ++i)
-          nrm[i] = head * nrm[i];
-      }
+    if (turn_with_head && !head.identity) {
+      rotateAll(head.m, head.t, out);
+      if (normals) rotateAll(head.m, glm::vec3(0), nrm);
     }
   }
 }
@@ -279,7 +368,10 @@ void deformReference(const Rig& rig, const fap::Frame& frame, Pose& pose) {
           const Fap pitch = o.side == 0 ? Fap::pitch_l_eyeball : Fap::pitch_r_eyeball;
           const glm::mat3 r = turn(angleOf(frame, yaw), y) * turn(angleOf(frame, pitch), x);
           const float scale = pupilScale(rig, frame, o.side);
-          if (o.pupil[i] && scale != 1.0f) p = dilated(eye, p, scale);
+          if (scale != 1.0f && std::find(o.pupil_vertices.begin(), o.pupil_vertices.end(), i) !=
+                                   o.pupil_vertices.end()) {
+            p = dilated(eye, p, scale);
+          }
           const double thrust =
               fap::value(frame, o.side == 0 ? Fap::thrust_l_eyeball : Fap::thrust_r_eyeball) *
               fap::unitSize(rig.units, fap::Fapu::es);

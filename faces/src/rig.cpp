@@ -119,6 +119,12 @@ void reorder(ObjectRig& o, const Object& obj) {
     o.area_normal[a] += nrm;
     o.area_normal[b] += nrm;
     o.area_normal[c] += nrm;
+    o.rest_face_normals.push_back(nrm);
+  }
+  o.inv_area.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const float len = glm::length(o.area_normal[i]);
+    o.inv_area[i] = len > 0 ? 1.0f / len : 0.0f;
   }
 }
 
@@ -167,6 +173,10 @@ fap::Result<Rig> buildRig(const Face& face) {
     return rig.points[static_cast<size_t>(rigPointIndex({g, k}))];
   };
   rig.head_pivot = P(7, 1);
+  for (size_t i = 0; i < fap::kFapCount; ++i) {
+    const FeaturePointId p = fap::fapTable()[i].point;
+    rig.fap_point[i] = p.group == 0 ? 0 : static_cast<uint8_t>(rigPointIndex(p));
+  }
   rig.fade_radius = static_cast<float>(0.5 * rig.units.es0);
   if (hasPoint(face, {6, 3}) && hasPoint(face, {6, 4})) {
     rig.tongue_half_width = 0.5f * glm::length(P(6, 3) - P(6, 4));
@@ -312,7 +322,10 @@ fap::Result<Rig> buildRig(const Face& face) {
         for (uint32_t i = s.first_index; i < s.first_index + s.index_count; ++i)
           pupil[obj.indices[i]] = 1;
       }
-      o.pupil = std::move(pupil);
+      o.pupil_vertices.clear();
+      for (uint32_t v = 0; v < n; ++v) {
+        if (pupil[v]) o.pupil_vertices.push_back(v);  // object order; made rig order below
+      }
     } else if (k == ObjectKind::lid_upper_l || k == ObjectKind::lid_upper_r ||
                k == ObjectKind::lid_lower_l || k == ObjectKind::lid_lower_r) {
       o.motion = ObjectMotion::eyelid;
@@ -360,10 +373,11 @@ fap::Result<Rig> buildRig(const Face& face) {
     }
     reorder(o, obj);
     if (o.motion == ObjectMotion::eyeball) {
-      std::vector<uint8_t> pupil(n);
-      for (size_t i = 0; i < n; ++i)
-        pupil[i] = o.pupil[o.source[i]];
-      o.pupil = std::move(pupil);
+      std::vector<uint32_t> rig_of(n);
+      for (uint32_t i = 0; i < n; ++i)
+        rig_of[o.source[i]] = i;
+      for (uint32_t& v : o.pupil_vertices)
+        v = rig_of[v];
     }
     if (o.motion == ObjectMotion::eyelid) {
       std::vector<float> w(n);

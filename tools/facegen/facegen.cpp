@@ -1,5 +1,7 @@
 // facegen: makes the bundled cartoon faces from parameters, deterministically.
-//   facegen OUT_DIR            writes OUT_DIR/pip.glb and OUT_DIR/olli.glb
+//   facegen OUT_DIR                     writes OUT_DIR/pip.glb and OUT_DIR/olli.glb
+//   facegen --check DIR                 exit 1 unless DIR holds what facegen makes
+//   facegen --preview FACE OUT.png [E]  a quick software picture (front and three quarters)
 // The same build gives the same bytes: a test regenerates the faces and compares them with the
 // committed ones in faces/models/.
 // SPDX-License-Identifier: GPL-3.0-or-later
@@ -721,11 +723,55 @@ int preview(int argc, char** argv) {
   return ok ? 0 : 1;
 }
 
+// facegen --check DIR: the faces in DIR are the ones this generator makes (same objects, topology
+// and materials; positions and points within 1e-6 m, which absorbs libm's last-bit differences
+// between machines).
+int check(const std::string& dir) {
+  int failed = 0;
+  for (const Params& q : {pip(), olli()}) {
+    const Face made = makeFace(q);
+    const std::string path = dir + "/" + q.name + ".glb";
+    auto file = toon::face::loadFace(path);
+    if (!file) {
+      std::fprintf(stderr, "%s\n", file.error().text().c_str());
+      ++failed;
+      continue;
+    }
+    const Face& f = file.value();
+    std::string why;
+    if (f.objects.size() != made.objects.size()) why = "object count";
+    for (size_t i = 0; why.empty() && i < made.objects.size(); ++i) {
+      const Object& a = made.objects[i];
+      const Object& b = f.objects[i];
+      if (a.name != b.name || a.indices != b.indices || a.positions.size() != b.positions.size()) {
+        why = "object " + a.name;
+        break;
+      }
+      for (size_t v = 0; v < a.positions.size(); ++v) {
+        if (glm::length(a.positions[v] - b.positions[v]) > 1e-6f) why = "positions of " + a.name;
+      }
+    }
+    for (int i = 0; why.empty() && i < toon::fap::kFeaturePointCount; ++i) {
+      const auto& a = made.points.position[static_cast<size_t>(i)];
+      const auto& b = f.points.position[static_cast<size_t>(i)];
+      if (glm::length(vec3(a[0], a[1], a[2]) - vec3(b[0], b[1], b[2])) > 1e-6f)
+        why = "feature points";
+    }
+    if (!why.empty()) {
+      std::fprintf(stderr, "%s: differs from what facegen makes (%s); run build/bin/facegen %s\n",
+                   path.c_str(), why.c_str(), dir.c_str());
+      ++failed;
+    }
+  }
+  return failed > 0 ? 1 : 0;
+}
+
 int main(int argc, char** argv) {
   if (argc >= 4 && std::string(argv[1]) == "--preview") return preview(argc, argv);
+  if (argc == 3 && std::string(argv[1]) == "--check") return check(argv[2]);
   if (argc != 2) {
     std::fprintf(stderr,
-                 "usage: facegen OUT_DIR   (writes OUT_DIR/pip.glb and OUT_DIR/olli.glb)\n");
+                 "usage: facegen OUT_DIR | --check DIR | --preview FACE.glb OUT.png [EXPR]\n");
     return 2;
   }
   for (const Params& q : {pip(), olli()}) {

@@ -28,5 +28,6 @@ inline void keep(const T& value) {
 }
 
 int benchFap(Args& args);
+int benchDeform(Args& args);
 
 }  // namespace toon::cli

@@ -10,14 +10,18 @@ constexpr std::string_view kHelp =
     "usage:\n"
     "  toonface bench fap [--mb N] [--runs R]\n"
     "      parses a generated N MB .fap stream (100) and reports MB/s beside a baseline that only\n"
-    "      reads the same file and counts its lines; best of R runs (3)\n";
+    "      reads the same file and counts its lines; best of R runs (3)\n"
+    "  toonface bench deform [--frames N] [--face F]...\n"
+    "      ns per vertex per frame of the deformation (positions; with normals) for each face,\n"
+    "      beside a dense 66-target blendshape product (Eigen) and a copy of the same bytes\n";
 
 int run(Args& args) {
   std::optional<std::string> what = args.shift();
-  if (!what) return usageError(args, "needs a stage to measure: fap (see --help)");
+  if (!what) return usageError(args, "needs a stage to measure: fap or deform (see --help)");
   args.setProgram(args.program() + " " + *what);
   if (*what == "fap") return benchFap(args);
-  return usageError(args, "unknown stage '" + *what + "'; expected fap (see --help)");
+  if (*what == "deform") return benchDeform(args);
+  return usageError(args, "unknown stage '" + *what + "'; expected fap or deform (see --help)");
 }
 
 }  // namespace

@@ -17,5 +17,6 @@ struct Command {
 
 const Command& fapCommand();
 const Command& benchCommand();
+const Command& faceCommand();
 
 }  // namespace toon::cli

@@ -11,8 +11,8 @@ namespace {
 
 using toon::cli::Command;
 
-std::array<const Command*, 2> allCommands() {
-  return {&toon::cli::fapCommand(), &toon::cli::benchCommand()};
+std::array<const Command*, 3> allCommands() {
+  return {&toon::cli::fapCommand(), &toon::cli::faceCommand(), &toon::cli::benchCommand()};
 }
 
 void printUsage() {

@@ -11,6 +11,7 @@
 
 #include "toon/face/face.h"
 #include "toon/face/feature_triangles.h"
+#include "toon/fap/fap_table.h"
 #include "toon/fap/fapu.h"
 #include "toon/fap/result.h"
 
@@ -46,12 +47,14 @@ struct ObjectRig {
   std::vector<glm::vec3> rest;          // #V neutral positions, rig order, metres
   std::vector<glm::vec3> rest_normals;  // #V neutral normals
   std::vector<glm::vec3> area_normal;  // #V sum of the rest triangle normals (× 2 area) around each
-  std::vector<uint32_t> indices;       // triangles in rig order
-  std::vector<Run> runs;               // propagated and tongue objects
-  std::vector<float> w0, w1, w2;       // #V weights of each vertex's triangle corners
-  std::vector<float> lid_weight;       // eyelids: 0 where the lid is fixed, 1 at its margin
-  std::vector<uint8_t> pupil;          // eyeballs: 1 for pupil vertices
-  std::vector<uint8_t> outside;        // #V: 1 where the vertex lay outside every triangle
+  std::vector<float> inv_area;         // #V 1 / |area_normal| (0 where it is 0)
+  std::vector<glm::vec3> rest_face_normals;  // #T rest triangle normals (× 2 area)
+  std::vector<uint32_t> indices;             // triangles in rig order
+  std::vector<Run> runs;                     // propagated and tongue objects
+  std::vector<float> w0, w1, w2;             // #V weights of each vertex's triangle corners
+  std::vector<float> lid_weight;             // eyelids: 0 where the lid is fixed, 1 at its margin
+  std::vector<uint32_t> pupil_vertices;      // eyeballs: the pupil's vertices, rig order
+  std::vector<uint8_t> outside;              // #V: 1 where the vertex lay outside every triangle
 };
 
 // Per-eye geometry the rigid motions turn about.
@@ -69,14 +72,15 @@ struct CylinderProjection {
 };
 
 struct Rig {
-  CylinderProjection projection;                   // how vertices met their triangles
-  fap::FapUnits units;                             // the face's FAPU distances
-  std::array<glm::vec3, kRigPointCount> points{};  // neutral feature points and the glabella
-  std::array<EyeRig, 2> eyes{};                    // left, right
-  glm::vec3 head_pivot{0.0f};                      // FP 7.1
-  float tongue_half_width = 0.0f;                  // half the distance 6.3–6.4
-  std::vector<ObjectRig> objects;                  // one per Face object, same order
-  float fade_radius = 0.0f;                        // outside rule: displacement fades to 0 here
+  CylinderProjection projection;                    // how vertices met their triangles
+  fap::FapUnits units;                              // the face's FAPU distances
+  std::array<glm::vec3, kRigPointCount> points{};   // neutral feature points and the glabella
+  std::array<EyeRig, 2> eyes{};                     // left, right
+  glm::vec3 head_pivot{0.0f};                       // FP 7.1
+  float tongue_half_width = 0.0f;                   // half the distance 6.3–6.4
+  std::vector<ObjectRig> objects;                   // one per Face object, same order
+  std::array<uint8_t, fap::kFapCount> fap_point{};  // rig point index each FAP moves
+  float fade_radius = 0.0f;                         // outside rule: displacement fades to 0 here
 };
 
 // Builds the rig of a face: FAPU, feature-point triangles bound per vertex, rigid pivots. Fails,

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# The face subcommands and the generator, run as a user would.
+# usage: face.sh TOONFACE FACEGEN SOURCE_DIR
+set -euo pipefail
+toonface=$1
+facegen=$2
+src=$3
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# The committed faces are what the generator makes.
+"$facegen" --check "$src/faces/models" || fail "faces/models/ differs from what facegen makes"
+
+"$toonface" face --help | grep -q 'face check' || fail "face --help"
+"$toonface" face check >"$work/check" || fail "face check of the bundled faces"
+grep -q 'pip.glb: ok, can be animated' "$work/check" || fail "pip checks"
+grep -q 'olli.glb: ok, can be animated' "$work/check" || fail "olli checks"
+grep -q '^  skin  *skin  *propagated' "$work/check" || fail "check lists the skin"
+
+"$toonface" face edit "$src/faces/models/pip.glb" --move 4.3=0,0.004,0 --move 2.1=0,-0.003,0.001 -o "$work/pip2.glb" >/dev/null
+"$toonface" face check "$work/pip2.glb" | grep -q 'ok, can be animated' || fail "edited face checks"
+
+set +e
+"$toonface" face check "$work/nope.glb" >"$work/out" 2>&1; rc=$?
+"$toonface" face edit "$src/faces/models/pip.glb" --move 4.3=0,0.004 -o "$work/x.glb" 2>"$work/err"; rc2=$?
+printf 'not a face' >"$work/junk.glb"
+"$toonface" face check "$work/junk.glb" >"$work/out2" 2>&1; rc3=$?
+set -e
+[ $rc -eq 1 ] && grep -q "nope.glb" "$work/out" || fail "a missing file is named, exit 1"
+[ $rc2 -eq 2 ] && grep -q 'expected FP=DX,DY,DZ' "$work/err" || fail "a bad --move is refused"
+[ $rc3 -eq 1 ] && grep -q 'junk.glb: not a readable glTF file' "$work/out2" || fail "junk is refused"
+[ "$(wc -l <"$work/out2")" -eq 1 ] || fail "one line per error"
+echo "cli face: all passed"

@@ -1,0 +1,17 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "data_dir.h"
+
+#include <cstdlib>
+
+namespace toon::cli {
+
+std::string dataDir() {
+  if (const char* env = std::getenv("TOONFACE_DATA"); env != nullptr && *env != '\0') return env;
+  return TOON_SOURCE_DIR;
+}
+
+std::vector<std::string> bundledFacePaths() {
+  return {dataDir() + "/faces/models/pip.glb", dataDir() + "/faces/models/olli.glb"};
+}
+
+}  // namespace toon::cli

@@ -1,0 +1,17 @@
+// Where the bundled data (faces/models/) is found at run time.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace toon::cli {
+
+// The folder holding faces/models/: $TOONFACE_DATA if set, else the source tree the binary was
+// built from.
+std::string dataDir();
+
+// The bundled faces, pip first.
+std::vector<std::string> bundledFacePaths();
+
+}  // namespace toon::cli
