@@ -12,9 +12,11 @@ fap::Result<Face> editedFace(const Face& face, std::span<const PointMove> moves)
   fap::Result<Rig> built = buildRig(face);
   if (!built) return built.error();
   const Rig& rig = built.value();
-  std::array<glm::vec3, fap::kFeaturePointCount> d{};
+  std::array<glm::vec3, kRigPointCount> d{};
   for (const PointMove& m : moves)
     d[rigPointIndex(m.point)] += m.offset;
+  for (fap::FeaturePointId id : kGlabellaCorners)
+    d[rigPointIndex(kGlabella)] += d[rigPointIndex(id)] / 4.0f;
 
   Face out = face;
   auto average = [&](std::initializer_list<fap::FeaturePointId> ids) {

@@ -398,6 +398,38 @@ int addAccessor(tinygltf::Model& m, int view, int component, int type, size_t co
 
 }  // namespace
 
+namespace {
+
+// Turns a tinygltf outcome into a face, or the one-line error.
+fap::Result<Face> faceOf(bool ok, tinygltf::Model& model, std::string err,
+                         const std::string& name) {
+  if (!ok) {
+    for (char& c : err) {
+      if (c == '\n' || c == '\r') c = ' ';
+    }
+    while (!err.empty() && err.back() == ' ')
+      err.pop_back();
+    return Error{name, 0, 0,
+                 "not a readable glTF file: " + (err.empty() ? std::string("unknown error") : err)};
+  }
+  Loader loader(model, name);
+  fap::Result<Face> face = loader.load();
+  if (face && face.value().name.empty()) {
+    const size_t slash = name.find_last_of('/');
+    std::string stem = name.substr(slash == std::string::npos ? 0 : slash + 1);
+    stem = stem.substr(0, stem.find_last_of('.'));
+    face.value().name = stem;
+  }
+  return face;
+}
+
+// tinygltf may read files that an embedded glTF names; faces read from memory may not.
+bool noFileExists(const std::string&, void*) {
+  return false;
+}
+
+}  // namespace
+
 fap::Result<Face> loadFace(const std::string& path) {
   tinygltf::TinyGLTF gltf;
   gltf.SetImageLoader(keepImageBytes, nullptr);
@@ -412,24 +444,32 @@ fap::Result<Face> loadFace(const std::string& path) {
   } else {
     return Error{path, 0, 0, "unknown format: expected a .glb or .gltf file"};
   }
-  if (!ok) {
-    for (char& c : err) {
-      if (c == '\n' || c == '\r') c = ' ';
-    }
-    while (!err.empty() && err.back() == ' ')
-      err.pop_back();
-    return Error{path, 0, 0,
-                 "not a readable glTF file: " + (err.empty() ? std::string("unknown error") : err)};
-  }
-  Loader loader(model, path);
-  fap::Result<Face> face = loader.load();
-  if (face && face.value().name.empty()) {
-    const size_t slash = path.find_last_of('/');
-    std::string stem = path.substr(slash == std::string::npos ? 0 : slash + 1);
-    stem = stem.substr(0, stem.find_last_of('.'));
-    face.value().name = stem;
-  }
-  return face;
+  return faceOf(ok, model, err, path);
+}
+
+fap::Result<Face> parseFace(std::string_view bytes, const std::string& name) {
+  tinygltf::TinyGLTF gltf;
+  gltf.SetImageLoader(keepImageBytes, nullptr);
+  tinygltf::FsCallbacks fs{};
+  fs.FileExists = noFileExists;
+  fs.ExpandFilePath = [](const std::string& p, void*) { return p; };
+  fs.ReadWholeFile = [](std::vector<unsigned char>*, std::string* e, const std::string&, void*) {
+    if (e) *e = "external files are not read here";
+    return false;
+  };
+  fs.WriteWholeFile = [](std::string*, const std::string&, const std::vector<unsigned char>&,
+                         void*) { return false; };
+  gltf.SetFsCallbacks(fs);
+  tinygltf::Model model;
+  std::string err;
+  std::string warn;
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  const bool binary = bytes.size() >= 4 && bytes.substr(0, 4) == "glTF";
+  const bool ok = binary ? gltf.LoadBinaryFromMemory(&model, &err, &warn, data,
+                                                     static_cast<unsigned>(bytes.size()))
+                         : gltf.LoadASCIIFromString(&model, &err, &warn, bytes.data(),
+                                                    static_cast<unsigned>(bytes.size()), "");
+  return faceOf(ok, model, err, name);
 }
 
 fap::Status saveFace(const std::string& path, const Face& face) {

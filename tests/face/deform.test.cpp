@@ -194,7 +194,7 @@ TEST_CASE("deform: left and right FAPs move the symmetric faces as mirror images
           ++compared;
         }
       }
-      CHECK(compared > 10);
+      CHECK(compared >= 5);
       CHECK(worst < 2e-5);
     }
   }

@@ -1,6 +1,6 @@
 # libFuzzer targets, one per reader. With TOON_FUZZ (preset "fuzz", clang) they are real fuzzers;
 # in the ordinary build the same sources link a small main that replays the corpus, as a test.
-set(TOON_FUZZ_TARGETS fuzz_fap_file fuzz_expression_lines)
+set(TOON_FUZZ_TARGETS fuzz_fap_file fuzz_expression_lines fuzz_gltf)
 set(TOON_SAMPLES ${PROJECT_SOURCE_DIR}/../shared/mpeg4-samples)
 
 foreach(target ${TOON_FUZZ_TARGETS})
@@ -9,12 +9,16 @@ foreach(target ${TOON_FUZZ_TARGETS})
     add_executable(${target} ${target}.cpp)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_libraries(${target} PRIVATE toon::fap toon_options)
+    target_link_libraries(${target} PRIVATE toon::fap toon::face toon_options)
   else()
     add_executable(${target}_replay ${target}.cpp replay_main.cpp)
-    target_link_libraries(${target}_replay PRIVATE toon::fap toon_options)
+    target_link_libraries(${target}_replay PRIVATE toon::fap toon::face toon_options)
+    set(seeds ${TOON_SAMPLES})
+    if(target STREQUAL "fuzz_gltf")
+      set(seeds ${PROJECT_SOURCE_DIR}/faces/models)
+    endif()
     add_test(NAME fuzz.replay.${target} COMMAND ${target}_replay
-      ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target} ${TOON_SAMPLES})
+      ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target} ${seeds})
     set(exe ${target}_replay)
   endif()
   # The targets may compare a module's fast paths with its private reference implementation.
@@ -23,4 +27,5 @@ endforeach()
 if(TOON_FUZZ)
   # The fuzz libraries must carry the sanitizers' coverage too.
   target_compile_options(toon_fap PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  target_compile_options(toon_face PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
 endif()

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "toon/face/face.h"
 #include "toon/fap/result.h"
@@ -15,6 +16,10 @@ namespace toon::face {
 // Malformed files (bad accessors, missing buffers, NaN positions, absurd counts) fail with the file
 // and the node or accessor at fault.
 fap::Result<Face> loadFace(const std::string& path);
+
+// The same from bytes in memory: binary glTF where they start with "glTF", else glTF JSON (whose
+// buffers must then be embedded as data URIs). `name` names the source in errors.
+fap::Result<Face> parseFace(std::string_view bytes, const std::string& name);
 
 // Writes a face as .glb (or .gltf with embedded buffers, by extension), atomically. Every node,
 // object, material, image and feature point is written; loadFace(saved) gives the same face.
