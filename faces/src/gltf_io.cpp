@@ -68,6 +68,14 @@ bool isIdentity(const glm::mat4& m) {
   return m == glm::mat4(1.0f);
 }
 
+// glTF's JSON numbers are doubles.
+std::vector<double> doubles(std::initializer_list<float> values) {
+  std::vector<double> out;
+  for (float v : values)
+    out.push_back(static_cast<double>(v));
+  return out;
+}
+
 // "fp.3.5" (or "FP_3_5", "fp 3.5") → dense index.
 std::optional<int> featurePointOfName(std::string_view name) {
   if (name.size() < 5) return std::nullopt;
@@ -494,8 +502,8 @@ fap::Status saveFace(const std::string& path, const Face& face) {
   for (const Material& mat : face.materials) {
     tinygltf::Material gm;
     gm.name = mat.name;
-    gm.pbrMetallicRoughness.baseColorFactor = {mat.base_color.r, mat.base_color.g, mat.base_color.b,
-                                               mat.base_color.a};
+    gm.pbrMetallicRoughness.baseColorFactor =
+        doubles({mat.base_color.r, mat.base_color.g, mat.base_color.b, mat.base_color.a});
     gm.pbrMetallicRoughness.metallicFactor = 0.0;
     gm.pbrMetallicRoughness.roughnessFactor = 1.0;
     if (mat.image >= 0) gm.pbrMetallicRoughness.baseColorTexture.index = mat.image;
@@ -525,7 +533,7 @@ fap::Status saveFace(const std::string& path, const Face& face) {
     if (!isIdentity(local)) {
       gn.matrix.resize(16);
       for (int k = 0; k < 16; ++k)
-        gn.matrix[static_cast<size_t>(k)] = glm::value_ptr(local)[k];
+        gn.matrix[static_cast<size_t>(k)] = static_cast<double>(glm::value_ptr(local)[k]);
     }
     if (n.object >= 0) {
       const Object& obj = face.objects[static_cast<size_t>(n.object)];
@@ -553,8 +561,8 @@ fap::Status saveFace(const std::string& path, const Face& face) {
         hi = glm::max(hi, p);
       }
       if (!pos.empty()) {
-        m.accessors[static_cast<size_t>(pa)].minValues = {lo.x, lo.y, lo.z};
-        m.accessors[static_cast<size_t>(pa)].maxValues = {hi.x, hi.y, hi.z};
+        m.accessors[static_cast<size_t>(pa)].minValues = doubles({lo.x, lo.y, lo.z});
+        m.accessors[static_cast<size_t>(pa)].maxValues = doubles({hi.x, hi.y, hi.z});
       }
       const int nv =
           addView(m, nrm.data(), nrm.size() * sizeof(glm::vec3), TINYGLTF_TARGET_ARRAY_BUFFER);
@@ -610,7 +618,7 @@ fap::Status saveFace(const std::string& path, const Face& face) {
     const glm::mat4 parent_world =
         parent >= 0 ? world[static_cast<size_t>(parent)] : glm::mat4(1.0f);
     const glm::vec3 at = glm::vec3(glm::inverse(parent_world) * glm::vec4(p[0], p[1], p[2], 1.0f));
-    gn.translation = {at.x, at.y, at.z};
+    gn.translation = doubles({at.x, at.y, at.z});
     m.nodes.push_back(gn);
     const int me = static_cast<int>(m.nodes.size()) - 1;
     if (parent >= 0) {
