@@ -11,7 +11,8 @@ add_executable(toon_tests
   fap/tables.test.cpp
   fap/fapu.test.cpp
   face/deform.test.cpp
-  face/gltf_io.test.cpp)
+  face/gltf_io.test.cpp
+  face/alloc.test.cpp)
 target_link_libraries(toon_tests PRIVATE toon::fap toon::face doctest::doctest toon_options)
 # Reference-vs-fast tests reach the modules' private headers.
 target_include_directories(toon_tests PRIVATE ${PROJECT_SOURCE_DIR}/fap/src)

@@ -151,21 +151,6 @@ void propagateRun(const ObjectRig& o, const Run& run, glm::vec3 a, glm::vec3 b, 
   }
 }
 
-// p ← m·p + t for every point, vectorised like propagateRun.
-void rotateAll(const glm::mat3& m, glm::vec3 t, std::vector<glm::vec3>& points) {
-  float* __restrict p = &points[0].x;
-  const int n = static_cast<int>(points.size());
-  const float m00 = m[0][0], m01 = m[0][1], m02 = m[0][2], m10 = m[1][0], m11 = m[1][1];
-  const float m12 = m[1][2], m20 = m[2][0], m21 = m[2][1], m22 = m[2][2];
-  const float tx = t.x, ty = t.y, tz = t.z;
-  for (int i = 0; i < n; ++i) {
-    const float x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
-    p[3 * i + 0] = m00 * x + m10 * y + m20 * z + tx;
-    p[3 * i + 1] = m01 * x + m11 * y + m21 * z + ty;
-    p[3 * i + 2] = m02 * x + m12 * y + m22 * z + tz;
-  }
-}
-
 // dst = m·src + t for every point, over plain floats so that it vectorises.
 void rigidCopy(const glm::mat3& m, glm::vec3 t, const std::vector<glm::vec3>& src,
                std::vector<glm::vec3>& dst_points) {
@@ -183,6 +168,19 @@ void rigidCopy(const glm::mat3& m, glm::vec3 t, const std::vector<glm::vec3>& sr
   }
 }
 
+// A rigid object's positions m·rest + t and normals m·n; an exact copy where `copy` says the
+// transform is the identity, so that a neutral frame gives the rest pose back bit for bit.
+void moveRigidly(const glm::mat3& m, glm::vec3 t, bool copy, const ObjectRig& o,
+                 std::vector<glm::vec3>& out, std::vector<glm::vec3>* nrm) {
+  if (copy) {
+    std::copy(o.rest.begin(), o.rest.end(), out.begin());
+    if (nrm) std::copy(o.rest_normals.begin(), o.rest_normals.end(), nrm->begin());
+    return;
+  }
+  rigidCopy(m, t, o.rest, out);
+  if (nrm) rigidCopy(m, glm::vec3(0), o.rest_normals, *nrm);
+}
+
 // sin and cos of |a| <= pi/2 by their Taylor series to the 11th and 12th power (error below
 // 1e-7), so that the lid loop vectorises where the library's sinf would not.
 inline void sinCos(float a, float& s, float& c) {
@@ -191,21 +189,26 @@ inline void sinCos(float a, float& s, float& c) {
   c = 1 - a2 / 2 * (1 - a2 / 12 * (1 - a2 / 30 * (1 - a2 / 56 * (1 - a2 / 90 * (1 - a2 / 132)))));
 }
 
-// An eyelid's vertices turned about +X through the eye's centre by angle × their weight.
-void turnLid(glm::vec3 centre, float angle, const std::vector<float>& weight,
-             const std::vector<glm::vec3>& rest, std::vector<glm::vec3>& out) {
+// An eyelid's vertices turned about +X through the eye's centre by angle × their weight, then
+// moved with the head (m, t).
+void turnLid(glm::vec3 centre, float angle, const std::vector<float>& weight, const glm::mat3& m,
+             glm::vec3 t, const std::vector<glm::vec3>& rest, std::vector<glm::vec3>& out) {
   const float* __restrict p = &rest[0].x;
   const float* __restrict w = weight.data();
   float* __restrict q = &out[0].x;
   const int n = static_cast<int>(rest.size());
   const float cy = centre.y, cz = centre.z;
+  const float m00 = m[0][0], m01 = m[0][1], m02 = m[0][2], m10 = m[1][0], m11 = m[1][1];
+  const float m12 = m[1][2], m20 = m[2][0], m21 = m[2][1], m22 = m[2][2];
+  const float tx = t.x, ty = t.y, tz = t.z;
   for (int i = 0; i < n; ++i) {
     float s, c;
     sinCos(std::clamp(angle * w[i], -1.5707963f, 1.5707963f), s, c);
     const float y = p[3 * i + 1] - cy, z = p[3 * i + 2] - cz;
-    q[3 * i + 0] = p[3 * i];
-    q[3 * i + 1] = cy + y * c - z * s;
-    q[3 * i + 2] = cz + y * s + z * c;
+    const float x1 = p[3 * i], y1 = cy + y * c - z * s, z1 = cz + y * s + z * c;
+    q[3 * i + 0] = m00 * x1 + m10 * y1 + m20 * z1 + tx;
+    q[3 * i + 1] = m01 * x1 + m11 * y1 + m21 * z1 + ty;
+    q[3 * i + 2] = m02 * x1 + m12 * y1 + m22 * z1 + tz;
   }
 }
 
@@ -257,9 +260,6 @@ void deform(const Rig& rig, const fap::Frame& frame, Pose& pose, bool normals) {
     const ObjectRig& o = rig.objects[oi];
     std::vector<glm::vec3>& out = pose.positions[oi];
     std::vector<glm::vec3>& nrm = pose.normals[oi];
-    const size_t n = o.rest.size();
-    // Set where the object's own motion leaves the head's rotation still to do.
-    bool turn_with_head = true;
     switch (o.motion) {
       case ObjectMotion::propagated:
       case ObjectMotion::tongue: {
@@ -275,10 +275,10 @@ void deform(const Rig& rig, const fap::Frame& frame, Pose& pose, bool normals) {
           }
         }
         if (normals) deformedNormals(o, out, head.m, nrm);
-        turn_with_head = false;
         break;
       }
       case ObjectMotion::eyeball: {
+        // head(move + r·(p − centre)) as one rigid transform; then the pupil dilates if asked.
         const EyeRig& eye = rig.eyes[static_cast<size_t>(o.side)];
         const glm::mat3 r = eyeRotation(frame, o.side);
         const float thrust = static_cast<float>(
@@ -286,48 +286,33 @@ void deform(const Rig& rig, const fap::Frame& frame, Pose& pose, bool normals) {
             fap::unitSize(rig.units, fap::Fapu::es));
         const float scale = pupilScale(rig, frame, o.side);
         const glm::vec3 move = eye.centre + glm::vec3(0, 0, thrust);
-        if (r == glm::mat3(1.0f) && thrust == 0.0f && scale == 1.0f) {
-          std::copy(o.rest.begin(), o.rest.end(), out.begin());
-          if (normals) std::copy(o.rest_normals.begin(), o.rest_normals.end(), nrm.begin());
-          break;
-        }
-        // move + r·(p − centre), written as one rigid transform over plain floats; then the
-        // pupil's vertices dilate where asked.
-        rigidCopy(r, move - r * eye.centre, o.rest, out);
+        const glm::mat3 m = head.m * r;
+        const glm::vec3 t = head.m * (move - r * eye.centre) + head.t;
+        moveRigidly(m, t, head.identity && r == glm::mat3(1.0f) && thrust == 0.0f, o, out,
+                    normals ? &nrm : nullptr);
         if (scale != 1.0f) {
           for (uint32_t i : o.pupil_vertices)
-            out[i] = move + r * (dilated(eye, o.rest[i], scale) - eye.centre);
+            out[i] = m * dilated(eye, o.rest[i], scale) + t;
         }
-        if (normals) rigidCopy(r, glm::vec3(0), o.rest_normals, nrm);
         break;
       }
       case ObjectMotion::eyelid: {
         const EyeRig& eye = rig.eyes[static_cast<size_t>(o.side)];
         const float angle = lidAngle(rig, o, d);
         if (angle == 0.0f) {
-          std::copy(o.rest.begin(), o.rest.end(), out.begin());
-          if (normals) std::copy(o.rest_normals.begin(), o.rest_normals.end(), nrm.begin());
+          moveRigidly(head.m, head.t, head.identity, o, out, normals ? &nrm : nullptr);
           break;
         }
-        turnLid(eye.centre, angle, o.lid_weight, o.rest, out);
-        if (!head.identity) rotateAll(head.m, head.t, out);
+        turnLid(eye.centre, angle, o.lid_weight, head.m, head.t, o.rest, out);
         if (normals) deformedNormals(o, out, head.m, nrm);
-        turn_with_head = false;
         break;
       }
       case ObjectMotion::jaw:
-        for (size_t i = 0; i < n; ++i)
-          out[i] = o.rest[i] + jaw;
-        if (normals) std::copy(o.rest_normals.begin(), o.rest_normals.end(), nrm.begin());
+        moveRigidly(head.m, head.m * jaw + head.t, false, o, out, normals ? &nrm : nullptr);
         break;
       case ObjectMotion::fixed:
-        std::copy(o.rest.begin(), o.rest.end(), out.begin());
-        if (normals) std::copy(o.rest_normals.begin(), o.rest_normals.end(), nrm.begin());
+        moveRigidly(head.m, head.t, head.identity, o, out, normals ? &nrm : nullptr);
         break;
-    }
-    if (turn_with_head && !head.identity) {
-      rotateAll(head.m, head.t, out);
-      if (normals) rotateAll(head.m, glm::vec3(0), nrm);
     }
   }
 }
