@@ -12,8 +12,9 @@ add_executable(toon_tests
   fap/fapu.test.cpp
   face/deform.test.cpp
   face/gltf_io.test.cpp
-  face/alloc.test.cpp)
-target_link_libraries(toon_tests PRIVATE toon::fap toon::face doctest::doctest toon_options)
+  face/alloc.test.cpp
+  dialog/bot.test.cpp)
+target_link_libraries(toon_tests PRIVATE toon::fap toon::face toon::dialog doctest::doctest toon_options)
 # Reference-vs-fast tests reach the modules' private headers.
 target_include_directories(toon_tests PRIVATE ${PROJECT_SOURCE_DIR}/fap/src)
 target_compile_definitions(toon_tests PRIVATE

@@ -18,5 +18,6 @@ struct Command {
 const Command& fapCommand();
 const Command& benchCommand();
 const Command& faceCommand();
+const Command& botCommand();
 
 }  // namespace toon::cli

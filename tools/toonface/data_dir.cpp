@@ -14,4 +14,8 @@ std::vector<std::string> bundledFacePaths() {
   return {dataDir() + "/faces/models/pip.glb", dataDir() + "/faces/models/olli.glb"};
 }
 
+std::string bundledBotPath() {
+  return dataDir() + "/engine/dialog/bots/toon";
+}
+
 }  // namespace toon::cli

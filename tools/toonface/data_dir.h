@@ -1,4 +1,4 @@
-// Where the bundled data (faces/models/) is found at run time.
+// Where the bundled data (faces/models/, engine/dialog/bots/) is found at run time.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
@@ -13,5 +13,8 @@ std::string dataDir();
 
 // The bundled faces, pip first.
 std::vector<std::string> bundledFacePaths();
+
+// The bundled bot's folder.
+std::string bundledBotPath();
 
 }  // namespace toon::cli

@@ -11,8 +11,9 @@ namespace {
 
 using toon::cli::Command;
 
-std::array<const Command*, 3> allCommands() {
-  return {&toon::cli::fapCommand(), &toon::cli::faceCommand(), &toon::cli::benchCommand()};
+std::array<const Command*, 4> allCommands() {
+  return {&toon::cli::fapCommand(), &toon::cli::faceCommand(), &toon::cli::botCommand(),
+          &toon::cli::benchCommand()};
 }
 
 void printUsage() {

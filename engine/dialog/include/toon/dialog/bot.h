@@ -1,0 +1,104 @@
+// toon::dialog::Bot, an AIML 1.0.1 / 2.0 interpreter: loads a bot's AIML and side files, and
+// answers a session's input with text and, from <oob><emotion>, a mood for the face.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <cstdint>
+#include <ctime>
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace toon::dialog {
+
+// Bounds that keep any AIML from hanging or flooding the face; hitting one gives a notice.
+struct Limits {
+  int srai_depth = 48;          // nested <srai>
+  int srai_per_reply = 512;     // <srai> evaluations answering one input
+  int loop_iterations = 100;    // passes of a <condition> with <loop/>
+  size_t input_bytes = 2000;    // longer input is cut
+  size_t reply_bytes = 4000;    // longer replies are cut
+  size_t history = 16;          // inputs and replies kept for <that>, <input>, …
+  size_t match_steps = 200000;  // graph steps for one match (pathological patterns)
+};
+
+struct Options {
+  Limits limits;
+  // <learnf> writes its categories into this folder (learnf.aiml) and nowhere else; empty: refused.
+  std::string learnf_folder;
+  // Seed of the <random> choices; 0 draws one from the system.
+  uint32_t seed = 0;
+  // The time <date> and <interval> read; unset: the clock.
+  std::optional<std::time_t> now;
+};
+
+// A problem met while loading: the file, its 1-based line where known, and what is wrong.
+struct LoadProblem {
+  std::string file;
+  int line = 0;
+  std::string message;
+  std::string text() const;  // "file:line: message"
+};
+
+struct LoadReport {
+  size_t files = 0;
+  size_t categories = 0;  // categories added
+  size_t duplicates = 0;  // categories that replaced an earlier one with the same path
+  std::vector<std::string> duplicate_paths;  // "PATTERN <THAT> THAT <TOPIC> TOPIC (file:line)"
+  std::vector<LoadProblem> problems;
+};
+
+// A mood carried by <oob><emotion intensity="0.7">joy</emotion></oob>.
+struct Mood {
+  std::string emotion;     // lower case: joy, sadness, anger, fear, disgust, surprise, …
+  float intensity = 1.0f;  // 0..1
+};
+
+struct Reply {
+  std::string text;                  // what the face says: oob removed, spaces collapsed
+  std::optional<Mood> mood;          // the last mood the templates gave
+  std::vector<std::string> notices;  // limits hit, refused elements (each once per bot)
+};
+
+// One user's conversation: predicates and history.
+struct Session {
+  std::map<std::string, std::string> predicates;         // <set name>/<get name>, keys lower case
+  std::deque<std::string> requests;                      // whole inputs, newest first
+  std::deque<std::string> inputs;                        // input sentences, newest first
+  std::deque<std::string> responses;                     // whole replies, newest first
+  std::deque<std::vector<std::string>> reply_sentences;  // the replies' sentences, newest first
+  std::string id = "toonface-user";
+};
+
+class Bot {
+ public:
+  explicit Bot(Options options = {});
+  ~Bot();
+  Bot(Bot&&) noexcept;
+  Bot& operator=(Bot&&) noexcept;
+
+  // Loads a bot folder (aiml/, sets/, maps/, substitutions/, system/ or Program AB's
+  // aiml/ sets/ maps/ config/, or *.aiml anywhere below it) or one .aiml file. AIML files load
+  // in name order, later categories replacing earlier ones with the same path. A malformed file
+  // is reported with file:line and the rest still loads.
+  LoadReport load(const std::string& path);
+
+  // Answers one input line: normalised, split into sentences, each matched and answered in turn.
+  Reply respond(Session& session, std::string_view input);
+
+  size_t categoryCount() const;
+  // A bot property (<bot name>), or nullopt.
+  std::optional<std::string> property(const std::string& name) const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace toon::dialog

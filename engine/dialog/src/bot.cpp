@@ -1,0 +1,403 @@
+// Loading a bot and answering: the input pipeline of AIML 2.0.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "toon/dialog/bot.h"
+
+#include <pugixml.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "impl.h"
+#include "side_files.h"
+#include "text.h"
+
+namespace toon::dialog {
+namespace fs = std::filesystem;
+
+std::string LoadProblem::text() const {
+  return file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + message;
+}
+
+namespace {
+
+bool readFile(const std::string& path, std::string& out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  out.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return true;
+}
+
+std::string_view localName(const char* qualified) {
+  std::string_view n(qualified);
+  const size_t colon = n.find(':');
+  return colon == std::string_view::npos ? n : n.substr(colon + 1);
+}
+
+// Line numbers of increasing offsets, counted on from the last one asked.
+struct LineCounter {
+  const std::string& text;
+  size_t pos = 0;
+  int line = 1;
+  int at(ptrdiff_t offset) {
+    if (offset < 0) return 0;
+    const auto target = std::min(static_cast<size_t>(offset), text.size());
+    if (target < pos) {
+      pos = 0;
+      line = 1;
+    }
+    line += static_cast<int>(std::count(text.begin() + static_cast<ptrdiff_t>(pos),
+                                        text.begin() + static_cast<ptrdiff_t>(target), '\n'));
+    pos = target;
+    return line;
+  }
+};
+
+int lineOf(const std::string& text, ptrdiff_t offset) {
+  if (offset < 0) return 0;
+  const auto end = text.begin() + std::min<ptrdiff_t>(offset, static_cast<ptrdiff_t>(text.size()));
+  return 1 + static_cast<int>(std::count(text.begin(), end, '\n'));
+}
+
+std::string stem(const fs::path& p) {
+  return text::lower(p.stem().string());
+}
+
+}  // namespace
+
+std::string Bot::Impl::fitWords(std::string_view s) const {
+  std::string out;
+  out.reserve(s.size());
+  for (char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c >= 0x80 || (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z')) {
+      out += ch;
+    } else if (ch != '\'') {
+      out += ' ';
+    }
+  }
+  return text::collapse(out);
+}
+
+std::vector<std::string> Bot::Impl::sentences(std::string_view s) const {
+  std::vector<std::string> out;
+  size_t start = 0;
+  for (size_t i = 0; i < s.size();) {
+    size_t hit = 0;
+    for (const std::string& sp : splitters) {
+      if (!sp.empty() && s.compare(i, sp.size(), sp) == 0) {
+        hit = sp.size();
+        break;
+      }
+    }
+    if (hit == 0) {
+      ++i;
+      continue;
+    }
+    const std::string part = text::collapse(s.substr(start, i - start));
+    if (!part.empty()) out.push_back(part);
+    i += hit;
+    start = i;
+  }
+  const std::string last = text::collapse(s.substr(start));
+  if (!last.empty()) out.push_back(last);
+  return out;
+}
+
+void Bot::Impl::loadSideFile(const std::string& path, LoadReport& report) {
+  const fs::path p(path);
+  const std::string ext = text::lower(p.extension().string());
+  const std::string name = stem(p);
+  const std::string folder = text::lower(p.parent_path().filename().string());
+  std::string data;
+  if (!readFile(path, data)) {
+    report.problems.push_back({path, 0, "cannot be read"});
+    return;
+  }
+  Rows rows;
+  const bool json = ext == ".set" || ext == ".map" || ext == ".substitution" ||
+                    ext == ".properties" || ext == ".pdefaults";
+  if (json) {
+    std::string error;
+    int line = 0;
+    std::optional<Rows> parsed = parseJsonRows(data, error, line);
+    if (!parsed) {
+      report.problems.push_back({path, line, error + " (a JSON list of lists of strings)"});
+      return;
+    }
+    rows = std::move(*parsed);
+  } else {
+    const bool subst =
+        folder == "config" && (name == "normal" || name == "denormal" || name == "person" ||
+                               name == "person2" || name == "gender");
+    rows = parseTextRows(data, folder == "sets" ? 's' : subst ? 'u' : 'm');
+  }
+  ++report.files;
+  auto subs_for = [&](const std::string& n) -> Substitutions* {
+    if (n == "normal") return &normal;
+    if (n == "denormal") return &denormal;
+    if (n == "person") return &person;
+    if (n == "person2") return &person2;
+    if (n == "gender") return &gender;
+    return nullptr;
+  };
+  if (ext == ".set" || (ext == ".txt" && folder == "sets")) {
+    WordSet& set = sets[name];
+    for (const auto& row : rows) {
+      if (row.empty()) continue;
+      const std::string phrase = text::upper(fitWords(text::join(row)));
+      if (phrase.empty()) continue;
+      set.max_words = std::max(set.max_words, text::words(phrase).size());
+      set.phrases.insert(phrase);
+    }
+  } else if (ext == ".map" || (ext == ".txt" && folder == "maps")) {
+    auto& map = maps[name];
+    for (const auto& row : rows) {
+      if (row.size() >= 2) map[text::upper(text::collapse(row[0]))] = row[1];
+    }
+  } else if (Substitutions* subs = subs_for(name); subs != nullptr) {
+    for (const auto& row : rows) {
+      if (row.size() >= 2) subs->add(row[0], row[1]);
+    }
+  } else if (ext == ".properties" || (ext == ".txt" && name == "properties")) {
+    for (const auto& row : rows) {
+      if (row.size() >= 2) properties[text::lower(row[0])] = row[1];
+    }
+    if (auto it = properties.find("sentence-splitters"); it != properties.end()) {
+      splitters.clear();
+      for (size_t i = 0; i < it->second.size();) {
+        size_t len = 1;
+        const auto b = static_cast<unsigned char>(it->second[i]);
+        if (b >= 0xf0)
+          len = 4;
+        else if (b >= 0xe0)
+          len = 3;
+        else if (b >= 0xc0)
+          len = 2;
+        splitters.push_back(it->second.substr(i, len));
+        i += len;
+      }
+    }
+  } else if (ext == ".pdefaults" || (ext == ".txt" && name == "pdefaults")) {
+    for (const auto& row : rows) {
+      if (row.size() >= 2) predicate_defaults[text::lower(row[0])] = row[1];
+    }
+  } else {
+    --report.files;
+  }
+}
+
+namespace {
+
+// A pattern, that or topic element as tokens: words upper case, <set> and <bot> resolved.
+std::vector<std::string> patternOf(const pugi::xml_node& el, const Bot::Impl& bot) {
+  std::string s;
+  for (pugi::xml_node c = el.first_child(); c; c = c.next_sibling()) {
+    if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
+      s += " ";
+      s += c.value();
+      s += " ";
+    } else if (c.type() == pugi::node_element) {
+      const std::string_view name = localName(c.name());
+      if (name == "set") {
+        s += " <set>" + text::lower(text::collapse(c.text().get())) + " ";
+      } else if (name == "bot") {
+        auto it = bot.properties.find(text::lower(c.attribute("name").value()));
+        s += " " +
+             (it != bot.properties.end() ? bot.fitWords(it->second) : std::string("UNKNOWN")) + " ";
+      } else {
+        s += " " + std::string(c.text().get()) + " ";
+      }
+    }
+  }
+  std::vector<std::string> out;
+  for (const std::string& w : text::words(s)) {
+    if (w.rfind("<set>", 0) == 0) {
+      out.push_back(w);
+    } else if (w == "*" || w == "_" || w == "#" || w == "^") {
+      out.push_back(w);
+    } else if (w[0] == '$') {
+      const std::string rest = bot.fitWords(w.substr(1));
+      if (!rest.empty()) out.push_back("$" + text::upper(rest));
+    } else {
+      for (const std::string& part : text::words(bot.fitWords(w)))
+        out.push_back(text::upper(part));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void Bot::Impl::loadAiml(const std::string& path, LoadReport& report) {
+  std::string data;
+  if (!readFile(path, data)) {
+    report.problems.push_back({path, 0, "cannot be read"});
+    return;
+  }
+  pugi::xml_document doc;
+  const pugi::xml_parse_result parsed = doc.load_buffer(
+      data.data(), data.size(), pugi::parse_default | pugi::parse_ws_pcdata, pugi::encoding_auto);
+  if (!parsed) {
+    report.problems.push_back(
+        {path, lineOf(data, parsed.offset),
+         std::string("not well-formed XML: ") + parsed.description() + "; file skipped"});
+    return;
+  }
+  pugi::xml_node root = doc.document_element();
+  if (localName(root.name()) != "aiml") {
+    report.problems.push_back(
+        {path, 1, "the root element is <" + std::string(root.name()) + ">, not <aiml>"});
+    return;
+  }
+  ++report.files;
+  LineCounter lines{data};
+  auto add = [&](const pugi::xml_node& cat, const std::vector<std::string>& outer_topic) {
+    std::vector<std::string> pattern, that, topic = outer_topic;
+    pugi::xml_node tmpl;
+    bool has_pattern = false;
+    for (pugi::xml_node part = cat.first_child(); part; part = part.next_sibling()) {
+      if (part.type() != pugi::node_element) continue;
+      const std::string_view name = localName(part.name());
+      if (name == "pattern") {
+        pattern = patternOf(part, *this);
+        has_pattern = true;
+      } else if (name == "that") {
+        that = patternOf(part, *this);
+      } else if (name == "topic") {
+        topic = patternOf(part, *this);
+      } else if (name == "template") {
+        tmpl = part;
+      }
+    }
+    const int line = lines.at(cat.offset_debug());
+    if (!has_pattern || !tmpl) {
+      report.problems.push_back(
+          {path, line, "a <category> without <pattern> or <template>; skipped"});
+      return;
+    }
+    const int replaced = addCategory(pattern, that, topic, templateTree(tmpl), path, line);
+    if (replaced >= 0) {
+      ++report.duplicates;
+      report.duplicate_paths.push_back(categories[static_cast<size_t>(replaced)].path + " (" + path + ":" +
+                                       std::to_string(line) + ")");
+    }
+    ++report.categories;
+  };
+  for (pugi::xml_node el = root.first_child(); el; el = el.next_sibling()) {
+    if (el.type() != pugi::node_element) continue;
+    const std::string_view name = localName(el.name());
+    if (name == "category") {
+      add(el, {});
+    } else if (name == "topic") {
+      std::vector<std::string> topic;
+      for (const std::string& w : text::words(fitWords(el.attribute("name").value()))) {
+        topic.push_back(text::upper(w));
+      }
+      for (const std::string& w : text::words(el.attribute("name").value())) {
+        if (w == "*" || w == "_" || w == "#" || w == "^") {
+          topic.clear();
+          for (const std::string& t : text::words(el.attribute("name").value())) {
+            topic.push_back(
+                t == "*" || t == "_" || t == "#" || t == "^" ? t : text::upper(fitWords(t)));
+          }
+          break;
+        }
+      }
+      for (pugi::xml_node cat = el.child("category"); cat; cat = cat.next_sibling("category"))
+        add(cat, topic);
+    }
+  }
+}
+
+Bot::Bot(Options options) : impl_(std::make_unique<Impl>()) {
+  impl_->options = std::move(options);
+  impl_->rng.seed(impl_->options.seed != 0 ? impl_->options.seed : std::random_device{}());
+}
+Bot::~Bot() = default;
+Bot::Bot(Bot&&) noexcept = default;
+Bot& Bot::operator=(Bot&&) noexcept = default;
+
+LoadReport Bot::load(const std::string& path) {
+  LoadReport report;
+  std::error_code ec;
+  if (fs::is_regular_file(path, ec)) {
+    impl_->loadAiml(path, report);
+    return report;
+  }
+  if (!fs::is_directory(path, ec)) {
+    report.problems.push_back({path, 0, "no such file or folder"});
+    return report;
+  }
+  std::vector<std::string> aiml, side;
+  for (auto it = fs::recursive_directory_iterator(
+           path, fs::directory_options::skip_permission_denied, ec);
+       it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    if (ec) break;
+    if (!it->is_regular_file(ec)) continue;
+    const std::string ext = text::lower(it->path().extension().string());
+    if (ext == ".aiml") {
+      aiml.push_back(it->path().string());
+    } else if (ext == ".set" || ext == ".map" || ext == ".substitution" || ext == ".properties" ||
+               ext == ".pdefaults" || ext == ".txt") {
+      side.push_back(it->path().string());
+    }
+  }
+  std::sort(aiml.begin(), aiml.end());
+  std::sort(side.begin(), side.end());
+  // Side files first: patterns read bot properties and sets.
+  for (const std::string& f : side)
+    impl_->loadSideFile(f, report);
+  for (const std::string& f : aiml)
+    impl_->loadAiml(f, report);
+  if (aiml.empty()) report.problems.push_back({path, 0, "holds no .aiml files"});
+  return report;
+}
+
+Reply Bot::respond(Session& session, std::string_view input) {
+  Impl& b = *impl_;
+  Reply reply;
+  Eval ev{b, session, reply};
+  std::string in = text::sanitised(input);
+  if (in.size() > b.options.limits.input_bytes) {
+    in = std::string(text::cutUtf8(in, b.options.limits.input_bytes));
+    reply.notices.push_back("input longer than " + std::to_string(b.options.limits.input_bytes) +
+                            " bytes; the rest was ignored (limit)");
+  }
+  const size_t keep = b.options.limits.history;
+  session.requests.push_front(text::collapse(in));
+  if (session.requests.size() > keep) session.requests.pop_back();
+  std::string out;
+  for (const std::string& sentence : b.sentences(b.normal.apply(in))) {
+    const std::string fitted = b.fitWords(sentence);
+    if (fitted.empty()) continue;
+    session.inputs.push_front(fitted);
+    if (session.inputs.size() > keep) session.inputs.pop_back();
+    const std::string answer_text = text::collapse(answer(ev, fitted, 0));
+    if (!answer_text.empty()) out += (out.empty() ? "" : " ") + answer_text;
+  }
+  reply.text = text::collapse(out);
+  if (reply.text.size() > b.options.limits.reply_bytes) {
+    reply.text = std::string(text::cutUtf8(reply.text, b.options.limits.reply_bytes));
+    reply.notices.push_back("reply longer than " + std::to_string(b.options.limits.reply_bytes) +
+                            " bytes; cut (limit)");
+  }
+  session.responses.push_front(reply.text);
+  session.reply_sentences.push_front(b.sentences(reply.text));
+  if (session.responses.size() > keep) session.responses.pop_back();
+  if (session.reply_sentences.size() > keep) session.reply_sentences.pop_back();
+  return reply;
+}
+
+size_t Bot::categoryCount() const {
+  return impl_->live_categories;
+}
+
+std::optional<std::string> Bot::property(const std::string& name) const {
+  auto it = impl_->properties.find(text::lower(name));
+  if (it == impl_->properties.end()) return std::nullopt;
+  return it->second;
+}
+
+}  // namespace toon::dialog

@@ -1,0 +1,553 @@
+// Template evaluation: every AIML 2.0 element the interpreter supports.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+
+#include "impl.h"
+#include "text.h"
+
+namespace toon::dialog {
+namespace {
+
+struct Ctx {
+  const Match& m;
+  std::map<std::string, std::string> vars;  // <set var>/<get var>, this category only
+  int depth;
+};
+
+std::string eval(const TNode& n, Eval& ev, Ctx& c);
+
+std::string evalAll(const std::vector<TNode>& nodes, Eval& ev, Ctx& c) {
+  std::string out;
+  for (const TNode& n : nodes)
+    out += eval(n, ev, c);
+  return out;
+}
+
+const Attr* findAttr(const TNode& n, std::string_view name) {
+  for (const Attr& a : n.attrs) {
+    if (a.name == name) return &a;
+  }
+  return nullptr;
+}
+
+std::optional<std::string> attr(const TNode& n, std::string_view name, Eval& ev, Ctx& c) {
+  const Attr* a = findAttr(n, name);
+  if (a == nullptr) return std::nullopt;
+  return a->dynamic ? text::collapse(evalAll(a->nodes, ev, c)) : a->literal;
+}
+
+int indexAttr(const TNode& n, Eval& ev, Ctx& c, int fallback = 1) {
+  const std::optional<std::string> s = attr(n, "index", ev, c);
+  if (!s) return fallback;
+  const int v = std::atoi(s->c_str());
+  return v >= 1 ? v : fallback;
+}
+
+void notice(Eval& ev, const std::string& what) {
+  if (std::find(ev.reply.notices.begin(), ev.reply.notices.end(), what) == ev.reply.notices.end()) {
+    ev.reply.notices.push_back(what);
+  }
+}
+
+std::string defaultOf(const Bot::Impl& bot, const char* property) {
+  auto it = bot.properties.find(property);
+  return it != bot.properties.end() ? it->second : "unknown";
+}
+
+std::string predicate(Eval& ev, const std::string& name) {
+  const std::string key = text::lower(name);
+  if (auto it = ev.session.predicates.find(key); it != ev.session.predicates.end())
+    return it->second;
+  if (auto it = ev.bot.predicate_defaults.find(key); it != ev.bot.predicate_defaults.end())
+    return it->second;
+  return defaultOf(ev.bot, "default-get");
+}
+
+// A condition's value: "*" means bound; else the same words, case aside.
+bool conditionHolds(const std::string& actual, bool bound, const std::string& value) {
+  if (text::collapse(value) == "*") return bound;
+  return text::upper(text::collapse(actual)) == text::upper(text::collapse(value));
+}
+
+struct Binding {
+  std::string value;
+  bool bound = false;
+};
+
+Binding lookup(const TNode& n, Eval& ev, Ctx& c) {
+  if (std::optional<std::string> var = attr(n, "var", ev, c)) {
+    auto it = c.vars.find(text::lower(*var));
+    if (it == c.vars.end()) return {defaultOf(ev.bot, "default-get"), false};
+    return {it->second, true};
+  }
+  if (std::optional<std::string> name = attr(n, "name", ev, c)) {
+    const std::string key = text::lower(*name);
+    if (auto it = ev.session.predicates.find(key); it != ev.session.predicates.end())
+      return {it->second, true};
+    return {predicate(ev, key), false};
+  }
+  return {"", false};
+}
+
+bool hasLoop(const TNode& li) {
+  for (const TNode& ch : li.children) {
+    if (ch.tag == Tag::loop) return true;
+  }
+  return false;
+}
+
+std::string condition(const TNode& n, Eval& ev, Ctx& c) {
+  const bool named = findAttr(n, "name") != nullptr || findAttr(n, "var") != nullptr;
+  // Form 1: name and value on the element.
+  if (named && findAttr(n, "value") != nullptr) {
+    const Binding b = lookup(n, ev, c);
+    return conditionHolds(b.value, b.bound, *attr(n, "value", ev, c)) ? evalAll(n.children, ev, c)
+                                                                      : "";
+  }
+  // Forms 2 and 3: the first <li> that holds; <loop/> in it evaluates the condition again.
+  std::string out;
+  for (int pass = 0;; ++pass) {
+    if (pass == ev.bot.options.limits.loop_iterations) {
+      notice(ev, "a <condition> looped " + std::to_string(pass) + " times; stopped (limit)");
+      return out;
+    }
+    const TNode* chosen = nullptr;
+    for (const TNode& li : n.children) {
+      if (li.tag != Tag::li) continue;
+      const bool li_named = findAttr(li, "name") != nullptr || findAttr(li, "var") != nullptr;
+      const std::optional<std::string> value = attr(li, "value", ev, c);
+      if (!value) {  // the default item
+        chosen = &li;
+        break;
+      }
+      const Binding b = li_named ? lookup(li, ev, c) : (named ? lookup(n, ev, c) : Binding{});
+      if ((li_named || named) && conditionHolds(b.value, b.bound, *value)) {
+        chosen = &li;
+        break;
+      }
+    }
+    if (chosen == nullptr) return out;
+    out += evalAll(chosen->children, ev, c);
+    if (!hasLoop(*chosen)) return out;
+  }
+}
+
+std::string starOf(const std::vector<std::string>& stars, int index) {
+  return index >= 1 && static_cast<size_t>(index) <= stars.size()
+             ? stars[static_cast<size_t>(index - 1)]
+             : "";
+}
+
+// Content, or <star/> where the element is empty (person, person2, gender, sr).
+std::string contentOrStar(const TNode& n, Eval& ev, Ctx& c) {
+  if (n.children.empty()) return starOf(c.m.stars, 1);
+  return evalAll(n.children, ev, c);
+}
+
+// A strftime format, from a Java SimpleDateFormat one where `java` (its common letters).
+std::string strftimeFormat(std::string format, bool java) {
+  if (java) {
+    static const std::pair<const char*, const char*> kJava[] = {
+        {"yyyy", "%Y"}, {"yy", "%y"}, {"MMMM", "%B"}, {"MMM", "%b"}, {"MM", "%m"},
+        {"dd", "%d"},   {"d", "%e"},  {"EEEE", "%A"}, {"EEE", "%a"}, {"HH", "%H"},
+        {"hh", "%I"},   {"mm", "%M"}, {"ss", "%S"},   {"a", "%p"}};
+    std::string out;
+    for (size_t i = 0; i < format.size();) {
+      bool done = false;
+      for (auto [j, c] : kJava) {
+        if (format.compare(i, std::strlen(j), j) == 0) {
+          out += c;
+          i += std::strlen(j);
+          done = true;
+          break;
+        }
+      }
+      if (!done) out += format[i++];
+    }
+    format = out;
+  }
+  return format;
+}
+
+std::string formatTime(std::time_t t, const std::string& format, bool java) {
+  const std::string f = strftimeFormat(format, java);
+  std::tm tm{};
+  localtime_r(&t, &tm);
+  char buf[256];
+  // The format comes from the AIML author by design; strftime only formats, it reads no arguments.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wformat-nonliteral"
+  const size_t n = std::strftime(buf, sizeof buf, f.c_str(), &tm);
+#pragma GCC diagnostic pop
+  return std::string(buf, n);
+}
+
+std::string plural(const std::string& w) {
+  if (w.empty()) return w;
+  const std::string u = text::lower(w);
+  if (u.size() > 1 && u.back() == 'y' &&
+      std::string("aeiou").find(u[u.size() - 2]) == std::string::npos) {
+    return w.substr(0, w.size() - 1) + "ies";
+  }
+  if (u.back() == 's' || u.back() == 'x' || u.back() == 'z' ||
+      (u.size() > 1 && (u.substr(u.size() - 2) == "ch" || u.substr(u.size() - 2) == "sh"))) {
+    return w + "es";
+  }
+  return w + "s";
+}
+
+std::string singular(const std::string& w) {
+  const std::string u = text::lower(w);
+  if (u.size() > 3 && u.substr(u.size() - 3) == "ies") return w.substr(0, w.size() - 3) + "y";
+  if (u.size() > 2 && (u.substr(u.size() - 2) == "es") &&
+      (u.size() > 3 &&
+       (u[u.size() - 3] == 's' || u[u.size() - 3] == 'x' || u[u.size() - 3] == 'h'))) {
+    return w.substr(0, w.size() - 2);
+  }
+  if (u.size() > 1 && u.back() == 's') return w.substr(0, w.size() - 1);
+  return w;
+}
+
+std::string mapLookup(const TNode& n, Eval& ev, Ctx& c) {
+  const std::string name = text::lower(attr(n, "name", ev, c).value_or(""));
+  const std::string key = text::collapse(evalAll(n.children, ev, c));
+  if (name == "successor" || name == "predecessor") {
+    char* end = nullptr;
+    const long long v = std::strtoll(key.c_str(), &end, 10);
+    if (end != key.c_str() && *end == '\0')
+      return std::to_string(name == "successor" ? v + 1 : v - 1);
+  }
+  if (auto it = ev.bot.maps.find(name); it != ev.bot.maps.end()) {
+    if (auto v = it->second.find(text::upper(key)); v != it->second.end()) return v->second;
+  }
+  if (name == "plural") return plural(key);
+  if (name == "singular") return singular(key);
+  return defaultOf(ev.bot, "default-map");
+}
+
+// The text of a learned category's part: words, with <eval> evaluated now.
+std::string partText(const TNode& part, Eval& ev, Ctx& c) {
+  std::string out;
+  for (const TNode& ch : part.children) {
+    if (ch.tag == Tag::text) {
+      out += ch.text;
+    } else if (ch.tag == Tag::eval) {
+      out += " " + ev.bot.fitWords(evalAll(ch.children, ev, c)) + " ";
+    } else if (ch.tag == Tag::set || ch.tag == Tag::unknown) {
+      out += " <set>" + text::collapse(evalAll(ch.children, ev, c)) + " ";
+    } else if (ch.tag == Tag::bot) {
+      out += " " +
+             ev.bot.fitWords(ev.bot.properties[text::lower(attr(ch, "name", ev, c).value_or(""))]) +
+             " ";
+    }
+  }
+  return out;
+}
+
+// A template copied for a learned category: <eval> parts evaluated now, the rest kept.
+TNode frozen(const TNode& n, Eval& ev, Ctx& c) {
+  if (n.tag == Tag::eval) {
+    TNode t;
+    t.tag = Tag::text;
+    t.text = evalAll(n.children, ev, c);
+    return t;
+  }
+  TNode copy = n;
+  copy.children.clear();
+  for (const TNode& ch : n.children)
+    copy.children.push_back(frozen(ch, ev, c));
+  return copy;
+}
+
+std::vector<std::string> patternTokens(const std::string& s, const Bot::Impl& bot) {
+  std::vector<std::string> out;
+  for (const std::string& w : text::words(s)) {
+    if (w == "<set>") continue;
+    out.push_back(w.rfind("<set>", 0) == 0 ? w : text::upper(bot.fitWords(w).empty() ? w : w));
+  }
+  return out;
+}
+
+std::string learn(const TNode& n, Eval& ev, Ctx& c, bool to_file) {
+  for (const TNode& cat : n.children) {
+    if (cat.tag != Tag::category) continue;
+    std::vector<std::string> pattern, that, topic;
+    TNode tmpl;
+    tmpl.tag = Tag::template_;
+    for (const TNode& part : cat.children) {
+      if (part.tag == Tag::pattern) pattern = patternTokens(partText(part, ev, c), ev.bot);
+      if (part.tag == Tag::that) that = patternTokens(partText(part, ev, c), ev.bot);
+      if (part.tag == Tag::topic) topic = patternTokens(partText(part, ev, c), ev.bot);
+      if (part.tag == Tag::template_) {
+        for (const TNode& ch : part.children)
+          tmpl.children.push_back(frozen(ch, ev, c));
+      }
+    }
+    if (pattern.empty()) continue;
+    if (to_file) {
+      std::string xml = "<category><pattern>" + text::join(pattern) + "</pattern>";
+      if (!that.empty()) xml += "<that>" + text::join(that) + "</that>";
+      xml +=
+          "<template>" + text::collapse(evalAll(tmpl.children, ev, c)) + "</template></category>";
+      ev.bot.learnf_categories.push_back(xml);
+    }
+    ev.bot.addCategory(pattern, that, topic, std::move(tmpl), "<learn>", 0);
+  }
+  if (to_file) {
+    const std::string path = ev.bot.options.learnf_folder + "/learnf.aiml";
+    const std::string tmp = path + ".tmp";
+    {
+      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+      out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<aiml version=\"2.0\">\n";
+      for (const std::string& x : ev.bot.learnf_categories)
+        out << x << "\n";
+      out << "</aiml>\n";
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) notice(ev, "<learnf> could not write " + path);
+  }
+  return "";
+}
+
+std::string oob(const TNode& n, Eval& ev, Ctx& c) {
+  for (const TNode& ch : n.children) {
+    if (ch.tag != Tag::unknown || text::lower(ch.text) != "emotion") continue;
+    Mood mood;
+    mood.emotion = text::lower(text::collapse(evalAll(ch.children, ev, c)));
+    if (const std::optional<std::string> s = attr(ch, "intensity", ev, c)) {
+      const double v = std::atof(s->c_str());
+      mood.intensity = static_cast<float>(std::clamp(v > 1.0 ? v / 100.0 : v, 0.0, 1.0));
+    }
+    if (!mood.emotion.empty()) ev.reply.mood = mood;
+  }
+  return "";  // out of band: never spoken
+}
+
+std::string eval(const TNode& n, Eval& ev, Ctx& c) {
+  Bot::Impl& bot = ev.bot;
+  Session& s = ev.session;
+  switch (n.tag) {
+    case Tag::text:
+      return n.text;
+    case Tag::unknown:
+      if (n.text == "br") return " ";
+      return evalAll(n.children, ev, c);  // kept as their text; the tag itself is not spoken
+    case Tag::template_:
+    case Tag::li:
+    case Tag::eval:
+      return evalAll(n.children, ev, c);
+    case Tag::star:
+      return starOf(c.m.stars, indexAttr(n, ev, c));
+    case Tag::thatstar:
+      return starOf(c.m.thatstars, indexAttr(n, ev, c));
+    case Tag::topicstar:
+      return starOf(c.m.topicstars, indexAttr(n, ev, c));
+    case Tag::srai:
+      return answer(ev, bot.fitWords(evalAll(n.children, ev, c)), c.depth + 1);
+    case Tag::sr:
+      return answer(ev, bot.fitWords(starOf(c.m.stars, 1)), c.depth + 1);
+    case Tag::get:
+      return lookup(n, ev, c).value;
+    case Tag::set: {
+      const std::string value = text::collapse(evalAll(n.children, ev, c));
+      if (std::optional<std::string> var = attr(n, "var", ev, c)) {
+        if (value.empty()) {
+          c.vars.erase(text::lower(*var));
+        } else {
+          c.vars[text::lower(*var)] = value;
+        }
+      } else if (std::optional<std::string> name = attr(n, "name", ev, c)) {
+        if (value.empty()) {
+          s.predicates.erase(text::lower(*name));
+        } else {
+          s.predicates[text::lower(*name)] = value;
+        }
+      }
+      return value;
+    }
+    case Tag::think:
+      evalAll(n.children, ev, c);
+      return "";
+    case Tag::random: {
+      std::vector<const TNode*> items;
+      for (const TNode& ch : n.children) {
+        if (ch.tag == Tag::li) items.push_back(&ch);
+      }
+      if (items.empty()) return "";
+      std::uniform_int_distribution<size_t> pick(0, items.size() - 1);
+      return evalAll(items[pick(bot.rng)]->children, ev, c);
+    }
+    case Tag::condition:
+      return condition(n, ev, c);
+    case Tag::loop:
+      return "";
+    case Tag::person:
+      return bot.person.apply(contentOrStar(n, ev, c));
+    case Tag::person2:
+      return bot.person2.apply(contentOrStar(n, ev, c));
+    case Tag::gender:
+      return bot.gender.apply(contentOrStar(n, ev, c));
+    case Tag::formal:
+      return text::formalCase(evalAll(n.children, ev, c));
+    case Tag::uppercase:
+      return text::upper(evalAll(n.children, ev, c));
+    case Tag::lowercase:
+      return text::lower(evalAll(n.children, ev, c));
+    case Tag::sentence:
+      return text::sentenceCase(text::collapse(evalAll(n.children, ev, c)));
+    case Tag::explode: {
+      std::string out;
+      for (char ch : evalAll(n.children, ev, c)) {
+        if (text::isBlank(ch)) continue;
+        if (!out.empty() && (static_cast<unsigned char>(ch) & 0xc0) != 0x80) out += ' ';
+        out += ch;
+      }
+      return out;
+    }
+    case Tag::normalize:
+      return bot.normal.apply(evalAll(n.children, ev, c));
+    case Tag::denormalize:
+      return bot.denormal.apply(evalAll(n.children, ev, c));
+    case Tag::first: {
+      const auto w = text::words(evalAll(n.children, ev, c));
+      return w.empty() ? "NIL" : w[0];
+    }
+    case Tag::rest: {
+      const auto w = text::words(evalAll(n.children, ev, c));
+      return w.size() < 2 ? "NIL" : text::join(w, 1);
+    }
+    case Tag::date: {
+      const std::time_t now = bot.options.now.value_or(std::time(nullptr));
+      if (std::optional<std::string> f = attr(n, "format", ev, c))
+        return formatTime(now, *f, false);
+      if (std::optional<std::string> f = attr(n, "jformat", ev, c))
+        return formatTime(now, *f, true);
+      return formatTime(now, "%A, %B %e, %Y", false);
+    }
+    case Tag::interval: {
+      std::string format = attr(n, "format", ev, c).value_or("%B %d, %Y");
+      if (std::optional<std::string> jf = attr(n, "jformat", ev, c))
+        format = strftimeFormat(*jf, true);
+      auto parse = [&](const std::optional<std::string>& v) -> std::optional<std::time_t> {
+        if (!v) return std::nullopt;
+        std::tm tm{};
+        const char* end = strptime(v->c_str(), format.c_str(), &tm);
+        if (end == nullptr) return std::nullopt;
+        tm.tm_isdst = -1;
+        return std::mktime(&tm);
+      };
+      const std::optional<std::time_t> from = parse(attr(n, "from", ev, c));
+      const std::optional<std::time_t> to = parse(attr(n, "to", ev, c));
+      if (!from || !to) return "unknown";
+      const double seconds = std::difftime(*to, *from);
+      const std::string style = attr(n, "style", ev, c).value_or("days");
+      const double unit = style == "years"     ? 365.2425 * 86400
+                          : style == "months"  ? 30.436875 * 86400
+                          : style == "weeks"   ? 7 * 86400.0
+                          : style == "hours"   ? 3600.0
+                          : style == "minutes" ? 60.0
+                          : style == "seconds" ? 1.0
+                                               : 86400.0;
+      return std::to_string(static_cast<long long>(std::floor(seconds / unit)));
+    }
+    case Tag::size:
+      return std::to_string(bot.live_categories);
+    case Tag::version:
+      return "0.1";
+    case Tag::program:
+      return "toonface AIML 2.0 interpreter 0.1";
+    case Tag::id:
+      return s.id;
+    case Tag::vocabulary:
+      return std::to_string(bot.word_ids.size());
+    case Tag::input: {
+      const auto i = static_cast<size_t>(indexAttr(n, ev, c));
+      return i <= s.inputs.size() ? s.inputs[i - 1] : "";
+    }
+    case Tag::request: {
+      const auto i = static_cast<size_t>(indexAttr(n, ev, c));
+      return i <= s.requests.size() ? s.requests[i - 1] : "";
+    }
+    case Tag::response: {
+      const auto i = static_cast<size_t>(indexAttr(n, ev, c));
+      return i <= s.responses.size() ? s.responses[i - 1] : "";
+    }
+    case Tag::that: {
+      // index="n,m": the n-th previous reply, its m-th sentence from the end.
+      size_t reply = 1, sentence = 1;
+      if (std::optional<std::string> idx = attr(n, "index", ev, c)) {
+        std::sscanf(idx->c_str(), "%zu,%zu", &reply, &sentence);
+        reply = std::max<size_t>(reply, 1);
+        sentence = std::max<size_t>(sentence, 1);
+      }
+      if (reply > s.reply_sentences.size()) return "";
+      const auto& sentences = s.reply_sentences[reply - 1];
+      return sentence <= sentences.size() ? sentences[sentences.size() - sentence] : "";
+    }
+    case Tag::map:
+      return mapLookup(n, ev, c);
+    case Tag::bot: {
+      const std::string name = text::lower(attr(n, "name", ev, c).value_or(""));
+      auto it = bot.properties.find(name);
+      return it != bot.properties.end() ? it->second : defaultOf(bot, "default-property");
+    }
+    case Tag::learn:
+      return learn(n, ev, c, false);
+    case Tag::learnf:
+      if (bot.options.learnf_folder.empty()) {
+        notice(ev, "refused <learnf>: not enabled (Options::learnf_folder); nothing was written");
+        return learn(n, ev, c, false);
+      }
+      return learn(n, ev, c, true);
+    case Tag::oob:
+      return oob(n, ev, c);
+    case Tag::refused:
+      if (bot.noticed.insert(n.text).second) {
+        notice(ev, "refused <" + n.text + ">: toonface never runs it");
+      }
+      return "";
+    case Tag::gossip:
+      evalAll(n.children, ev, c);
+      return "";
+    case Tag::category:
+    case Tag::pattern:
+    case Tag::topic:
+      return "";
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string answer(Eval& ev, const std::string& sentence, int depth) {
+  const Limits& limits = ev.bot.options.limits;
+  if (depth > limits.srai_depth) {
+    notice(ev,
+           "<srai> nested deeper than " + std::to_string(limits.srai_depth) + "; stopped (limit)");
+    return "";
+  }
+  if (depth > 0 && ++ev.srai_count > limits.srai_per_reply) {
+    notice(ev, "more than " + std::to_string(limits.srai_per_reply) +
+                   " <srai> in one reply; stopped (limit)");
+    return "";
+  }
+  const std::vector<std::string> words = text::words(sentence);
+  if (words.empty()) return "";
+  std::vector<std::string> that;
+  if (!ev.session.reply_sentences.empty() && !ev.session.reply_sentences.front().empty()) {
+    that = text::words(ev.bot.fitWords(ev.session.reply_sentences.front().back()));
+  }
+  std::vector<std::string> topic = text::words(ev.bot.fitWords(predicate(ev, "topic")));
+  bool too_long = false;
+  const Match m = ev.bot.match(words, that, topic, &too_long);
+  if (too_long) notice(ev, "matching took too many steps; gave up on one sentence (limit)");
+  if (m.category < 0) return "";
+  Ctx c{m, {}, depth};
+  return eval(ev.bot.templates[ev.bot.categories[static_cast<size_t>(m.category)].tmpl], ev, c);
+}
+
+}  // namespace toon::dialog

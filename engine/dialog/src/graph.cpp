@@ -1,0 +1,255 @@
+// The graphmaster: categories as paths of words, matched depth first in AIML 2.0's order.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <algorithm>
+
+#include "impl.h"
+#include "text.h"
+
+namespace toon::dialog {
+namespace {
+
+uint64_t edgeKey(uint32_t node, uint32_t word) {
+  return (static_cast<uint64_t>(node) << 32) | word;
+}
+
+}  // namespace
+
+uint32_t Bot::Impl::wordId(const std::string& w, bool add) {
+  auto it = word_ids.find(w);
+  if (it != word_ids.end()) return it->second;
+  if (!add) return kNoWord;
+  const auto id = static_cast<uint32_t>(word_ids.size() + 2);  // 0 and 1 are the markers
+  word_ids.emplace(w, id);
+  return id;
+}
+
+int Bot::Impl::setIndex(const std::string& name) {
+  const std::string key = text::lower(name);
+  for (size_t i = 0; i < set_names.size(); ++i) {
+    if (set_names[i] == key) return static_cast<int>(i);
+  }
+  set_names.push_back(key);
+  return static_cast<int>(set_names.size()) - 1;
+}
+
+int Bot::Impl::addCategory(const std::vector<std::string>& pattern,
+                            const std::vector<std::string>& that,
+                            const std::vector<std::string>& topic, TNode tmpl,
+                            const std::string& file, int line) {
+  static const std::vector<std::string> kAny{"*"};
+  std::vector<std::string> path = pattern.empty() ? kAny : pattern;
+  path.push_back("<THAT>");
+  for (const std::string& t : that.empty() ? kAny : that)
+    path.push_back(t);
+  path.push_back("<TOPIC>");
+  for (const std::string& t : topic.empty() ? kAny : topic)
+    path.push_back(t);
+
+  uint32_t node = 0;
+  for (const std::string& t : path) {
+    uint32_t GNode::*slot = nullptr;
+    if (t == "#") slot = &GNode::hash;
+    if (t == "_") slot = &GNode::under;
+    if (t == "^") slot = &GNode::caret;
+    if (t == "*") slot = &GNode::star;
+    uint32_t next = 0;
+    if (slot != nullptr) {
+      if (nodes[node].*slot == 0) {
+        const auto fresh = static_cast<uint32_t>(nodes.size());
+        nodes.emplace_back();  // may move the nodes: index again below
+        nodes[node].*slot = fresh;
+      }
+      node = nodes[node].*slot;
+      continue;
+    }
+    if (t.rfind("<set>", 0) == 0) {
+      const auto s = static_cast<uint32_t>(setIndex(t.substr(5)));
+      auto& sv = nodes[node].sets;
+      auto it = std::find_if(sv.begin(), sv.end(), [&](const auto& e) { return e.first == s; });
+      if (it == sv.end()) {
+        next = static_cast<uint32_t>(nodes.size());
+        nodes.emplace_back();
+        nodes[node].sets.emplace_back(s, next);
+      } else {
+        next = it->second;
+      }
+      node = next;
+      continue;
+    }
+    uint32_t word = 0;
+    if (t == "<THAT>") {
+      word = kThatWord;
+    } else if (t == "<TOPIC>") {
+      word = kTopicWord;
+    } else if (t.size() > 1 && t[0] == '$') {
+      word = wordId(t.substr(1), true) | kPriorityBit;
+    } else {
+      word = wordId(t, true);
+    }
+    auto [it, added] = edges.try_emplace(edgeKey(node, word), 0);
+    if (added) {
+      it->second = static_cast<uint32_t>(nodes.size());
+      nodes.emplace_back();
+    }
+    node = it->second;
+  }
+  const int replaced = nodes[node].category;
+  templates.push_back(std::move(tmpl));
+  Category c;
+  c.tmpl = static_cast<uint32_t>(templates.size() - 1);
+  c.path = text::join(path);
+  c.file = file;
+  c.line = line;
+  if (replaced >= 0) {
+    categories[static_cast<size_t>(replaced)] = std::move(c);
+  } else {
+    nodes[node].category = static_cast<int32_t>(categories.size());
+    categories.push_back(std::move(c));
+    ++live_categories;
+  }
+  return replaced;
+}
+
+namespace {
+
+// The depth-first search over one path of tokens.
+struct Matcher {
+  const Bot::Impl& bot;
+  const std::vector<uint32_t>& ids;  // word ids of the path (kNoWord for unknown words)
+  const std::vector<std::string>& words;
+  std::vector<size_t> part_end;  // for each position, where its part (input/that/topic) ends
+  std::vector<Capture> caps;
+  size_t steps = 0;
+  size_t max_steps;
+  bool too_long = false;
+
+  uint32_t edge(uint32_t node, uint32_t word) const {
+    auto it = bot.edges.find(edgeKey(node, word));
+    return it == bot.edges.end() ? 0 : it->second;
+  }
+
+  bool wild(uint32_t child, size_t pos, size_t min_len, int& out) {
+    const size_t limit = pos < ids.size() ? part_end[pos] : pos;
+    for (size_t len = min_len; pos + len <= limit; ++len) {
+      caps.push_back({static_cast<uint32_t>(pos), static_cast<uint32_t>(len)});
+      if (go(child, pos + len, out)) return true;
+      caps.pop_back();
+    }
+    return false;
+  }
+
+  bool go(uint32_t node, size_t pos, int& out) {
+    if (++steps > max_steps) {
+      too_long = true;
+      return false;
+    }
+    const GNode& n = bot.nodes[node];
+    if (pos == ids.size() && n.category >= 0) {
+      out = n.category;
+      return true;
+    }
+    const bool word_here = pos < ids.size() && ids[pos] != kThatWord && ids[pos] != kTopicWord;
+    // 1. $WORD
+    if (word_here && ids[pos] != kNoWord) {
+      if (uint32_t c = edge(node, ids[pos] | kPriorityBit); c != 0 && go(c, pos + 1, out))
+        return true;
+    }
+    // 2. #, zero or more
+    if (n.hash != 0 && wild(n.hash, pos, 0, out)) return true;
+    // 3. _, one or more
+    if (n.under != 0 && word_here && wild(n.under, pos, 1, out)) return true;
+    // 4. the exact word, or a <THAT>/<TOPIC> marker
+    if (pos < ids.size() && ids[pos] != kNoWord) {
+      if (uint32_t c = edge(node, ids[pos]); c != 0 && go(c, pos + 1, out)) return true;
+    }
+    // 5. <set>: the longest phrase of the set first
+    if (word_here) {
+      for (const auto& [set_index, child] : n.sets) {
+        auto it = bot.sets.find(bot.set_names[set_index]);
+        const size_t limit = part_end[pos];
+        const bool number = bot.set_names[set_index] == "number";
+        if (it == bot.sets.end() && !number) continue;
+        const size_t max_words = number ? 1 : it->second.max_words;
+        for (size_t len = std::min(max_words, limit - pos); len >= 1; --len) {
+          bool member = false;
+          if (number) {
+            member =
+                !words[pos].empty() && std::all_of(words[pos].begin(), words[pos].end(),
+                                                   [](char ch) { return ch >= '0' && ch <= '9'; });
+          } else {
+            member = it->second.phrases.count(text::join(words, pos, len)) > 0;
+          }
+          if (member) {
+            caps.push_back({static_cast<uint32_t>(pos), static_cast<uint32_t>(len)});
+            if (go(child, pos + len, out)) return true;
+            caps.pop_back();
+          }
+        }
+      }
+    }
+    // 6. ^, zero or more
+    if (n.caret != 0 && wild(n.caret, pos, 0, out)) return true;
+    // 7. *, one or more
+    if (n.star != 0 && word_here && wild(n.star, pos, 1, out)) return true;
+    return false;
+  }
+};
+
+}  // namespace
+
+Match Bot::Impl::match(const std::vector<std::string>& input, const std::vector<std::string>& that,
+                       const std::vector<std::string>& topic, bool* too_long) {
+  std::vector<std::string> words;
+  std::vector<uint32_t> ids;
+  std::vector<size_t> part_end;
+  auto add_part = [&](const std::vector<std::string>& part, uint32_t marker) {
+    const size_t end = words.size() + part.size();
+    for (const std::string& w : part) {
+      words.push_back(w);
+      ids.push_back(wordId(text::upper(w), false));
+      part_end.push_back(end);
+    }
+    if (marker != kNoWord) {
+      words.emplace_back(marker == kThatWord ? "<THAT>" : "<TOPIC>");
+      ids.push_back(marker);
+      part_end.push_back(end);
+    }
+  };
+  static const std::vector<std::string> kUnknown{"UNKNOWN"};
+  add_part(input, kThatWord);
+  add_part(that.empty() ? kUnknown : that, kTopicWord);
+  add_part(topic.empty() ? kUnknown : topic, kNoWord);
+  // Words shown by stars keep the input's own spelling; matching is upper case.
+  for (std::string& w : words)
+    w = text::upper(w);
+
+  Matcher m{*this, ids, words, part_end, {}, 0, options.limits.match_steps, false};
+  Match result;
+  int category = -1;
+  if (!m.go(0, 0, category)) {
+    if (too_long) *too_long = m.too_long;
+    return result;
+  }
+  result.category = category;
+  const size_t that_start = input.size() + 1;
+  const size_t topic_start = that_start + (that.empty() ? 1 : that.size()) + 1;
+  const std::string nullstar = properties.count("nullstar") ? properties.at("nullstar") : "";
+  for (const Capture& c : m.caps) {
+    std::string s;
+    const std::vector<std::string>* src = &input;
+    size_t base = 0;
+    if (c.start >= topic_start) {
+      src = topic.empty() ? &kUnknown : &topic;
+      base = topic_start;
+    } else if (c.start >= that_start) {
+      src = that.empty() ? &kUnknown : &that;
+      base = that_start;
+    }
+    s = c.len == 0 ? nullstar : text::join(*src, c.start - base, c.len);
+    (src == &input ? result.stars : (c.start >= topic_start ? result.topicstars : result.thatstars))
+        .push_back(s);
+  }
+  return result;
+}
+
+}  // namespace toon::dialog

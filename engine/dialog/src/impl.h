@@ -1,0 +1,178 @@
+// The interpreter's insides (private): the graphmaster, templates as trees, the evaluator.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <set>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "substitution.h"
+#include "toon/dialog/bot.h"
+
+namespace pugi {
+class xml_node;
+}
+
+namespace toon::dialog {
+
+// ---- templates -------------------------------------------------------------------------------
+
+enum class Tag : uint8_t {
+  text,
+  unknown,
+  star,
+  thatstar,
+  topicstar,
+  srai,
+  sr,
+  get,
+  set,
+  think,
+  random,
+  li,
+  condition,
+  loop,
+  person,
+  person2,
+  gender,
+  formal,
+  uppercase,
+  lowercase,
+  sentence,
+  explode,
+  normalize,
+  denormalize,
+  first,
+  rest,
+  date,
+  interval,
+  size,
+  version,
+  id,
+  input,
+  request,
+  response,
+  that,
+  map,
+  bot,
+  learn,
+  learnf,
+  eval,
+  oob,
+  refused,
+  vocabulary,
+  program,
+  gossip,
+  category,
+  pattern,
+  template_,
+  topic,
+};
+
+struct TNode;
+
+// An attribute, written either as name="literal" or as a child element (AIML 2.0) evaluated then.
+struct Attr {
+  std::string name;
+  std::string literal;
+  std::vector<TNode> nodes;
+  bool dynamic = false;
+};
+
+struct TNode {
+  Tag tag = Tag::text;
+  std::string text;  // text nodes: the text; unknown elements: the element's name
+  std::vector<Attr> attrs;
+  std::vector<TNode> children;
+};
+
+// Builds the tree of a template (or any element's content) from pugixml nodes.
+TNode templateTree(const pugi::xml_node& element);
+std::vector<TNode> contentTrees(const pugi::xml_node& element);
+
+// ---- the graphmaster ------------------------------------------------------------------------
+
+inline constexpr uint32_t kThatWord = 0;   // the <THAT> marker in a path
+inline constexpr uint32_t kTopicWord = 1;  // the <TOPIC> marker
+inline constexpr uint32_t kNoWord = 0xffffffff;
+inline constexpr uint32_t kPriorityBit = 0x80000000;  // $WORD edges
+
+struct GNode {
+  uint32_t hash = 0, under = 0, caret = 0, star = 0;  // wildcard children, 0 = none
+  int32_t category = -1;
+  std::vector<std::pair<uint32_t, uint32_t>> sets;  // set index → child
+};
+
+struct Category {
+  uint32_t tmpl = 0;  // into Impl::templates
+  std::string path;   // for reports
+  std::string file;
+  int line = 0;
+};
+
+// A wildcard's span in the matched path.
+struct Capture {
+  uint32_t start = 0, len = 0;
+};
+
+struct WordSet {
+  std::unordered_set<std::string> phrases;  // upper case, single spaces
+  size_t max_words = 1;
+};
+
+struct Match {
+  int category = -1;
+  std::vector<std::string> stars, thatstars, topicstars;
+};
+
+struct Bot::Impl {
+  Options options;
+  std::mt19937 rng;
+  // graph
+  std::vector<GNode> nodes{1};
+  std::unordered_map<uint64_t, uint32_t> edges;  // (node << 32 | word) → child
+  std::unordered_map<std::string, uint32_t> word_ids;
+  std::vector<Category> categories;
+  std::vector<TNode> templates;
+  size_t live_categories = 0;
+  // data
+  std::map<std::string, std::string> properties;  // lower-case keys
+  std::map<std::string, std::string> predicate_defaults;
+  std::map<std::string, WordSet> sets;                             // lower-case names
+  std::vector<std::string> set_names;                              // set index → name
+  std::map<std::string, std::map<std::string, std::string>> maps;  // keys upper case
+  Substitutions normal, denormal, person, person2, gender;
+  std::vector<std::string> splitters{".", "!", "?", "\u3002", "\uff1f", "\uff01"};
+  std::set<std::string> noticed;  // refused elements already reported
+  std::vector<std::string> learnf_categories;
+
+  uint32_t wordId(const std::string& upper_word, bool add);
+  int setIndex(const std::string& name);
+  // Adds a category; returns the index of the category it replaced (same path), or -1.
+  // Tokens are upper-case words, the wildcards # _ ^ *, $WORD, or "<set>name".
+  int addCategory(const std::vector<std::string>& pattern, const std::vector<std::string>& that,
+                   const std::vector<std::string>& topic, TNode tmpl, const std::string& file,
+                   int line);
+  Match match(const std::vector<std::string>& input, const std::vector<std::string>& that,
+              const std::vector<std::string>& topic, bool* too_long);
+
+  // respond pipeline
+  std::string fitWords(std::string_view s) const;  // pattern-fitting: upper case, no punctuation
+  std::vector<std::string> sentences(std::string_view s) const;
+  void loadSideFile(const std::string& path, LoadReport& report);
+  void loadAiml(const std::string& path, LoadReport& report);
+};
+
+// The state of answering one input.
+struct Eval {
+  Bot::Impl& bot;
+  Session& session;
+  Reply& reply;
+  int srai_count = 0;
+  bool cut = false;
+};
+
+// Evaluates the category matched for `sentence` (already pattern-fitted) at srai depth `depth`.
+std::string answer(Eval& ev, const std::string& sentence, int depth);
+
+}  // namespace toon::dialog

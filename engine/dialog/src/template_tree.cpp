@@ -1,0 +1,175 @@
+// Templates read into trees once at load: the evaluator walks these, never the XML.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <pugixml.hpp>
+
+#include <array>
+#include <cstring>
+
+#include "impl.h"
+
+namespace toon::dialog {
+namespace {
+
+struct TagName {
+  const char* name;
+  Tag tag;
+};
+
+constexpr std::array<TagName, 50> kTags = {{
+    {"star", Tag::star},
+    {"thatstar", Tag::thatstar},
+    {"topicstar", Tag::topicstar},
+    {"srai", Tag::srai},
+    {"sr", Tag::sr},
+    {"get", Tag::get},
+    {"set", Tag::set},
+    {"think", Tag::think},
+    {"random", Tag::random},
+    {"li", Tag::li},
+    {"condition", Tag::condition},
+    {"loop", Tag::loop},
+    {"person", Tag::person},
+    {"person2", Tag::person2},
+    {"gender", Tag::gender},
+    {"formal", Tag::formal},
+    {"uppercase", Tag::uppercase},
+    {"lowercase", Tag::lowercase},
+    {"sentence", Tag::sentence},
+    {"explode", Tag::explode},
+    {"normalize", Tag::normalize},
+    {"denormalize", Tag::denormalize},
+    {"first", Tag::first},
+    {"rest", Tag::rest},
+    {"date", Tag::date},
+    {"interval", Tag::interval},
+    {"size", Tag::size},
+    {"version", Tag::version},
+    {"id", Tag::id},
+    {"input", Tag::input},
+    {"request", Tag::request},
+    {"response", Tag::response},
+    {"that", Tag::that},
+    {"map", Tag::map},
+    {"bot", Tag::bot},
+    {"learn", Tag::learn},
+    {"learnf", Tag::learnf},
+    {"eval", Tag::eval},
+    {"oob", Tag::oob},
+    {"system", Tag::refused},
+    {"javascript", Tag::refused},
+    {"sraix", Tag::refused},
+    {"vocabulary", Tag::vocabulary},
+    {"program", Tag::program},
+    {"gossip", Tag::gossip},
+    {"category", Tag::category},
+    {"pattern", Tag::pattern},
+    {"template", Tag::template_},
+    {"topic", Tag::topic},
+    {"condition", Tag::condition},
+}};
+
+// Names that, written as a child element, are an attribute of their parent (AIML 2.0).
+bool isAttributeName(std::string_view n) {
+  static constexpr const char* kNames[] = {"name",   "var",     "value",  "index",
+                                           "format", "jformat", "locale", "timezone",
+                                           "style",  "from",    "to",     "default"};
+  for (const char* k : kNames) {
+    if (n == k) return true;
+  }
+  return false;
+}
+
+bool takesAttributes(Tag t) {
+  switch (t) {
+    case Tag::star:
+    case Tag::thatstar:
+    case Tag::topicstar:
+    case Tag::get:
+    case Tag::set:
+    case Tag::li:
+    case Tag::condition:
+    case Tag::date:
+    case Tag::interval:
+    case Tag::map:
+    case Tag::bot:
+    case Tag::that:
+    case Tag::input:
+    case Tag::request:
+    case Tag::response:
+      return true;
+    default:
+      return false;
+  }
+}
+
+std::string_view localName(const char* qualified) {
+  std::string_view n(qualified);
+  const size_t colon = n.find(':');
+  return colon == std::string_view::npos ? n : n.substr(colon + 1);
+}
+
+Tag tagOf(std::string_view name) {
+  for (const TagName& t : kTags) {
+    if (name == t.name) return t.tag;
+  }
+  return Tag::unknown;
+}
+
+TNode tree(const pugi::xml_node& n);
+
+std::vector<TNode> children(const pugi::xml_node& element, TNode* owner) {
+  std::vector<TNode> out;
+  for (pugi::xml_node c = element.first_child(); c; c = c.next_sibling()) {
+    if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
+      TNode t;
+      t.tag = Tag::text;
+      t.text = c.value();
+      if (!out.empty() && out.back().tag == Tag::text) {
+        out.back().text += t.text;
+      } else {
+        out.push_back(std::move(t));
+      }
+      continue;
+    }
+    if (c.type() != pugi::node_element) continue;
+    const std::string_view name = localName(c.name());
+    // In elements that take attributes, <name>…</name> is one (AIML 2.0).
+    if (owner != nullptr && takesAttributes(owner->tag) && isAttributeName(name)) {
+      Attr a;
+      a.name = std::string(name);
+      a.dynamic = true;
+      a.nodes = children(c, nullptr);
+      owner->attrs.push_back(std::move(a));
+      continue;
+    }
+    out.push_back(tree(c));
+  }
+  return out;
+}
+
+TNode tree(const pugi::xml_node& n) {
+  TNode t;
+  const std::string_view name = localName(n.name());
+  t.tag = tagOf(name);
+  if (t.tag == Tag::unknown || t.tag == Tag::refused) t.text = std::string(name);
+  for (pugi::xml_attribute a = n.first_attribute(); a; a = a.next_attribute()) {
+    t.attrs.push_back(Attr{std::string(localName(a.name())), a.value(), {}, false});
+  }
+  t.children = children(n, &t);
+  return t;
+}
+
+}  // namespace
+
+TNode templateTree(const pugi::xml_node& element) {
+  TNode t;
+  t.tag = Tag::template_;
+  t.children = children(element, &t);
+  return t;
+}
+
+std::vector<TNode> contentTrees(const pugi::xml_node& element) {
+  return children(element, nullptr);
+}
+
+}  // namespace toon::dialog

@@ -1,0 +1,207 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "text.h"
+
+#include <cstdint>
+
+namespace toon::dialog::text {
+namespace {
+
+// Decodes one UTF-8 code point at s[i]; returns its length (0 when invalid).
+size_t decode(std::string_view s, size_t i, uint32_t& cp) {
+  const auto b0 = static_cast<unsigned char>(s[i]);
+  if (b0 < 0x80) {
+    cp = b0;
+    return 1;
+  }
+  size_t len = b0 >= 0xf0 ? 4 : b0 >= 0xe0 ? 3 : b0 >= 0xc0 ? 2 : 0;
+  if (len == 0 || i + len > s.size() || b0 >= 0xf8) return 0;
+  cp = b0 & (0x7f >> len);
+  for (size_t k = 1; k < len; ++k) {
+    const auto b = static_cast<unsigned char>(s[i + k]);
+    if ((b & 0xc0) != 0x80) return 0;
+    cp = (cp << 6) | (b & 0x3f);
+  }
+  if ((len == 2 && cp < 0x80) || (len == 3 && cp < 0x800) ||
+      (len == 4 && (cp < 0x10000 || cp > 0x10ffff)) || (cp >= 0xd800 && cp <= 0xdfff)) {
+    return 0;
+  }
+  return len;
+}
+
+void encode(uint32_t cp, std::string& out) {
+  if (cp < 0x80) {
+    out += static_cast<char>(cp);
+  } else if (cp < 0x800) {
+    out += static_cast<char>(0xc0 | (cp >> 6));
+    out += static_cast<char>(0x80 | (cp & 0x3f));
+  } else if (cp < 0x10000) {
+    out += static_cast<char>(0xe0 | (cp >> 12));
+    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3f));
+    out += static_cast<char>(0x80 | (cp & 0x3f));
+  } else {
+    out += static_cast<char>(0xf0 | (cp >> 18));
+    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3f));
+    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3f));
+    out += static_cast<char>(0x80 | (cp & 0x3f));
+  }
+}
+
+uint32_t toUpper(uint32_t c) {
+  if (c >= 'a' && c <= 'z') return c - 32;
+  if ((c >= 0xe0 && c <= 0xfe && c != 0xf7)) return c - 32;  // Latin-1
+  if (c >= 0x100 && c <= 0x17f && c != 0x130 && c != 0x131 && c != 0x138 && c != 0x149 &&
+      c != 0x17f) {
+    const bool odd_upper = (c >= 0x139 && c <= 0x148) || (c >= 0x179 && c <= 0x17e);
+    return odd_upper ? ((c & 1) ? c : c - 1) : ((c & 1) ? c - 1 : c);  // Latin Extended-A pairs
+  }
+  if (c >= 0x3b1 && c <= 0x3c9 && c != 0x3c2) return c - 32;  // Greek
+  if (c >= 0x430 && c <= 0x44f) return c - 32;                // Cyrillic
+  if (c >= 0x450 && c <= 0x45f) return c - 80;
+  return c;
+}
+
+uint32_t toLower(uint32_t c) {
+  if (c >= 'A' && c <= 'Z') return c + 32;
+  if (c >= 0xc0 && c <= 0xde && c != 0xd7) return c + 32;
+  if (c >= 0x100 && c <= 0x17f && c != 0x130 && c != 0x131 && c != 0x138 && c != 0x149 &&
+      c != 0x17f) {
+    const bool odd_upper = (c >= 0x139 && c <= 0x148) || (c >= 0x179 && c <= 0x17e);
+    return odd_upper ? ((c & 1) ? c + 1 : c) : ((c & 1) ? c : c + 1);
+  }
+  if (c >= 0x391 && c <= 0x3a9 && c != 0x3a2) return c + 32;
+  if (c >= 0x410 && c <= 0x42f) return c + 32;
+  if (c >= 0x400 && c <= 0x40f) return c + 80;
+  return c;
+}
+
+template <class F>
+std::string mapped(std::string_view s, F f) {
+  std::string out;
+  out.reserve(s.size());
+  for (size_t i = 0; i < s.size();) {
+    const auto b = static_cast<unsigned char>(s[i]);
+    if (b < 0x80) {
+      out += static_cast<char>(f(b));
+      ++i;
+      continue;
+    }
+    uint32_t cp = 0;
+    const size_t len = decode(s, i, cp);
+    if (len == 0) {
+      out += s[i++];
+      continue;
+    }
+    encode(f(cp), out);
+    i += len;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string upper(std::string_view s) {
+  return mapped(s, toUpper);
+}
+std::string lower(std::string_view s) {
+  return mapped(s, toLower);
+}
+
+std::vector<std::string> words(std::string_view s) {
+  std::vector<std::string> out;
+  size_t i = 0;
+  while (i < s.size()) {
+    while (i < s.size() && isBlank(s[i]))
+      ++i;
+    const size_t start = i;
+    while (i < s.size() && !isBlank(s[i]))
+      ++i;
+    if (i > start) out.emplace_back(s.substr(start, i - start));
+  }
+  return out;
+}
+
+std::string join(const std::vector<std::string>& w, size_t first, size_t count) {
+  std::string out;
+  const size_t end = count == std::string::npos ? w.size() : std::min(w.size(), first + count);
+  for (size_t i = first; i < end; ++i) {
+    if (i > first) out += ' ';
+    out += w[i];
+  }
+  return out;
+}
+
+std::string collapse(std::string_view s) {
+  return join(words(s));
+}
+
+std::string sentenceCase(std::string_view s) {
+  std::string out(s);
+  for (size_t i = 0; i < out.size(); ++i) {
+    if (!isBlank(out[i])) {
+      uint32_t cp = 0;
+      const size_t len = decode(out, i, cp);
+      if (len == 0) break;
+      std::string up;
+      encode(toUpper(cp), up);
+      out.replace(i, len, up);
+      break;
+    }
+  }
+  return out;
+}
+
+std::string formalCase(std::string_view s) {
+  std::string out;
+  bool start = true;
+  for (size_t i = 0; i < s.size();) {
+    if (isBlank(s[i])) {
+      out += s[i++];
+      start = true;
+      continue;
+    }
+    uint32_t cp = 0;
+    const size_t len = decode(s, i, cp);
+    if (len == 0) {
+      out += s[i++];
+      start = false;
+      continue;
+    }
+    encode(start ? toUpper(cp) : toLower(cp), out);
+    start = false;
+    i += len;
+  }
+  return out;
+}
+
+std::string_view cutUtf8(std::string_view s, size_t bytes) {
+  if (s.size() <= bytes) return s;
+  size_t end = bytes;
+  while (end > 0 && (static_cast<unsigned char>(s[end]) & 0xc0) == 0x80)
+    --end;
+  return s.substr(0, end);
+}
+
+std::string sanitised(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (size_t i = 0; i < s.size();) {
+    const auto b = static_cast<unsigned char>(s[i]);
+    if (b < 0x80) {
+      out += (b < 0x20 || b == 0x7f) ? ' ' : static_cast<char>(b);
+      ++i;
+      continue;
+    }
+    uint32_t cp = 0;
+    const size_t len = decode(s, i, cp);
+    if (len == 0) {
+      out += '?';
+      ++i;
+    } else {
+      out.append(s.substr(i, len));
+      i += len;
+    }
+  }
+  return out;
+}
+
+}  // namespace toon::dialog::text

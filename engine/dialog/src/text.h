@@ -1,0 +1,41 @@
+// Text helpers of the AIML interpreter (private): UTF-8 case, words, trimming.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace toon::dialog::text {
+
+// Upper- and lower-case of UTF-8 text: ASCII, Latin-1, Latin Extended-A, Greek and Cyrillic
+// letters; other code points and invalid bytes are kept as they are.
+std::string upper(std::string_view s);
+std::string lower(std::string_view s);
+
+// The words of a text, split at ASCII blanks.
+std::vector<std::string> words(std::string_view s);
+
+// Words joined by single spaces.
+std::string join(const std::vector<std::string>& words, size_t first = 0,
+                 size_t count = std::string::npos);
+
+// Blanks collapsed to single spaces, none at either end.
+std::string collapse(std::string_view s);
+
+// The first letter upper-cased (sentence), or every word's (formal).
+std::string sentenceCase(std::string_view s);
+std::string formalCase(std::string_view s);
+
+// Whether a byte is an ASCII blank.
+inline bool isBlank(char c) {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+}
+
+// Text cut to at most `bytes`, on a UTF-8 character boundary.
+std::string_view cutUtf8(std::string_view s, size_t bytes);
+
+// Invalid UTF-8 replaced by '?', control characters by spaces: what the bot may safely read.
+std::string sanitised(std::string_view s);
+
+}  // namespace toon::dialog::text
