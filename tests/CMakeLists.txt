@@ -13,7 +13,8 @@ add_executable(toon_tests
   face/deform.test.cpp
   face/gltf_io.test.cpp
   face/alloc.test.cpp
-  dialog/bot.test.cpp)
+  dialog/bot.test.cpp
+  dialog/bots.test.cpp)
 target_link_libraries(toon_tests PRIVATE toon::fap toon::face toon::dialog doctest::doctest toon_options)
 # Reference-vs-fast tests reach the modules' private headers.
 target_include_directories(toon_tests PRIVATE ${PROJECT_SOURCE_DIR}/fap/src)
@@ -32,3 +33,4 @@ add_test(NAME cli.fap COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fap.sh $<TARGET_FI
   ${PROJECT_SOURCE_DIR}/../shared/mpeg4-samples)
 add_test(NAME cli.face COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/face.sh $<TARGET_FILE:toonface>
   $<TARGET_FILE:facegen> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.bot COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bot.sh $<TARGET_FILE:toonface>)

@@ -6,6 +6,7 @@ add_executable(toonface
   toonface/cmd_fap.cpp
   toonface/bench_fap.cpp
   toonface/bench_deform.cpp
+  toonface/bench_dialog.cpp
   toonface/cmd_bot.cpp
   toonface/cmd_face.cpp
   toonface/data_dir.cpp

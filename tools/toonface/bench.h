@@ -29,5 +29,6 @@ inline void keep(const T& value) {
 
 int benchFap(Args& args);
 int benchDeform(Args& args);
+int benchDialog(Args& args);
 
 }  // namespace toon::cli

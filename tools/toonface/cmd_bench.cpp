@@ -13,15 +13,21 @@ constexpr std::string_view kHelp =
     "      reads the same file and counts its lines; best of R runs (3)\n"
     "  toonface bench deform [--frames N] [--face F]...\n"
     "      ns per vertex per frame of the deformation (positions; with normals) for each face,\n"
-    "      beside a dense 66-target blendshape product (Eigen) and a copy of the same bytes\n";
+    "      beside a dense 66-target blendshape product (Eigen) and a copy of the same bytes\n"
+    "  toonface bench dialog [--rosie DIR] [--alice DIR]\n"
+    "      load time, categories per second and memory for the bundled bot, Rosie and ALICE\n"
+    "      (from ../shared/corpora/aiml), and median / p99 reply times over mixed inputs\n";
 
 int run(Args& args) {
   std::optional<std::string> what = args.shift();
-  if (!what) return usageError(args, "needs a stage to measure: fap or deform (see --help)");
+  if (!what)
+    return usageError(args, "needs a stage to measure: fap, deform or dialog (see --help)");
   args.setProgram(args.program() + " " + *what);
   if (*what == "fap") return benchFap(args);
   if (*what == "deform") return benchDeform(args);
-  return usageError(args, "unknown stage '" + *what + "'; expected fap or deform (see --help)");
+  if (*what == "dialog") return benchDialog(args);
+  return usageError(args,
+                    "unknown stage '" + *what + "'; expected fap, deform or dialog (see --help)");
 }
 
 }  // namespace

@@ -236,6 +236,10 @@ void Bot::Impl::loadAiml(const std::string& path, LoadReport& report) {
     report.problems.push_back({path, 0, "cannot be read"});
     return;
   }
+  loadAimlText(data, path, report);
+}
+
+void Bot::Impl::loadAimlText(const std::string& data, const std::string& path, LoadReport& report) {
   pugi::xml_document doc;
   const pugi::xml_parse_result parsed = doc.load_buffer(
       data.data(), data.size(), pugi::parse_default | pugi::parse_ws_pcdata, pugi::encoding_auto);
@@ -280,8 +284,8 @@ void Bot::Impl::loadAiml(const std::string& path, LoadReport& report) {
     const int replaced = addCategory(pattern, that, topic, templateTree(tmpl), path, line);
     if (replaced >= 0) {
       ++report.duplicates;
-      report.duplicate_paths.push_back(categories[static_cast<size_t>(replaced)].path + " (" + path + ":" +
-                                       std::to_string(line) + ")");
+      report.duplicate_paths.push_back(categories[static_cast<size_t>(replaced)].path + " (" +
+                                       path + ":" + std::to_string(line) + ")");
     }
     ++report.categories;
   };
@@ -346,12 +350,27 @@ LoadReport Bot::load(const std::string& path) {
   }
   std::sort(aiml.begin(), aiml.end());
   std::sort(side.begin(), side.end());
+  // Room for the graph, from the AIML's size (ALICE: about 100 bytes a category).
+  size_t bytes = 0;
+  for (const std::string& f : aiml)
+    bytes += static_cast<size_t>(fs::file_size(f, ec));
+  impl_->edges.reserve(impl_->edges.size() + bytes / 25);
+  impl_->word_ids.reserve(impl_->word_ids.size() + bytes / 400);
+  impl_->nodes.reserve(impl_->nodes.size() + bytes / 25);
+  impl_->categories.reserve(impl_->categories.size() + bytes / 100);
+  impl_->templates.reserve(impl_->templates.size() + bytes / 100);
   // Side files first: patterns read bot properties and sets.
   for (const std::string& f : side)
     impl_->loadSideFile(f, report);
   for (const std::string& f : aiml)
     impl_->loadAiml(f, report);
   if (aiml.empty()) report.problems.push_back({path, 0, "holds no .aiml files"});
+  return report;
+}
+
+LoadReport Bot::loadText(std::string_view aiml, const std::string& name) {
+  LoadReport report;
+  impl_->loadAimlText(std::string(aiml), name, report);
   return report;
 }
 

@@ -33,71 +33,72 @@ int Bot::Impl::setIndex(const std::string& name) {
 }
 
 int Bot::Impl::addCategory(const std::vector<std::string>& pattern,
-                            const std::vector<std::string>& that,
-                            const std::vector<std::string>& topic, TNode tmpl,
-                            const std::string& file, int line) {
+                           const std::vector<std::string>& that,
+                           const std::vector<std::string>& topic, TNode tmpl,
+                           const std::string& file, int line) {
   static const std::vector<std::string> kAny{"*"};
-  std::vector<std::string> path = pattern.empty() ? kAny : pattern;
-  path.push_back("<THAT>");
-  for (const std::string& t : that.empty() ? kAny : that)
-    path.push_back(t);
-  path.push_back("<TOPIC>");
-  for (const std::string& t : topic.empty() ? kAny : topic)
-    path.push_back(t);
-
+  static const std::vector<std::string> kThat{"<THAT>"};
+  static const std::vector<std::string> kTopic{"<TOPIC>"};
+  const std::vector<std::string>* parts[] = {pattern.empty() ? &kAny : &pattern, &kThat,
+                                             that.empty() ? &kAny : &that, &kTopic,
+                                             topic.empty() ? &kAny : &topic};
   uint32_t node = 0;
-  for (const std::string& t : path) {
-    uint32_t GNode::*slot = nullptr;
-    if (t == "#") slot = &GNode::hash;
-    if (t == "_") slot = &GNode::under;
-    if (t == "^") slot = &GNode::caret;
-    if (t == "*") slot = &GNode::star;
-    uint32_t next = 0;
-    if (slot != nullptr) {
-      if (nodes[node].*slot == 0) {
-        const auto fresh = static_cast<uint32_t>(nodes.size());
-        nodes.emplace_back();  // may move the nodes: index again below
-        nodes[node].*slot = fresh;
+  std::string path;
+  for (const std::vector<std::string>* part : parts) {
+    for (const std::string& t : *part) {
+      if (!path.empty()) path += ' ';
+      path += t;
+      uint32_t GNode::*slot = nullptr;
+      if (t.size() == 1) {
+        if (t[0] == '#') slot = &GNode::hash;
+        if (t[0] == '_') slot = &GNode::under;
+        if (t[0] == '^') slot = &GNode::caret;
+        if (t[0] == '*') slot = &GNode::star;
       }
-      node = nodes[node].*slot;
-      continue;
-    }
-    if (t.rfind("<set>", 0) == 0) {
-      const auto s = static_cast<uint32_t>(setIndex(t.substr(5)));
-      auto& sv = nodes[node].sets;
-      auto it = std::find_if(sv.begin(), sv.end(), [&](const auto& e) { return e.first == s; });
-      if (it == sv.end()) {
-        next = static_cast<uint32_t>(nodes.size());
-        nodes.emplace_back();
-        nodes[node].sets.emplace_back(s, next);
+      if (slot != nullptr) {
+        if (nodes[node].*slot == 0) {
+          const auto fresh = static_cast<uint32_t>(nodes.size());
+          nodes.emplace_back();  // may move the nodes: index again below
+          nodes[node].*slot = fresh;
+        }
+        node = nodes[node].*slot;
+        continue;
+      }
+      if (t.rfind("<set>", 0) == 0) {
+        const auto s = static_cast<uint32_t>(setIndex(t.substr(5)));
+        const auto& sv = nodes[node].sets;
+        auto it = std::find_if(sv.begin(), sv.end(), [&](const auto& e) { return e.first == s; });
+        if (it != sv.end()) {
+          node = it->second;
+        } else {
+          const auto fresh = static_cast<uint32_t>(nodes.size());
+          nodes.emplace_back();
+          nodes[node].sets.emplace_back(s, fresh);
+          node = fresh;
+        }
+        continue;
+      }
+      uint32_t word = 0;
+      if (part == &kThat) {
+        word = kThatWord;
+      } else if (part == &kTopic) {
+        word = kTopicWord;
+      } else if (t.size() > 1 && t[0] == '$') {
+        word = wordId(t.substr(1), true) | kPriorityBit;
       } else {
-        next = it->second;
+        word = wordId(t, true);
       }
-      node = next;
-      continue;
+      const auto fresh = static_cast<uint32_t>(nodes.size());
+      const uint32_t child = edges.findOrInsert(edgeKey(node, word), fresh);
+      if (child == fresh) nodes.emplace_back();
+      node = child;
     }
-    uint32_t word = 0;
-    if (t == "<THAT>") {
-      word = kThatWord;
-    } else if (t == "<TOPIC>") {
-      word = kTopicWord;
-    } else if (t.size() > 1 && t[0] == '$') {
-      word = wordId(t.substr(1), true) | kPriorityBit;
-    } else {
-      word = wordId(t, true);
-    }
-    auto [it, added] = edges.try_emplace(edgeKey(node, word), 0);
-    if (added) {
-      it->second = static_cast<uint32_t>(nodes.size());
-      nodes.emplace_back();
-    }
-    node = it->second;
   }
   const int replaced = nodes[node].category;
   templates.push_back(std::move(tmpl));
   Category c;
   c.tmpl = static_cast<uint32_t>(templates.size() - 1);
-  c.path = text::join(path);
+  c.path = std::move(path);
   c.file = file;
   c.line = line;
   if (replaced >= 0) {
@@ -123,10 +124,7 @@ struct Matcher {
   size_t max_steps;
   bool too_long = false;
 
-  uint32_t edge(uint32_t node, uint32_t word) const {
-    auto it = bot.edges.find(edgeKey(node, word));
-    return it == bot.edges.end() ? 0 : it->second;
-  }
+  uint32_t edge(uint32_t node, uint32_t word) const { return bot.edges.find(edgeKey(node, word)); }
 
   bool wild(uint32_t child, size_t pos, size_t min_len, int& out) {
     const size_t limit = pos < ids.size() ? part_end[pos] : pos;

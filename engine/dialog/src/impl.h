@@ -6,6 +6,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "flat_map.h"
 #include "substitution.h"
 #include "toon/dialog/bot.h"
 
@@ -130,7 +131,7 @@ struct Bot::Impl {
   std::mt19937 rng;
   // graph
   std::vector<GNode> nodes{1};
-  std::unordered_map<uint64_t, uint32_t> edges;  // (node << 32 | word) → child
+  FlatMap edges;  // (node << 32 | word) → child
   std::unordered_map<std::string, uint32_t> word_ids;
   std::vector<Category> categories;
   std::vector<TNode> templates;
@@ -151,8 +152,8 @@ struct Bot::Impl {
   // Adds a category; returns the index of the category it replaced (same path), or -1.
   // Tokens are upper-case words, the wildcards # _ ^ *, $WORD, or "<set>name".
   int addCategory(const std::vector<std::string>& pattern, const std::vector<std::string>& that,
-                   const std::vector<std::string>& topic, TNode tmpl, const std::string& file,
-                   int line);
+                  const std::vector<std::string>& topic, TNode tmpl, const std::string& file,
+                  int line);
   Match match(const std::vector<std::string>& input, const std::vector<std::string>& that,
               const std::vector<std::string>& topic, bool* too_long);
 
@@ -161,6 +162,7 @@ struct Bot::Impl {
   std::vector<std::string> sentences(std::string_view s) const;
   void loadSideFile(const std::string& path, LoadReport& report);
   void loadAiml(const std::string& path, LoadReport& report);
+  void loadAimlText(const std::string& data, const std::string& name, LoadReport& report);
 };
 
 // The state of answering one input.

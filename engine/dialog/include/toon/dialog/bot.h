@@ -88,6 +88,9 @@ class Bot {
   // is reported with file:line and the rest still loads.
   LoadReport load(const std::string& path);
 
+  // Loads AIML held in memory; `name` names it in problems.
+  LoadReport loadText(std::string_view aiml, const std::string& name);
+
   // Answers one input line: normalised, split into sentences, each matched and answered in turn.
   Reply respond(Session& session, std::string_view input);
 

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# toonface bot as a user runs it: one reply line per input line; --check reports.
+# usage: bot.sh TOONFACE
+set -euo pipefail
+toonface=$1
+fail() { echo "FAIL: $*" >&2; exit 1; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+printf 'hello\nmy name is Kim\nwhat is my name\n\n\xff\xfe junk\n' | "$toonface" bot --seed 1 >"$work/out" 2>"$work/err"
+[ "$(wc -l <"$work/out")" -eq 5 ] || fail "one reply line per input line"
+sed -n 3p "$work/out" | grep -q 'Kim' || fail "remembers the name"
+grep -q '^\[mood: joy' "$work/err" || fail "moods on stderr"
+"$toonface" bot --check | grep -q 'categories' || fail "--check reports"
+mkdir -p "$work/bad/aiml"
+printf '<aiml><category><pattern>HI</pattern><template>hi</template></category></aiml>' >"$work/bad/aiml/good.aiml"
+printf '<aiml>\n<category><pattern>X\n</aiml>' >"$work/bad/aiml/broken.aiml"
+set +e
+"$toonface" bot --check "$work/bad" >"$work/check"; rc=$?
+set -e
+[ $rc -eq 1 ] || fail "--check exits 1 on errors"
+grep -q 'broken.aiml:3: not well-formed' "$work/check" || fail "file:line of the error: $(cat "$work/check")"
+grep -q '1 categories' "$work/check" || fail "the rest still loads"
+echo "cli bot: all passed"

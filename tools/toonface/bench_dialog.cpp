@@ -1,0 +1,140 @@
+// toonface bench dialog: AIML load speed for the bundled bot, Rosie and ALICE, and reply times.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "bench.h"
+#include "data_dir.h"
+#include "toon/dialog/bot.h"
+
+namespace toon::cli {
+namespace {
+
+long residentKb() {
+  std::ifstream in("/proc/self/statm");
+  long pages = 0, resident = 0;
+  in >> pages >> resident;
+  return resident * 4;
+}
+
+// A few hundred inputs: greetings, questions, statements, junk, in a fixed order.
+std::vector<std::string> mixedInputs() {
+  const char* openers[] = {"hello",
+                           "hi there",
+                           "good morning",
+                           "how are you",
+                           "what is your name",
+                           "who made you",
+                           "tell me a joke",
+                           "what time is it",
+                           "I like pizza",
+                           "my name is Sam",
+                           "what is my name",
+                           "do you like music",
+                           "I feel happy",
+                           "I am sad today",
+                           "what can you do",
+                           "are you a robot",
+                           "where do you live",
+                           "thank you",
+                           "bye",
+                           "what is the meaning of life"};
+  const char* tails[] = {"",
+                         " please",
+                         "?",
+                         "!",
+                         ". and you?",
+                         " today",
+                         ". I'm curious.",
+                         " lol",
+                         ". what do you think?",
+                         ", friend",
+                         ". It's raining here.",
+                         " :)",
+                         "... really?",
+                         ". Why?",
+                         " again"};
+  std::vector<std::string> out;
+  for (const char* t : tails) {
+    for (const char* o : openers)
+      out.push_back(std::string(o) + t);
+  }
+  out.push_back("asdf qwer zxcv");
+  out.push_back("\xff\xfe junk \x01");
+  out.push_back(std::string(500, 'x'));
+  return out;
+}
+
+}  // namespace
+
+int benchDialog(Args& args) {
+  const std::string shared = dataDir() + "/../shared/corpora/aiml";
+  const std::optional<std::string> rosie_opt = args.option("--rosie");
+  const std::optional<std::string> alice_opt = args.option("--alice");
+  if (!args.finish()) return 2;
+  struct Set {
+    std::string name, path;
+  };
+  std::vector<Set> sets = {{"toon (bundled)", bundledBotPath()},
+                           {"Rosie", rosie_opt.value_or(shared + "/rosie")},
+                           {"ALICE", alice_opt.value_or(shared + "/alice")}};
+  std::printf("bench dialog: load (best of 3) and reply times\n");
+  std::printf("  %-15s %8s %11s %10s %13s %10s\n", "bot", "files", "categories", "load ms",
+              "categories/s", "memory MB");
+  for (const Set& s : sets) {
+    if (!std::filesystem::exists(s.path)) {
+      std::printf("  %-15s (not found: %s)\n", s.name.c_str(), s.path.c_str());
+      continue;
+    }
+    double best = 1e9;
+    dialog::LoadReport report;
+    long memory = 0;
+    for (int run = 0; run < 3; ++run) {
+      const long before = residentKb();
+      const auto t0 = std::chrono::steady_clock::now();
+      dialog::Bot bot;
+      report = bot.load(s.path);
+      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      memory = std::max(memory, residentKb() - before);
+      best = std::min(best, t);
+      keep(bot);
+    }
+    std::printf("  %-15s %8zu %11zu %10.1f %13.0f %10.1f\n", s.name.c_str(), report.files,
+                report.categories, best * 1e3, static_cast<double>(report.categories) / best,
+                static_cast<double>(memory) / 1024.0);
+  }
+  // Reply times with each bot's full substitution tables in force.
+  const std::vector<std::string> inputs = mixedInputs();
+  std::printf("  reply times over %zu mixed inputs, 5 passes:\n", inputs.size());
+  std::printf("  %-15s %12s %12s %12s\n", "bot", "median us", "p99 us", "max us");
+  for (const Set& s : sets) {
+    if (!std::filesystem::exists(s.path)) continue;
+    dialog::Options options;
+    options.seed = 11;
+    dialog::Bot bot(options);
+    bot.load(s.path);
+    std::vector<double> us;
+    for (int pass = 0; pass < 5; ++pass) {
+      dialog::Session session;
+      for (const std::string& in : inputs) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const dialog::Reply r = bot.respond(session, in);
+        us.push_back(
+            std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0)
+                .count());
+        keep(r);
+      }
+    }
+    std::sort(us.begin(), us.end());
+    std::printf("  %-15s %12.1f %12.1f %12.1f\n", s.name.c_str(), us[us.size() / 2],
+                us[us.size() * 99 / 100], us.back());
+  }
+  return 0;
+}
+
+}  // namespace toon::cli
