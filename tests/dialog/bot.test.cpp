@@ -358,3 +358,32 @@ TEST_CASE("limits: long input is cut, junk and UTF-8 are safe, long replies are 
   CHECK_FALSE(b.say("\xff\xfe\x01 bin\xc3 ary").empty());
   CHECK(b.say("héllo wörld") == "héllo wörld héllo");
 }
+
+TEST_CASE("template: thatstar, and a that with wildcards") {
+  TestBot b(cat("ASK", "What is your favourite colour, friend?") +
+            cat("*", "So <star/> it is, not <thatstar/>.", "WHAT IS YOUR FAVOURITE *"));
+  b.say("ask");
+  CHECK(b.say("blue") == "So blue it is, not colour friend.");
+}
+
+TEST_CASE("template: version, program, vocabulary, gossip, eval and unknown elements") {
+  TestBot b(cat(
+      "META",
+      "<version/>|<program/>|<vocabulary/>|<gossip>x</gossip>|<eval>e</eval>|a<br/>b|<b>bold</b>"));
+  CHECK(b.say("meta") == "0.1|toonface AIML 2.0 interpreter 0.1|1||e|a b|bold");
+}
+
+TEST_CASE("load: namespaced AIML and the sentence-splitters property") {
+  TestBot b("", {{"ns.aiml",
+                  "<aiml:aiml xmlns:aiml=\"http://alicebot.org/2001/AIML-1.0.1\"><aiml:category>"
+                  "<aiml:pattern>NS</aiml:pattern><aiml:template>namespaced</aiml:template>"
+                  "</aiml:category></aiml:aiml>"},
+                 {"system/p.properties", R"([["sentence-splitters", ";"]])"}});
+  const std::string both =
+      "<aiml><category><pattern>A</pattern><template>1</template></category>"
+      "<category><pattern>B</pattern><template>2</template></category></aiml>";
+  b.bot.loadText(both, "both.aiml");
+  CHECK(b.say("ns") == "namespaced");
+  CHECK(b.say("a; b") == "1 2");
+  CHECK(b.say("a. b") == "");  // '.' no longer splits: "A B" matches nothing
+}

@@ -80,3 +80,24 @@ int usageError(const Args& args, std::string_view message) {
 }
 
 }  // namespace toon::cli
+
+namespace toon::cli {
+
+int runVerb(Args& args, std::initializer_list<Verb> verbs, std::string_view help) {
+  std::string names;
+  for (const Verb& v : verbs)
+    names += (names.empty() ? "" : ", ") + std::string(v.name);
+  const std::optional<std::string> verb = args.shift();
+  if (!verb) return usageError(args, "needs one of " + names + " (see --help)");
+  args.setProgram(args.program() + " " + *verb);
+  if (args.wantsHelp()) {
+    std::fwrite(help.data(), 1, help.size(), stdout);
+    return 0;
+  }
+  for (const Verb& v : verbs) {
+    if (*verb == v.name) return v.run(args);
+  }
+  return usageError(args, "unknown; expected one of " + names + " (see --help)");
+}
+
+}  // namespace toon::cli

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -41,5 +42,15 @@ class Args {
 
 // Prints "PROGRAM: message" to stderr and returns 2, the exit status for bad usage.
 int usageError(const Args& args, std::string_view message);
+
+// A sub-verb of a command ("fap info").
+struct Verb {
+  std::string_view name;
+  int (*run)(Args& args);
+};
+
+// Takes the verb from the arguments and runs it; --help after it prints `help`; a missing or
+// unknown verb is a usage error listing the verbs.
+int runVerb(Args& args, std::initializer_list<Verb> verbs, std::string_view help);
 
 }  // namespace toon::cli

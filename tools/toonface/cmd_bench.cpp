@@ -19,15 +19,8 @@ constexpr std::string_view kHelp =
     "      (from ../shared/corpora/aiml), and median / p99 reply times over mixed inputs\n";
 
 int run(Args& args) {
-  std::optional<std::string> what = args.shift();
-  if (!what)
-    return usageError(args, "needs a stage to measure: fap, deform or dialog (see --help)");
-  args.setProgram(args.program() + " " + *what);
-  if (*what == "fap") return benchFap(args);
-  if (*what == "deform") return benchDeform(args);
-  if (*what == "dialog") return benchDialog(args);
-  return usageError(args,
-                    "unknown stage '" + *what + "'; expected fap, deform or dialog (see --help)");
+  return runVerb(args, {{"fap", benchFap}, {"deform", benchDeform}, {"dialog", benchDialog}},
+                 kHelp);
 }
 
 }  // namespace

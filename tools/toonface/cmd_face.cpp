@@ -140,17 +140,7 @@ int list(Args& args) {
 }
 
 int run(Args& args) {
-  std::optional<std::string> verb = args.shift();
-  if (!verb) return usageError(args, "needs check, edit or list (see --help)");
-  args.setProgram(args.program() + " " + *verb);
-  if (args.wantsHelp()) {
-    std::fwrite(kHelp.data(), 1, kHelp.size(), stdout);
-    return 0;
-  }
-  if (*verb == "check") return check(args);
-  if (*verb == "edit") return edit(args);
-  if (*verb == "list") return list(args);
-  return usageError(args, "unknown; expected check, edit or list (see --help)");
+  return runVerb(args, {{"check", check}, {"edit", edit}, {"list", list}}, kHelp);
 }
 
 }  // namespace

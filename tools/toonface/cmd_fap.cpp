@@ -187,18 +187,8 @@ int table(Args& args) {
 }
 
 int run(Args& args) {
-  std::optional<std::string> verb = args.shift();
-  if (!verb) return usageError(args, "needs info, check, convert or table (see --help)");
-  args.setProgram(args.program() + " " + *verb);
-  if (args.wantsHelp()) {
-    std::fwrite(kHelp.data(), 1, kHelp.size(), stdout);
-    return 0;
-  }
-  if (*verb == "info") return info(args);
-  if (*verb == "check") return check(args);
-  if (*verb == "convert") return convert(args);
-  if (*verb == "table") return table(args);
-  return usageError(args, "unknown; expected info, check, convert or table (see --help)");
+  return runVerb(args, {{"info", info}, {"check", check}, {"convert", convert}, {"table", table}},
+                 kHelp);
 }
 
 }  // namespace

@@ -148,7 +148,9 @@ void Bot::Impl::loadSideFile(const std::string& path, LoadReport& report) {
       if (row.empty()) continue;
       const std::string phrase = text::upper(fitWords(text::join(row)));
       if (phrase.empty()) continue;
-      set.max_words = std::max(set.max_words, text::words(phrase).size());
+      const std::vector<std::string> words = text::words(phrase);
+      set.max_words = std::max(set.max_words, words.size());
+      set.first_words.insert(words[0]);
       set.phrases.insert(phrase);
     }
   } else if (ext == ".map" || (ext == ".txt" && folder == "maps")) {
@@ -377,7 +379,7 @@ LoadReport Bot::loadText(std::string_view aiml, const std::string& name) {
 Reply Bot::respond(Session& session, std::string_view input) {
   Impl& b = *impl_;
   Reply reply;
-  Eval ev{b, session, reply};
+  Eval ev{b, session, reply, 0, std::nullopt};
   std::string in = text::sanitised(input);
   if (in.size() > b.options.limits.input_bytes) {
     in = std::string(text::cutUtf8(in, b.options.limits.input_bytes));

@@ -537,13 +537,15 @@ std::string answer(Eval& ev, const std::string& sentence, int depth) {
   }
   const std::vector<std::string> words = text::words(sentence);
   if (words.empty()) return "";
-  std::vector<std::string> that;
-  if (!ev.session.reply_sentences.empty() && !ev.session.reply_sentences.front().empty()) {
-    that = text::words(ev.bot.fitWords(ev.session.reply_sentences.front().back()));
+  if (!ev.that) {
+    ev.that.emplace();
+    if (!ev.session.reply_sentences.empty() && !ev.session.reply_sentences.front().empty()) {
+      *ev.that = text::words(ev.bot.fitWords(ev.session.reply_sentences.front().back()));
+    }
   }
-  std::vector<std::string> topic = text::words(ev.bot.fitWords(predicate(ev, "topic")));
+  const std::vector<std::string> topic = text::words(ev.bot.fitWords(predicate(ev, "topic")));
   bool too_long = false;
-  const Match m = ev.bot.match(words, that, topic, &too_long);
+  const Match m = ev.bot.match(words, *ev.that, topic, &too_long);
   if (too_long) notice(ev, "matching took too many steps; gave up on one sentence (limit)");
   if (m.category < 0) return "";
   Ctx c{m, {}, depth};

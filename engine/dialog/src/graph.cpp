@@ -167,6 +167,7 @@ struct Matcher {
         const size_t limit = part_end[pos];
         const bool number = bot.set_names[set_index] == "number";
         if (it == bot.sets.end() && !number) continue;
+        if (!number && it->second.first_words.count(words[pos]) == 0) continue;
         const size_t max_words = number ? 1 : it->second.max_words;
         for (size_t len = std::min(max_words, limit - pos); len >= 1; --len) {
           bool member = false;
@@ -203,8 +204,8 @@ Match Bot::Impl::match(const std::vector<std::string>& input, const std::vector<
   auto add_part = [&](const std::vector<std::string>& part, uint32_t marker) {
     const size_t end = words.size() + part.size();
     for (const std::string& w : part) {
-      words.push_back(w);
-      ids.push_back(wordId(text::upper(w), false));
+      words.push_back(text::upper(w));  // matching is upper case; stars keep the input's spelling
+      ids.push_back(wordId(words.back(), false));
       part_end.push_back(end);
     }
     if (marker != kNoWord) {
@@ -214,12 +215,12 @@ Match Bot::Impl::match(const std::vector<std::string>& input, const std::vector<
     }
   };
   static const std::vector<std::string> kUnknown{"UNKNOWN"};
+  words.reserve(input.size() + that.size() + topic.size() + 4);
+  ids.reserve(words.capacity());
+  part_end.reserve(words.capacity());
   add_part(input, kThatWord);
   add_part(that.empty() ? kUnknown : that, kTopicWord);
   add_part(topic.empty() ? kUnknown : topic, kNoWord);
-  // Words shown by stars keep the input's own spelling; matching is upper case.
-  for (std::string& w : words)
-    w = text::upper(w);
 
   Matcher m{*this, ids, words, part_end, {}, 0, options.limits.match_steps, false};
   Match result;

@@ -117,7 +117,8 @@ struct Capture {
 };
 
 struct WordSet {
-  std::unordered_set<std::string> phrases;  // upper case, single spaces
+  std::unordered_set<std::string> phrases;      // upper case, single spaces
+  std::unordered_set<std::string> first_words;  // the phrases' first words: most words are in none
   size_t max_words = 1;
 };
 
@@ -171,7 +172,8 @@ struct Eval {
   Session& session;
   Reply& reply;
   int srai_count = 0;
-  bool cut = false;
+  // The previous reply's last sentence as words, read once for the whole reply (<that>).
+  std::optional<std::vector<std::string>> that;
 };
 
 // Evaluates the category matched for `sentence` (already pattern-fitted) at srai depth `depth`.
