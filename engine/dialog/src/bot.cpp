@@ -357,7 +357,7 @@ LoadReport Bot::load(const std::string& path) {
   for (const std::string& f : aiml)
     bytes += static_cast<size_t>(fs::file_size(f, ec));
   impl_->edges.reserve(impl_->edges.size() + bytes / 25);
-  impl_->word_ids.reserve(impl_->word_ids.size() + bytes / 400);
+  impl_->word_ids.reserve(impl_->word_ids.size() + bytes / 250);
   impl_->nodes.reserve(impl_->nodes.size() + bytes / 25);
   impl_->categories.reserve(impl_->categories.size() + bytes / 100);
   impl_->templates.reserve(impl_->templates.size() + bytes / 100);
@@ -379,7 +379,7 @@ LoadReport Bot::loadText(std::string_view aiml, const std::string& name) {
 Reply Bot::respond(Session& session, std::string_view input) {
   Impl& b = *impl_;
   Reply reply;
-  Eval ev{b, session, reply, 0, std::nullopt};
+  Eval ev{b, session, reply, 0, std::nullopt, std::nullopt};
   std::string in = text::sanitised(input);
   if (in.size() > b.options.limits.input_bytes) {
     in = std::string(text::cutUtf8(in, b.options.limits.input_bytes));

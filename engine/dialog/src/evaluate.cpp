@@ -361,6 +361,7 @@ std::string eval(const TNode& n, Eval& ev, Ctx& c) {
           c.vars[text::lower(*var)] = value;
         }
       } else if (std::optional<std::string> name = attr(n, "name", ev, c)) {
+        if (text::lower(*name) == "topic") ev.topic.reset();
         if (value.empty()) {
           s.predicates.erase(text::lower(*name));
         } else {
@@ -543,9 +544,9 @@ std::string answer(Eval& ev, const std::string& sentence, int depth) {
       *ev.that = text::words(ev.bot.fitWords(ev.session.reply_sentences.front().back()));
     }
   }
-  const std::vector<std::string> topic = text::words(ev.bot.fitWords(predicate(ev, "topic")));
+  if (!ev.topic) ev.topic = text::words(ev.bot.fitWords(predicate(ev, "topic")));
   bool too_long = false;
-  const Match m = ev.bot.match(words, *ev.that, topic, &too_long);
+  const Match m = ev.bot.match(words, *ev.that, *ev.topic, &too_long);
   if (too_long) notice(ev, "matching took too many steps; gave up on one sentence (limit)");
   if (m.category < 0) return "";
   Ctx c{m, {}, depth};

@@ -14,13 +14,9 @@ uint64_t edgeKey(uint32_t node, uint32_t word) {
 
 }  // namespace
 
-uint32_t Bot::Impl::wordId(const std::string& w, bool add) {
-  auto it = word_ids.find(w);
-  if (it != word_ids.end()) return it->second;
-  if (!add) return kNoWord;
-  const auto id = static_cast<uint32_t>(word_ids.size() + 2);  // 0 and 1 are the markers
-  word_ids.emplace(w, id);
-  return id;
+uint32_t Bot::Impl::wordId(std::string_view w, bool add) {
+  static_assert(WordTable::kMissing == kNoWord, "a missing word is no word");
+  return add ? word_ids.intern(w) : word_ids.find(w);
 }
 
 int Bot::Impl::setIndex(const std::string& name) {
@@ -84,7 +80,7 @@ int Bot::Impl::addCategory(const std::vector<std::string>& pattern,
       } else if (part == &kTopic) {
         word = kTopicWord;
       } else if (t.size() > 1 && t[0] == '$') {
-        word = wordId(t.substr(1), true) | kPriorityBit;
+        word = wordId(std::string_view(t).substr(1), true) | kPriorityBit;
       } else {
         word = wordId(t, true);
       }

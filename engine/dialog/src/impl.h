@@ -132,8 +132,8 @@ struct Bot::Impl {
   std::mt19937 rng;
   // graph
   std::vector<GNode> nodes{1};
-  FlatMap edges;  // (node << 32 | word) → child
-  std::unordered_map<std::string, uint32_t> word_ids;
+  FlatMap edges;          // (node << 32 | word) → child
+  WordTable word_ids{2};  // ids 0 and 1 are the <THAT> and <TOPIC> markers
   std::vector<Category> categories;
   std::vector<TNode> templates;
   size_t live_categories = 0;
@@ -148,7 +148,7 @@ struct Bot::Impl {
   std::set<std::string> noticed;  // refused elements already reported
   std::vector<std::string> learnf_categories;
 
-  uint32_t wordId(const std::string& upper_word, bool add);
+  uint32_t wordId(std::string_view upper_word, bool add);
   int setIndex(const std::string& name);
   // Adds a category; returns the index of the category it replaced (same path), or -1.
   // Tokens are upper-case words, the wildcards # _ ^ *, $WORD, or "<set>name".
@@ -174,6 +174,8 @@ struct Eval {
   int srai_count = 0;
   // The previous reply's last sentence as words, read once for the whole reply (<that>).
   std::optional<std::vector<std::string>> that;
+  // The topic predicate as words, read again after a <set name="topic">.
+  std::optional<std::vector<std::string>> topic;
 };
 
 // Evaluates the category matched for `sentence` (already pattern-fitted) at srai depth `depth`.
