@@ -250,13 +250,11 @@ Face makeFace(const Params& q) {
     });
     addObject(f, b.object("skin"));
   }
-  const Object& skin = f.objects.back();
   const int skin_index = static_cast<int>(f.objects.size()) - 1;
   auto skin_fp = [&](const std::string& name, float x, float y) {
     fp[name] = snap(f.objects[static_cast<size_t>(skin_index)], skinFront(q, x, y));
     owner[name] = "skin";
   };
-  (void)skin;
 
   // --- eyes: eyeball (white, iris, pupil), upper and lower lids --------------------------------
   const float d = q.detail;

@@ -29,12 +29,6 @@ bool readFile(const std::string& path, std::string& out) {
   return true;
 }
 
-std::string_view localName(const char* qualified) {
-  std::string_view n(qualified);
-  const size_t colon = n.find(':');
-  return colon == std::string_view::npos ? n : n.substr(colon + 1);
-}
-
 // Line numbers of increasing offsets, counted on from the last one asked.
 struct LineCounter {
   const std::string& text;

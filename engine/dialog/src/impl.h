@@ -87,6 +87,13 @@ struct TNode {
   std::vector<TNode> children;
 };
 
+// An XML name without its namespace prefix ("aiml:category" → "category").
+inline std::string_view localName(const char* qualified) {
+  std::string_view n(qualified);
+  const size_t colon = n.find(':');
+  return colon == std::string_view::npos ? n : n.substr(colon + 1);
+}
+
 // Builds the tree of a template (or any element's content) from pugixml nodes.
 TNode templateTree(const pugi::xml_node& element);
 std::vector<TNode> contentTrees(const pugi::xml_node& element);

@@ -102,12 +102,6 @@ bool takesAttributes(Tag t) {
   }
 }
 
-std::string_view localName(const char* qualified) {
-  std::string_view n(qualified);
-  const size_t colon = n.find(':');
-  return colon == std::string_view::npos ? n : n.substr(colon + 1);
-}
-
 Tag tagOf(std::string_view name) {
   for (const TagName& t : kTags) {
     if (name == t.name) return t.tag;
