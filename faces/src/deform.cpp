@@ -152,11 +152,10 @@ void propagateRun(const ObjectRig& o, const Run& run, glm::vec3 a, glm::vec3 b, 
 }
 
 // dst = m·src + t for every point, over plain floats so that it vectorises.
-void rigidCopy(const glm::mat3& m, glm::vec3 t, const std::vector<glm::vec3>& src,
-               std::vector<glm::vec3>& dst_points) {
-  const float* __restrict p = &src[0].x;
-  float* __restrict q = &dst_points[0].x;
-  const int n = static_cast<int>(src.size());
+void rigidCopy(const glm::mat3& m, glm::vec3 t, const glm::vec3* src, size_t count, glm::vec3* dst) {
+  const float* __restrict p = &src->x;
+  float* __restrict q = &dst->x;
+  const int n = static_cast<int>(count);
   const float m00 = m[0][0], m01 = m[0][1], m02 = m[0][2], m10 = m[1][0], m11 = m[1][1];
   const float m12 = m[1][2], m20 = m[2][0], m21 = m[2][1], m22 = m[2][2];
   const float tx = t.x, ty = t.y, tz = t.z;
@@ -166,6 +165,11 @@ void rigidCopy(const glm::mat3& m, glm::vec3 t, const std::vector<glm::vec3>& sr
     q[3 * i + 1] = m01 * x + m11 * y + m21 * z + ty;
     q[3 * i + 2] = m02 * x + m12 * y + m22 * z + tz;
   }
+}
+
+void rigidCopy(const glm::mat3& m, glm::vec3 t, const std::vector<glm::vec3>& src,
+               std::vector<glm::vec3>& dst) {
+  rigidCopy(m, t, src.data(), src.size(), dst.data());
 }
 
 // A rigid object's positions m·rest + t and normals m·n; an exact copy where `copy` says the
@@ -267,8 +271,9 @@ void deform(const Rig& rig, const fap::Frame& frame, Pose& pose, bool normals) {
         for (const Run& run : o.runs) {
           if (run.point[0] == kNoPoint && head.identity && offset == glm::vec3(0)) {
             std::copy_n(o.rest.begin() + run.first, run.count, out.begin() + run.first);
-          } else if (run.point[0] == kNoPoint) {
-            propagateRun(o, run, glm::vec3(0), glm::vec3(0), glm::vec3(0), offset, head, out);
+          } else if (run.point[0] == kNoPoint) {  // still vertices: only the rigid motion
+            rigidCopy(head.m, head.m * offset + head.t, o.rest.data() + run.first, run.count,
+                      out.data() + run.first);
           } else {
             propagateRun(o, run, d[run.point[0]], d[run.point[1]], d[run.point[2]], offset, head,
                          out);
