@@ -387,3 +387,11 @@ TEST_CASE("load: namespaced AIML and the sentence-splitters property") {
   CHECK(b.say("a; b") == "1 2");
   CHECK(b.say("a. b") == "");  // '.' no longer splits: "A B" matches nothing
 }
+
+TEST_CASE("template: learn with wildcards and punctuation in the learned pattern") {
+  TestBot b(cat("REMEMBER *",
+                "<learn><category><pattern>WHO LIKES * <eval><star/></eval>?</pattern>"
+                "<template><star/> does</template></category></learn>ok"));
+  CHECK(b.say("remember cheese") == "ok");
+  CHECK(b.say("who likes tasty cheese") == "tasty does");
+}

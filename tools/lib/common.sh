@@ -46,5 +46,9 @@ toon_build() {
   if [ ! -f "$dir/build.ninja" ]; then
     cmake --preset "$preset" >&2
   fi
-  cmake --build --preset "$preset" -- -j"$(nproc)" >&2
+  # Quiet when there is nothing to do, so tools/run's output is the program's own.
+  local status=0
+  cmake --build --preset "$preset" -- -j"$(nproc)" 2>&1 |
+    { grep -v '^ninja: no work to do\.$' || true; } >&2 || status=$?
+  [ "$status" -eq 0 ] || { toon_say "the build failed"; exit 1; }
 }

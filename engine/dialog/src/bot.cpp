@@ -74,6 +74,22 @@ std::string Bot::Impl::fitWords(std::string_view s) const {
   return text::collapse(out);
 }
 
+std::vector<std::string> Bot::Impl::patternTokens(std::string_view s) const {
+  std::vector<std::string> out;
+  for (const std::string& w : text::words(s)) {
+    if (w.rfind("<set>", 0) == 0 || w == "*" || w == "_" || w == "#" || w == "^") {
+      out.push_back(w);
+    } else if (w[0] == '$') {
+      const std::string rest = fitWords(w.substr(1));
+      if (!rest.empty()) out.push_back("$" + text::upper(rest));
+    } else {
+      for (const std::string& part : text::words(fitWords(w)))
+        out.push_back(text::upper(part));
+    }
+  }
+  return out;
+}
+
 std::vector<std::string> Bot::Impl::sentences(std::string_view s) const {
   std::vector<std::string> out;
   size_t start = 0;
@@ -207,21 +223,7 @@ std::vector<std::string> patternOf(const pugi::xml_node& el, const Bot::Impl& bo
       }
     }
   }
-  std::vector<std::string> out;
-  for (const std::string& w : text::words(s)) {
-    if (w.rfind("<set>", 0) == 0) {
-      out.push_back(w);
-    } else if (w == "*" || w == "_" || w == "#" || w == "^") {
-      out.push_back(w);
-    } else if (w[0] == '$') {
-      const std::string rest = bot.fitWords(w.substr(1));
-      if (!rest.empty()) out.push_back("$" + text::upper(rest));
-    } else {
-      for (const std::string& part : text::words(bot.fitWords(w)))
-        out.push_back(text::upper(part));
-    }
-  }
-  return out;
+  return bot.patternTokens(s);
 }
 
 }  // namespace

@@ -238,8 +238,8 @@ std::string partText(const TNode& part, Eval& ev, Ctx& c) {
       out += ch.text;
     } else if (ch.tag == Tag::eval) {
       out += " " + ev.bot.fitWords(evalAll(ch.children, ev, c)) + " ";
-    } else if (ch.tag == Tag::set || ch.tag == Tag::unknown) {
-      out += " <set>" + text::collapse(evalAll(ch.children, ev, c)) + " ";
+    } else if (ch.tag == Tag::set) {
+      out += " <set>" + text::lower(text::collapse(evalAll(ch.children, ev, c))) + " ";
     } else if (ch.tag == Tag::bot) {
       out += " " +
              ev.bot.fitWords(ev.bot.properties[text::lower(attr(ch, "name", ev, c).value_or(""))]) +
@@ -264,15 +264,6 @@ TNode frozen(const TNode& n, Eval& ev, Ctx& c) {
   return copy;
 }
 
-std::vector<std::string> patternTokens(const std::string& s, const Bot::Impl& bot) {
-  std::vector<std::string> out;
-  for (const std::string& w : text::words(s)) {
-    if (w == "<set>") continue;
-    out.push_back(w.rfind("<set>", 0) == 0 ? w : text::upper(bot.fitWords(w).empty() ? w : w));
-  }
-  return out;
-}
-
 std::string learn(const TNode& n, Eval& ev, Ctx& c, bool to_file) {
   for (const TNode& cat : n.children) {
     if (cat.tag != Tag::category) continue;
@@ -280,9 +271,9 @@ std::string learn(const TNode& n, Eval& ev, Ctx& c, bool to_file) {
     TNode tmpl;
     tmpl.tag = Tag::template_;
     for (const TNode& part : cat.children) {
-      if (part.tag == Tag::pattern) pattern = patternTokens(partText(part, ev, c), ev.bot);
-      if (part.tag == Tag::that) that = patternTokens(partText(part, ev, c), ev.bot);
-      if (part.tag == Tag::topic) topic = patternTokens(partText(part, ev, c), ev.bot);
+      if (part.tag == Tag::pattern) pattern = ev.bot.patternTokens(partText(part, ev, c));
+      if (part.tag == Tag::that) that = ev.bot.patternTokens(partText(part, ev, c));
+      if (part.tag == Tag::topic) topic = ev.bot.patternTokens(partText(part, ev, c));
       if (part.tag == Tag::template_) {
         for (const TNode& ch : part.children)
           tmpl.children.push_back(frozen(ch, ev, c));

@@ -168,6 +168,9 @@ struct Bot::Impl {
   // respond pipeline
   std::string fitWords(std::string_view s) const;  // pattern-fitting: upper case, no punctuation
   std::vector<std::string> sentences(std::string_view s) const;
+  // A pattern's text as tokens: words upper case without punctuation; # _ ^ * $WORD and
+  // "<set>name" kept.
+  std::vector<std::string> patternTokens(std::string_view s) const;
   void loadSideFile(const std::string& path, LoadReport& report);
   void loadAiml(const std::string& path, LoadReport& report);
   void loadAimlText(const std::string& data, const std::string& name, LoadReport& report);
