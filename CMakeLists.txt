@@ -18,6 +18,7 @@ include(cmake/toon.cmake)
 
 add_subdirectory(fap)
 add_subdirectory(faces)
+add_subdirectory(engine/animation)
 add_subdirectory(engine/dialog)
 if(TOON_FUZZ)
   # The fuzz build (preset "fuzz", clang) holds the libraries and the libFuzzer targets only.

@@ -14,8 +14,10 @@ add_executable(toon_tests
   face/gltf_io.test.cpp
   face/alloc.test.cpp
   dialog/bot.test.cpp
-  dialog/bots.test.cpp)
-target_link_libraries(toon_tests PRIVATE toon::fap toon::face toon::dialog doctest::doctest toon_options)
+  dialog/bots.test.cpp
+  anim/animation.test.cpp)
+target_link_libraries(toon_tests PRIVATE toon::fap toon::face toon::anim toon::dialog doctest::doctest
+  toon_options)
 # Reference-vs-fast tests reach the modules' private headers.
 target_include_directories(toon_tests PRIVATE ${PROJECT_SOURCE_DIR}/fap/src)
 target_compile_definitions(toon_tests PRIVATE

@@ -1,0 +1,4 @@
+# engine/animation — keyframed animations (.anim), sampling of animations and .fap streams, clocks.
+toon_module(anim SOURCES
+  src/animation.cpp
+  PUBLIC_DEPS toon::fap)

@@ -1,0 +1,64 @@
+// Keyframed animations (Tinky §5): expressions at fractional times 0..1 over a duration.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "toon/fap/expression_lines.h"
+#include "toon/fap/frame.h"
+#include "toon/fap/result.h"
+#include "toon/fap/stream.h"
+
+namespace toon::anim {
+
+enum class Interpolation {
+  linear,  // straight between keys (the papers')
+  smooth,  // monotone cubic (Fritsch–Carlson): smooth, and never beyond the keys' range
+};
+
+// One key: an expression at fractional time t (0 = start, 1 = end).
+struct Key {
+  double t = 0.0;
+  fap::Frame frame;    // the expression; every FAP sent
+  std::string source;  // where it came from in the .anim: "FILE" or "FILE#LABEL"; empty = inline
+  friend bool operator==(const Key&, const Key&) = default;
+};
+
+struct Animation {
+  double duration = 1.0;  // seconds from fractional time 0 to 1
+  Interpolation interpolation = Interpolation::linear;
+  std::vector<Key> keys;  // in increasing t
+  friend bool operator==(const Animation&, const Animation&) = default;
+};
+
+// The frame at `seconds` (clamped to the animation): low-level FAPs interpolated between the keys
+// around it; the viseme and expression FAPs are the earlier key's. A pure function of time.
+fap::Frame sample(const Animation& animation, double seconds);
+
+// The frame of a stream at `seconds`: between frame k (at k / fps) and k + 1 the low-level values
+// are interpolated; unsent FAPs hold their last values (the reader already filled them); the
+// high-level FAPs and the mask are frame k's. Before the start: frame 0; after the end: the last.
+fap::Frame sample(const fap::Stream& stream, double seconds);
+
+// Finds the expression lines a .anim names: (path relative to the .anim's folder) → lines.
+using ExpressionResolver =
+    std::function<fap::Result<std::vector<fap::ExpressionLine>>(const std::string& path)>;
+
+// Parses .anim text (docs/animation.md); `file` names it in errors, `resolve` reads the expression
+// files its keys name. Fails on the first problem with file:line:column.
+fap::Result<Animation> parseAnimation(std::string_view text, std::string_view file,
+                                      const ExpressionResolver& resolve);
+
+// Reads a .anim file; expression files are read relative to its folder.
+fap::Result<Animation> readAnimation(const std::string& path);
+
+// The text of an animation: keys with a source name it, the others carry their 68 values inline.
+std::string animationText(const Animation& animation);
+
+// Writes animationText(animation) atomically.
+fap::Status writeAnimation(const std::string& path, const Animation& animation);
+
+}  // namespace toon::anim

@@ -1,0 +1,277 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "toon/anim/animation.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+
+#include "toon/fap/file_io.h"
+
+namespace toon::anim {
+namespace {
+
+// The tangent at key i of one channel (Fritsch–Butland): zero at a turn, else a weighted harmonic
+// mean of the slopes beside it, which keeps every piece monotone between its keys.
+double tangent(const std::vector<double>& t, const std::vector<double>& v, size_t i) {
+  const size_t n = t.size();
+  if (n < 2) return 0.0;
+  auto slope = [&](size_t k) { return (v[k + 1] - v[k]) / (t[k + 1] - t[k]); };
+  if (i == 0) return slope(0);
+  if (i == n - 1) return slope(n - 2);
+  const double d0 = slope(i - 1), d1 = slope(i);
+  if (d0 == 0.0 || d1 == 0.0 || (d0 > 0) != (d1 > 0)) return 0.0;
+  const double h0 = t[i] - t[i - 1], h1 = t[i + 1] - t[i];
+  return 3.0 * (h0 + h1) / ((2.0 * h1 + h0) / d0 + (h1 + 2.0 * h0) / d1);
+}
+
+int32_t rounded(double v) {
+  return static_cast<int32_t>(std::lround(v));
+}
+
+}  // namespace
+
+fap::Frame sample(const Animation& a, double seconds) {
+  if (a.keys.empty()) return fap::Frame{};
+  const double u = a.duration > 0 ? std::clamp(seconds / a.duration, 0.0, 1.0) : 0.0;
+  if (u <= a.keys.front().t) return a.keys.front().frame;
+  if (u >= a.keys.back().t) return a.keys.back().frame;
+  // keys[i].t <= u < keys[i + 1].t
+  const auto next = std::upper_bound(a.keys.begin(), a.keys.end(), u,
+                                     [](double x, const Key& k) { return x < k.t; });
+  const size_t i = static_cast<size_t>(next - a.keys.begin()) - 1;
+  const Key& k0 = a.keys[i];
+  const Key& k1 = a.keys[i + 1];
+  const double h = k1.t - k0.t;
+  const double s = (u - k0.t) / h;
+  fap::Frame out = k0.frame;
+  out.mask = k0.frame.mask | k1.frame.mask;
+  if (a.interpolation == Interpolation::linear || a.keys.size() < 2) {
+    for (size_t f = 2; f < fap::kFapCount; ++f) {
+      const double v0 = k0.frame.values[f], v1 = k1.frame.values[f];
+      out.values[f] = rounded(v0 + s * (v1 - v0));
+    }
+    return out;
+  }
+  // Cubic Hermite with monotone tangents, channel by channel, from the keys around the interval.
+  const size_t first = i > 0 ? i - 1 : i;
+  const size_t last = std::min(a.keys.size() - 1, i + 2);
+  std::vector<double> t, v;  // at most four keys
+  t.reserve(4);
+  v.reserve(4);
+  for (size_t k = first; k <= last; ++k)
+    t.push_back(a.keys[k].t);
+  const double h00 = 2 * s * s * s - 3 * s * s + 1, h10 = s * s * s - 2 * s * s + s;
+  const double h01 = -2 * s * s * s + 3 * s * s, h11 = s * s * s - s * s;
+  for (size_t f = 2; f < fap::kFapCount; ++f) {
+    v.clear();
+    for (size_t k = first; k <= last; ++k)
+      v.push_back(a.keys[k].frame.values[f]);
+    const double m0 = tangent(t, v, i - first), m1 = tangent(t, v, i + 1 - first);
+    const double y = h00 * v[i - first] + h10 * h * m0 + h01 * v[i + 1 - first] + h11 * h * m1;
+    // Rounding can step one unit past a key; the keys' range is the promise.
+    const double lo = std::min(v[i - first], v[i + 1 - first]),
+                 hi = std::max(v[i - first], v[i + 1 - first]);
+    out.values[f] = rounded(std::clamp(y, lo, hi));
+  }
+  return out;
+}
+
+fap::Frame sample(const fap::Stream& stream, double seconds) {
+  if (stream.frames.empty()) return fap::Frame{};
+  const double x = std::max(0.0, seconds) * stream.fps;
+  const auto k = static_cast<size_t>(std::floor(x));
+  if (k + 1 >= stream.frames.size()) return stream.frames.back();
+  const double s = x - static_cast<double>(k);
+  const fap::Frame& a = stream.frames[k];
+  const fap::Frame& b = stream.frames[k + 1];
+  fap::Frame out = a;
+  for (size_t f = 2; f < fap::kFapCount; ++f) {
+    out.values[f] = rounded(a.values[f] + s * (static_cast<double>(b.values[f]) - a.values[f]));
+  }
+  return out;
+}
+
+namespace {
+
+struct Token {
+  std::string_view text;
+  int column;
+};
+
+std::vector<Token> tokens(std::string_view line) {
+  std::vector<Token> out;
+  size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r'))
+      ++i;
+    if (i >= line.size() || line[i] == '#') break;
+    const size_t start = i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r')
+      ++i;
+    out.push_back({line.substr(start, i - start), static_cast<int>(start) + 1});
+  }
+  return out;
+}
+
+std::optional<double> number(std::string_view s) {
+  double v = 0;
+  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v, std::chars_format::fixed);
+  if (ec != std::errc() || p != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::string shown(std::string_view s) {
+  std::string out;
+  for (char c : s.substr(0, 24))
+    out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
+  return "'" + out + (s.size() > 24 ? "...'" : "'");
+}
+
+}  // namespace
+
+fap::Result<Animation> parseAnimation(std::string_view text, std::string_view file,
+                                      const ExpressionResolver& resolve) {
+  Animation a;
+  bool has_duration = false;
+  int line_no = 0;
+  size_t pos = 0;
+  auto fail = [&](int column, std::string message) {
+    return fap::Error{std::string(file), line_no, column, std::move(message)};
+  };
+  while (pos <= text.size()) {
+    size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view line = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    if (line.size() > 64 * 1024)
+      return fail(1, "line is longer than 65536 bytes; this is not a .anim file");
+    const std::vector<Token> tok = tokens(line);
+    if (tok.empty()) {
+      if (end == text.size()) break;
+      continue;
+    }
+    const std::string_view word = tok[0].text;
+    if (word == "duration") {
+      if (tok.size() != 2) return fail(tok[0].column, "expected 'duration SECONDS'");
+      const std::optional<double> d = number(tok[1].text);
+      if (!d || *d <= 0 || *d > 1e6)
+        return fail(tok[1].column,
+                    "expected a duration in seconds above 0, found " + shown(tok[1].text));
+      a.duration = *d;
+      has_duration = true;
+    } else if (word == "interpolation") {
+      if (tok.size() != 2 || (tok[1].text != "linear" && tok[1].text != "smooth")) {
+        return fail(tok.size() > 1 ? tok[1].column : tok[0].column,
+                    "expected 'interpolation linear' or 'interpolation smooth'");
+      }
+      a.interpolation = tok[1].text == "smooth" ? Interpolation::smooth : Interpolation::linear;
+    } else if (word == "key") {
+      if (tok.size() < 3)
+        return fail(tok[0].column, "expected 'key T FILE[#LABEL]' or 'key T = 68 values'");
+      const std::optional<double> t = number(tok[1].text);
+      if (!t || *t < 0 || *t > 1)
+        return fail(tok[1].column,
+                    "expected a fractional time from 0 to 1, found " + shown(tok[1].text));
+      if (!a.keys.empty() && *t <= a.keys.back().t) {
+        return fail(tok[1].column, "key times must increase: " + std::string(tok[1].text) +
+                                       " after " + std::to_string(a.keys.back().t));
+      }
+      Key key;
+      key.t = *t;
+      if (tok[2].text == "=") {
+        // Inline: the 68 values of an expression line, text after '=' parsed as one.
+        const size_t at = line.find('=') + 1;
+        auto parsed = fap::parseExpressionLines(line.substr(at), file);
+        if (!parsed) {
+          const fap::Error& e = parsed.error();
+          return fail(e.column + static_cast<int>(at), e.message);
+        }
+        if (parsed.value().size() != 1) return fail(tok[2].column, "expected 68 values after '='");
+        key.frame = parsed.value()[0].frame;
+      } else {
+        if (tok.size() != 3)
+          return fail(tok[3].column, "expected the end of the line after the file name");
+        const std::string source(tok[2].text);
+        const size_t hash = source.find('#');
+        const std::string path = source.substr(0, hash);
+        const std::string label = hash == std::string::npos ? "" : source.substr(hash + 1);
+        auto lines = resolve(path);
+        if (!lines) return fail(tok[2].column, "cannot read " + path + ": " + lines.error().text());
+        const fap::ExpressionLine* chosen = nullptr;
+        for (const fap::ExpressionLine& l : lines.value()) {
+          if (label.empty() || l.label == label) {
+            chosen = &l;
+            break;
+          }
+        }
+        if (chosen == nullptr) {
+          return fail(tok[2].column, label.empty()
+                                         ? path + " holds no expression"
+                                         : path + " has no line labelled '" + label + "'");
+        }
+        key.frame = chosen->frame;
+        key.source = source;
+      }
+      a.keys.push_back(std::move(key));
+    } else {
+      return fail(tok[0].column, "expected duration, interpolation or key, found " + shown(word));
+    }
+    if (end == text.size()) break;
+  }
+  if (!has_duration)
+    return fap::Error{std::string(file), 1, 1,
+                      "the animation has no 'duration SECONDS' line"};
+  if (a.keys.empty()) return fap::Error{std::string(file), 1, 1, "the animation has no keys"};
+  return a;
+}
+
+fap::Result<Animation> readAnimation(const std::string& path) {
+  std::string text;
+  {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (f == nullptr) return fap::Error{path, 0, 0, "cannot open"};
+    char buf[65536];
+    for (size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) {
+      text.append(buf, n);
+      if (text.size() > (64u << 20)) {
+        std::fclose(f);
+        return fap::Error{path, 0, 0, "larger than 64 MB; this is not a .anim file"};
+      }
+    }
+    std::fclose(f);
+  }
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  return parseAnimation(text, path, [&](const std::string& name) {
+    return fap::readExpressionLines((folder / name).string());
+  });
+}
+
+std::string animationText(const Animation& a) {
+  char buf[32];
+  auto num = [&](double v) {
+    auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, p);
+  };
+  std::string out = "# toonface animation (docs/animation.md)\n";
+  out += "duration " + num(a.duration) + "\n";
+  out += std::string("interpolation ") +
+         (a.interpolation == Interpolation::smooth ? "smooth" : "linear") + "\n";
+  for (const Key& k : a.keys) {
+    out += "key " + num(k.t) + " ";
+    if (!k.source.empty()) {
+      out += k.source + "\n";
+    } else {
+      std::string line = fap::expressionLinesText({fap::ExpressionLine{k.frame, ""}});
+      out += "= " + line;
+    }
+  }
+  return out;
+}
+
+fap::Status writeAnimation(const std::string& path, const Animation& a) {
+  return fap::writeFileAtomic(path, animationText(a));
+}
+
+}  // namespace toon::anim
