@@ -15,7 +15,8 @@ add_executable(toon_tests
   face/alloc.test.cpp
   dialog/bot.test.cpp
   dialog/bots.test.cpp
-  anim/animation.test.cpp)
+  anim/animation.test.cpp
+  anim/layers.test.cpp)
 target_link_libraries(toon_tests PRIVATE toon::fap toon::face toon::anim toon::dialog doctest::doctest
   toon_options)
 # Reference-vs-fast tests reach the modules' private headers.

@@ -1,4 +1,5 @@
 # engine/animation — keyframed animations (.anim), sampling of animations and .fap streams, clocks.
 toon_module(anim SOURCES
   src/animation.cpp
+  src/layers.cpp
   PUBLIC_DEPS toon::fap)

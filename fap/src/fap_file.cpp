@@ -362,8 +362,9 @@ std::string fapText(const Stream& stream) {
   if (name[0] == '#') name[0] = '_';
   out += name;
   out += ' ';
-  char buf[32];
-  auto [p, ec] = std::to_chars(buf, buf + sizeof buf, stream.fps);
+  // Fixed notation: the reader takes no exponents, and the shortest fixed form reads back exactly.
+  char buf[400];
+  auto [p, ec] = std::to_chars(buf, buf + sizeof buf, stream.fps, std::chars_format::fixed);
   out.append(buf, p);
   out += ' ';
   appendInt(out, static_cast<int64_t>(stream.frames.size()));

@@ -221,8 +221,7 @@ fap::Result<Animation> parseAnimation(std::string_view text, std::string_view fi
     if (end == text.size()) break;
   }
   if (!has_duration)
-    return fap::Error{std::string(file), 1, 1,
-                      "the animation has no 'duration SECONDS' line"};
+    return fap::Error{std::string(file), 1, 1, "the animation has no 'duration SECONDS' line"};
   if (a.keys.empty()) return fap::Error{std::string(file), 1, 1, "the animation has no keys"};
   return a;
 }
@@ -249,9 +248,10 @@ fap::Result<Animation> readAnimation(const std::string& path) {
 }
 
 std::string animationText(const Animation& a) {
-  char buf[32];
+  // Fixed notation, which the reader takes and which reads back exactly.
+  char buf[400];
   auto num = [&](double v) {
-    auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v);
+    auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
     return std::string(buf, p);
   };
   std::string out = "# toonface animation (docs/animation.md)\n";
