@@ -59,7 +59,7 @@ fap::Frame speechFrame(const VisemeTrack& track, const VisemeSets& sets, double 
   const double s = b.time > a.time ? (t - a.time) / (b.time - a.time) : 0.0;
   std::array<double, fap::kVisemeCount> w{};
   for (size_t v = 0; v < w.size(); ++v) {
-    const double wa = a.weight[v], wb = b.weight[v];
+    const double wa = static_cast<double>(a.weight[v]), wb = static_cast<double>(b.weight[v]);
     w[v] = wa + s * (wb - wa);
   }
   for (size_t f = 2; f < fap::kFapCount; ++f) {
