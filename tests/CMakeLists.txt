@@ -27,6 +27,12 @@ target_compile_definitions(toon_tests PRIVATE
   TOON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 doctest_discover_tests(toon_tests)
 
+# Rendering, offscreen through EGL (Mesa's llvmpipe needs no display and no GPU).
+add_executable(toon_render_tests main.cpp render/render.test.cpp)
+target_link_libraries(toon_render_tests PRIVATE toon::render doctest::doctest toon_options)
+target_compile_definitions(toon_render_tests PRIVATE TOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+doctest_discover_tests(toon_render_tests)
+
 # The fuzz targets also build here with g++ and replay their corpus and every crash once fixed,
 # so they keep compiling and the bugs they found stay fixed.
 add_subdirectory(fuzz)

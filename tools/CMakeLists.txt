@@ -9,11 +9,13 @@ add_executable(toonface
   toonface/bench_dialog.cpp
   toonface/cmd_bot.cpp
   toonface/cmd_face.cpp
+  toonface/cmd_shot.cpp
   toonface/data_dir.cpp
   toonface/load_stream.cpp)
 find_package(Eigen3 CONFIG QUIET)
 toon_require("Eigen (the blendshape baseline of bench deform)" "libeigen3-dev" Eigen3_FOUND)
-target_link_libraries(toonface PRIVATE toon::fap toon::face toon::dialog Eigen3::Eigen toon_options)
+target_link_libraries(toonface PRIVATE toon::fap toon::face toon::dialog toon::render Eigen3::Eigen
+  toon_options)
 target_compile_definitions(toonface PRIVATE TOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The generator of the bundled faces (faces/models/*.glb).

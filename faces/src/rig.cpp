@@ -331,17 +331,9 @@ fap::Result<Rig> buildRig(const Face& face) {
       o.motion = ObjectMotion::eyelid;
       o.side = (k == ObjectKind::lid_upper_l || k == ObjectKind::lid_lower_l) ? 0 : 1;
       o.upper_lid = k == ObjectKind::lid_upper_l || k == ObjectKind::lid_upper_r;
-      // The lid turns most at its margin (nearest the lid's FP) and not at all at its far edge.
-      const glm::vec3 margin =
-          o.upper_lid ? (o.side == 0 ? P(3, 1) : P(3, 2)) : (o.side == 0 ? P(3, 3) : P(3, 4));
-      float far = 0;
-      for (const glm::vec3& p : obj.positions)
-        far = std::max(far, std::fabs(p.y - margin.y));
-      o.lid_weight.resize(n);
-      for (size_t v = 0; v < n; ++v) {
-        const float d = far > 0 ? std::fabs(obj.positions[v].y - margin.y) / far : 0;
-        o.lid_weight[v] = 1.0f - smoothstep01(d);
-      }
+      // The whole lid turns as a cap about the eyeball's centre: a stretched lid would cut
+      // inside the eyeball and vanish, a turned one stays on its sphere.
+      o.lid_weight.assign(n, 1.0f);
     } else if (k == ObjectKind::teeth_lower) {
       o.motion = ObjectMotion::jaw;
     } else if (k == ObjectKind::tongue && rig.tongue_half_width > 0 && hasPoint(face, {6, 1}) &&

@@ -299,11 +299,11 @@ Face makeFace(const Params& q) {
     for (int upper = 1; upper >= 0; --upper) {
       const float sgn = upper ? 1.0f : -1.0f;
       const float margin = sgn * q.iris_angle;
-      const float far = sgn * 1.9f;
+      const float far = sgn * 2.9f;  // far behind the eye: the lid turns as a cap, its far edge stays hidden
       Builder b;
       // outer surface from the margin to the far edge, then the inner surface back: one strip
       b.grid(
-          res(10), res(6),
+          res(10), res(24),  // dense rows: a lid turns as a cap and its chords must stay outside the eyeball
           [&](float u, float v) {
             const float w = (u - 0.5f) * 2 * wmax;
             // v in [0, 0.5]: outer, margin → far; v in (0.5, 1]: inner, far → margin.

@@ -19,5 +19,6 @@ const Command& fapCommand();
 const Command& benchCommand();
 const Command& faceCommand();
 const Command& botCommand();
+const Command& shotCommand();
 
 }  // namespace toon::cli

@@ -1,0 +1,30 @@
+// An OpenGL 3.3 core context without a display: EGL on Mesa (surfaceless), so pictures render on
+// machines with no screen and no GPU. The only code that includes EGL.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "toon/fap/result.h"
+
+namespace toon::render {
+
+class OffscreenContext {
+ public:
+  // Makes a context current on this thread; fails saying why (no EGL, no GL 3.3).
+  static fap::Result<std::unique_ptr<OffscreenContext>> create();
+  ~OffscreenContext();
+  OffscreenContext(const OffscreenContext&) = delete;
+  OffscreenContext& operator=(const OffscreenContext&) = delete;
+
+  // "OpenGL 4.5 (Core Profile) Mesa 22.3.6, llvmpipe (…)".
+  std::string description() const;
+
+ private:
+  OffscreenContext() = default;
+  void* display_ = nullptr;
+  void* context_ = nullptr;
+};
+
+}  // namespace toon::render

@@ -1,0 +1,58 @@
+// The cartoon look: a deformed face drawn with cel shading (tone bands) and silhouette outlines,
+// into an offscreen framebuffer, read back as RGB. Needs a current GL 3.3 core context.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "toon/face/deform.h"
+#include "toon/face/face.h"
+#include "toon/face/rig.h"
+#include "toon/fap/result.h"
+
+namespace toon::render {
+
+struct RenderOptions {
+  int width = 640;
+  int height = 480;
+  glm::vec3 background{0.93f, 0.95f, 0.98f};  // linear RGB
+  float outline = 0.0012f;                    // outline width, metres (0: none)
+  int bands = 3;                              // tone bands of the cel shading
+  float yaw = 0.0f;                           // camera turned about the face's vertical axis, rad
+};
+
+class Renderer {
+ public:
+  // Uploads the face's meshes and builds the shaders; the camera frames the face's bounds.
+  static fap::Result<std::unique_ptr<Renderer>> create(const face::Face& face, const face::Rig& rig,
+                                                       const RenderOptions& options);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Draws a pose (from face::deform, rig vertex order) into the framebuffer.
+  void draw(const face::Pose& pose);
+
+  // The framebuffer as width × height × 3 bytes, top row first.
+  std::vector<uint8_t> pixels() const;
+
+  const RenderOptions& options() const { return options_; }
+
+  struct Gl;
+
+ private:
+  Renderer() = default;
+  RenderOptions options_;
+  std::unique_ptr<Gl> gl_;
+};
+
+// Writes RGB pixels (width × height × 3, top row first) as PNG, atomically.
+fap::Status writePng(const std::string& path, int width, int height,
+                     const std::vector<uint8_t>& rgb);
+
+}  // namespace toon::render

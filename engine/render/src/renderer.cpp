@@ -1,0 +1,258 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "toon/render/renderer.h"
+
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+namespace toon::render {
+namespace {
+
+constexpr const char* kVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+uniform mat4 view_proj;
+uniform float outline;
+out vec3 v_normal;
+void main() {
+  v_normal = normal;
+  gl_Position = view_proj * vec4(position + normal * outline, 1.0);
+}
+)";
+
+// Cel shading: the diffuse light in a few flat bands, and a flat colour for the outline pass.
+constexpr const char* kFragment = R"(#version 330 core
+in vec3 v_normal;
+uniform vec3 color;
+uniform vec3 light;
+uniform float bands;
+uniform int flat_color;
+out vec4 frag;
+void main() {
+  if (flat_color == 1) { frag = vec4(color, 1.0); return; }
+  float d = max(dot(normalize(v_normal), light), 0.0);
+  float q = min(floor(d * bands + 0.35) / bands, 1.0);
+  frag = vec4(color * mix(0.72, 1.0, q), 1.0);
+}
+)";
+
+GLuint compile(GLenum kind, const char* source, std::string& log) {
+  const GLuint s = glCreateShader(kind);
+  glShaderSource(s, 1, &source, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char buf[1024];
+    glGetShaderInfoLog(s, sizeof buf, nullptr, buf);
+    log = buf;
+  }
+  return s;
+}
+
+}  // namespace
+
+struct Renderer::Gl {
+  struct Part {
+    uint32_t first, count;
+    glm::vec3 color;
+  };
+  struct Mesh {
+    GLuint vao = 0, positions = 0, normals = 0, indices = 0;
+    size_t vertices = 0;
+    std::vector<Part> parts;
+    bool outline = true;
+  };
+  GLuint program = 0, fbo = 0, color = 0, depth = 0;
+  GLint u_view_proj = -1, u_outline = -1, u_color = -1, u_light = -1, u_bands = -1, u_flat = -1;
+  std::vector<Mesh> meshes;
+  glm::mat4 view_proj{1.0f};
+  glm::vec3 light{0, 0, 1};
+};
+
+fap::Result<std::unique_ptr<Renderer>> Renderer::create(const face::Face& face,
+                                                        const face::Rig& rig,
+                                                        const RenderOptions& options) {
+  std::unique_ptr<Renderer> r(new Renderer());
+  r->options_ = options;
+  r->gl_ = std::make_unique<Gl>();
+  Gl& g = *r->gl_;
+  std::string log;
+  const GLuint vs = compile(GL_VERTEX_SHADER, kVertex, log);
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragment, log);
+  if (!log.empty()) return fap::Error{"", 0, 0, "shader: " + log};
+  g.program = glCreateProgram();
+  glAttachShader(g.program, vs);
+  glAttachShader(g.program, fs);
+  glLinkProgram(g.program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  g.u_view_proj = glGetUniformLocation(g.program, "view_proj");
+  g.u_outline = glGetUniformLocation(g.program, "outline");
+  g.u_color = glGetUniformLocation(g.program, "color");
+  g.u_light = glGetUniformLocation(g.program, "light");
+  g.u_bands = glGetUniformLocation(g.program, "bands");
+  g.u_flat = glGetUniformLocation(g.program, "flat_color");
+
+  // The framebuffer: colour and depth.
+  glGenFramebuffers(1, &g.fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
+  glGenRenderbuffers(1, &g.color);
+  glBindRenderbuffer(GL_RENDERBUFFER, g.color);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, options.width, options.height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.color);
+  glGenRenderbuffers(1, &g.depth);
+  glBindRenderbuffer(GL_RENDERBUFFER, g.depth);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, options.width, options.height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.depth);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    return fap::Error{"", 0, 0, "the offscreen framebuffer is incomplete"};
+  }
+
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (size_t oi = 0; oi < rig.objects.size(); ++oi) {
+    const face::ObjectRig& o = rig.objects[oi];
+    const face::Object& obj = face.objects[oi];
+    if (obj.kind != face::ObjectKind::mouth_cavity) {
+      for (const glm::vec3& p : o.rest) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+      }
+    }
+    Gl::Mesh m;
+    m.vertices = o.rest.size();
+    m.outline = obj.kind != face::ObjectKind::mouth_cavity &&
+                obj.kind != face::ObjectKind::teeth_upper &&
+                obj.kind != face::ObjectKind::teeth_lower && obj.kind != face::ObjectKind::tongue;
+    glGenVertexArrays(1, &m.vao);
+    glBindVertexArray(m.vao);
+    glGenBuffers(1, &m.positions);
+    glBindBuffer(GL_ARRAY_BUFFER, m.positions);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(o.rest.size() * sizeof(glm::vec3)),
+                 o.rest.data(), GL_DYNAMIC_DRAW);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glEnableVertexAttribArray(0);
+    glGenBuffers(1, &m.normals);
+    glBindBuffer(GL_ARRAY_BUFFER, m.normals);
+    glBufferData(GL_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(o.rest_normals.size() * sizeof(glm::vec3)),
+                 o.rest_normals.data(), GL_DYNAMIC_DRAW);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glEnableVertexAttribArray(1);
+    glGenBuffers(1, &m.indices);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.indices);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(o.indices.size() * sizeof(uint32_t)), o.indices.data(),
+                 GL_STATIC_DRAW);
+    for (const face::Submesh& s : obj.submeshes) {
+      glm::vec3 color(0.8f);
+      if (s.material >= 0)
+        color = glm::vec3(face.materials[static_cast<size_t>(s.material)].base_color);
+      m.parts.push_back({s.first_index, s.index_count, color});
+    }
+    g.meshes.push_back(m);
+  }
+  glBindVertexArray(0);
+
+  // The camera frames the face's bounds from the front (turned by yaw), 30° field of view.
+  const glm::vec3 centre = 0.5f * (lo + hi);
+  const float radius = 0.5f * glm::length(hi - lo);
+  const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
+  const float fov = glm::radians(30.0f);
+  const float fit = std::max(1.0f, 1.0f / aspect);
+  const float distance = 0.82f * radius * fit / std::tan(fov / 2);
+  const glm::vec3 eye =
+      centre + distance * glm::vec3(std::sin(options.yaw), 0.0f, std::cos(options.yaw));
+  g.view_proj = glm::perspective(fov, aspect, distance * 0.1f, distance * 4.0f) *
+                glm::lookAt(eye, centre, glm::vec3(0, 1, 0));
+  g.light = glm::normalize(glm::vec3(-0.35f, 0.55f, 1.0f));
+  return r;
+}
+
+Renderer::~Renderer() {
+  if (!gl_) return;
+  for (Gl::Mesh& m : gl_->meshes) {
+    glDeleteBuffers(1, &m.positions);
+    glDeleteBuffers(1, &m.normals);
+    glDeleteBuffers(1, &m.indices);
+    glDeleteVertexArrays(1, &m.vao);
+  }
+  glDeleteRenderbuffers(1, &gl_->color);
+  glDeleteRenderbuffers(1, &gl_->depth);
+  glDeleteFramebuffers(1, &gl_->fbo);
+  glDeleteProgram(gl_->program);
+}
+
+void Renderer::draw(const face::Pose& pose) {
+  Gl& g = *gl_;
+  glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
+  glViewport(0, 0, options_.width, options_.height);
+  glClearColor(options_.background.r, options_.background.g, options_.background.b, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_CULL_FACE);
+  glUseProgram(g.program);
+  glUniformMatrix4fv(g.u_view_proj, 1, GL_FALSE, glm::value_ptr(g.view_proj));
+  glUniform3fv(g.u_light, 1, glm::value_ptr(g.light));
+  glUniform1f(g.u_bands, static_cast<float>(std::max(1, options_.bands)));
+  for (size_t i = 0; i < g.meshes.size(); ++i) {
+    Gl::Mesh& m = g.meshes[i];
+    glBindBuffer(GL_ARRAY_BUFFER, m.positions);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(m.vertices * sizeof(glm::vec3)),
+                    pose.positions[i].data());
+    glBindBuffer(GL_ARRAY_BUFFER, m.normals);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(m.vertices * sizeof(glm::vec3)),
+                    pose.normals[i].data());
+  }
+  // Outlines: the back faces pushed out along the normals, in a flat dark colour.
+  if (options_.outline > 0) {
+    glCullFace(GL_FRONT);
+    glUniform1i(g.u_flat, 1);
+    glUniform1f(g.u_outline, options_.outline);
+    glUniform3f(g.u_color, 0.12f, 0.08f, 0.07f);
+    for (const Gl::Mesh& m : g.meshes) {
+      if (!m.outline) continue;
+      glBindVertexArray(m.vao);
+      for (const Gl::Part& p : m.parts) {
+        glDrawElements(
+            GL_TRIANGLES, static_cast<GLsizei>(p.count), GL_UNSIGNED_INT,
+            reinterpret_cast<const void*>(static_cast<uintptr_t>(p.first) * sizeof(uint32_t)));
+      }
+    }
+  }
+  glCullFace(GL_BACK);
+  glUniform1i(g.u_flat, 0);
+  glUniform1f(g.u_outline, 0.0f);
+  for (const Gl::Mesh& m : g.meshes) {
+    glBindVertexArray(m.vao);
+    for (const Gl::Part& p : m.parts) {
+      glUniform3fv(g.u_color, 1, glm::value_ptr(p.color));
+      glDrawElements(
+          GL_TRIANGLES, static_cast<GLsizei>(p.count), GL_UNSIGNED_INT,
+          reinterpret_cast<const void*>(static_cast<uintptr_t>(p.first) * sizeof(uint32_t)));
+    }
+  }
+  glBindVertexArray(0);
+  glFinish();
+}
+
+std::vector<uint8_t> Renderer::pixels() const {
+  const int w = options_.width, h = options_.height;
+  std::vector<uint8_t> rgb(static_cast<size_t>(w * h * 3));
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->fbo);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+  // GL's rows run bottom up.
+  const size_t row = static_cast<size_t>(w) * 3;
+  for (int y = 0; y < h / 2; ++y) {
+    std::swap_ranges(rgb.begin() + static_cast<ptrdiff_t>(static_cast<size_t>(y) * row),
+                     rgb.begin() + static_cast<ptrdiff_t>(static_cast<size_t>(y + 1) * row),
+                     rgb.begin() + static_cast<ptrdiff_t>(static_cast<size_t>(h - 1 - y) * row));
+  }
+  return rgb;
+}
+
+}  // namespace toon::render

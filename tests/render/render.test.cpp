@@ -1,0 +1,137 @@
+// The renderer, offscreen with Mesa and no display.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "toon/render/renderer.h"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "toon/face/gltf_io.h"
+#include "toon/render/offscreen.h"
+
+using namespace toon;
+
+namespace {
+
+struct Scene {
+  face::Face face;
+  face::Rig rig;
+  std::unique_ptr<render::Renderer> renderer;
+};
+
+render::OffscreenContext& context() {
+  static std::unique_ptr<render::OffscreenContext> c = [] {
+    auto r = render::OffscreenContext::create();
+    REQUIRE_MESSAGE(r.ok(), (r.ok() ? "" : r.error().text()));
+    return std::move(r.value());
+  }();
+  return *c;
+}
+
+Scene scene(const char* name) {
+  context();
+  Scene s;
+  auto f = face::loadFace(std::string(TOON_SOURCE_DIR) + "/faces/models/" + name + ".glb");
+  REQUIRE(f.ok());
+  s.face = std::move(f.value());
+  auto r = face::buildRig(s.face);
+  REQUIRE(r.ok());
+  s.rig = std::move(r.value());
+  render::RenderOptions o;
+  o.width = 320;
+  o.height = 240;
+  auto renderer = render::Renderer::create(s.face, s.rig, o);
+  REQUIRE_MESSAGE(renderer.ok(), (renderer.ok() ? "" : renderer.error().text()));
+  s.renderer = std::move(renderer.value());
+  return s;
+}
+
+std::vector<uint8_t> shot(Scene& s, const fap::Frame& frame) {
+  face::Pose pose = face::restPose(s.rig);
+  face::deform(s.rig, frame, pose);
+  s.renderer->draw(pose);
+  return s.renderer->pixels();
+}
+
+bool isBackground(const std::vector<uint8_t>& px, size_t i, const render::RenderOptions& o) {
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(px[3 * i + static_cast<size_t>(k)] - std::lround(o.background[k] * 255.0f)) > 2)
+      return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("render: the neutral face is drawn, centred, and the same frame twice is identical") {
+  for (const char* name : {"pip", "olli"}) {
+    INFO(name);
+    Scene s = scene(name);
+    const auto& o = s.renderer->options();
+    const std::vector<uint8_t> a = shot(s, fap::Frame{});
+    size_t covered = 0;
+    double cx = 0, cy = 0;
+    for (int y = 0; y < o.height; ++y) {
+      for (int x = 0; x < o.width; ++x) {
+        const auto i = static_cast<size_t>(y * o.width + x);
+        if (isBackground(a, i, o)) continue;
+        ++covered;
+        cx += x;
+        cy += y;
+      }
+    }
+    const double area = static_cast<double>(o.width * o.height);
+    CHECK(static_cast<double>(covered) > 0.15 * area);
+    cx /= static_cast<double>(covered);
+    cy /= static_cast<double>(covered);
+    CHECK(std::fabs(cx - o.width / 2.0) < 0.06 * o.width);
+    CHECK(std::fabs(cy - o.height / 2.0) < 0.08 * o.height);
+    CHECK(shot(s, fap::Frame{}) == a);
+  }
+}
+
+TEST_CASE("render: open_jaw changes the mouth region's pixels and little else") {
+  Scene s = scene("pip");
+  const auto& o = s.renderer->options();
+  const std::vector<uint8_t> rest = shot(s, fap::Frame{});
+  fap::Frame open;
+  fap::setValue(open, fap::Fap::open_jaw, 700);
+  const std::vector<uint8_t> jaw = shot(s, open);
+  size_t changed = 0, in_mouth = 0;
+  for (int y = 0; y < o.height; ++y) {
+    for (int x = 0; x < o.width; ++x) {
+      const auto i = static_cast<size_t>(y * o.width + x);
+      bool differs = false;
+      for (int k = 0; k < 3; ++k)
+        differs =
+            differs || rest[3 * i + static_cast<size_t>(k)] != jaw[3 * i + static_cast<size_t>(k)];
+      if (!differs) continue;
+      ++changed;
+      // the lower middle of the picture: below the eyes, within the cheeks
+      if (y > o.height / 2 && std::abs(x - o.width / 2) < o.width / 5) ++in_mouth;
+    }
+  }
+  CHECK(changed > 300);
+  CHECK(static_cast<double>(in_mouth) > 0.85 * static_cast<double>(changed));
+}
+
+TEST_CASE("render: closed eyelids hide the pupils") {
+  Scene s = scene("pip");
+  const auto& o = s.renderer->options();
+  auto pupil_pixels = [&](const std::vector<uint8_t>& px) {
+    size_t n = 0;
+    for (size_t i = 0; i < static_cast<size_t>(o.width * o.height); ++i) {
+      if (px[3 * i] < 14 && px[3 * i + 1] < 14 && px[3 * i + 2] < 16)
+        ++n;  // darker than the outlines
+    }
+    return n;
+  };
+  const size_t open = pupil_pixels(shot(s, fap::Frame{}));
+  fap::Frame closed;
+  fap::setValue(closed, fap::Fap::close_t_l_eyelid, 1024);
+  fap::setValue(closed, fap::Fap::close_t_r_eyelid, 1024);
+  const size_t shut = pupil_pixels(shot(s, closed));
+  CHECK(open > 40);
+  CHECK(shut < open / 10);
+}
