@@ -31,7 +31,10 @@ doctest_discover_tests(toon_tests)
 add_executable(toon_render_tests main.cpp render/render.test.cpp)
 target_link_libraries(toon_render_tests PRIVATE toon::render doctest::doctest toon_options)
 target_compile_definitions(toon_render_tests PRIVATE TOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-doctest_discover_tests(toon_render_tests)
+# Mesa's driver keeps a few allocations to the end of the process; LeakSanitizer would blame us.
+# AddressSanitizer's other checks stay on.
+doctest_discover_tests(toon_render_tests PROPERTIES ENVIRONMENT
+  "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 
 # The fuzz targets also build here with g++ and replay their corpus and every crash once fixed,
 # so they keep compiling and the bugs they found stay fixed.
