@@ -152,7 +152,8 @@ void propagateRun(const ObjectRig& o, const Run& run, glm::vec3 a, glm::vec3 b, 
 }
 
 // dst = m·src + t for every point, over plain floats so that it vectorises.
-void rigidCopy(const glm::mat3& m, glm::vec3 t, const glm::vec3* src, size_t count, glm::vec3* dst) {
+void rigidCopy(const glm::mat3& m, glm::vec3 t, const glm::vec3* src, size_t count,
+               glm::vec3* dst) {
   const float* __restrict p = &src->x;
   float* __restrict q = &dst->x;
   const int n = static_cast<int>(count);
@@ -183,37 +184,6 @@ void moveRigidly(const glm::mat3& m, glm::vec3 t, bool copy, const ObjectRig& o,
   }
   rigidCopy(m, t, o.rest, out);
   if (nrm) rigidCopy(m, glm::vec3(0), o.rest_normals, *nrm);
-}
-
-// sin and cos of |a| <= pi/2 by their Taylor series to the 11th and 12th power (error below
-// 1e-7), so that the lid loop vectorises where the library's sinf would not.
-inline void sinCos(float a, float& s, float& c) {
-  const float a2 = a * a;
-  s = a * (1 - a2 / 6 * (1 - a2 / 20 * (1 - a2 / 42 * (1 - a2 / 72 * (1 - a2 / 110)))));
-  c = 1 - a2 / 2 * (1 - a2 / 12 * (1 - a2 / 30 * (1 - a2 / 56 * (1 - a2 / 90 * (1 - a2 / 132)))));
-}
-
-// An eyelid's vertices turned about +X through the eye's centre by angle × their weight, then
-// moved with the head (m, t).
-void turnLid(glm::vec3 centre, float angle, const std::vector<float>& weight, const glm::mat3& m,
-             glm::vec3 t, const std::vector<glm::vec3>& rest, std::vector<glm::vec3>& out) {
-  const float* __restrict p = &rest[0].x;
-  const float* __restrict w = weight.data();
-  float* __restrict q = &out[0].x;
-  const int n = static_cast<int>(rest.size());
-  const float cy = centre.y, cz = centre.z;
-  const float m00 = m[0][0], m01 = m[0][1], m02 = m[0][2], m10 = m[1][0], m11 = m[1][1];
-  const float m12 = m[1][2], m20 = m[2][0], m21 = m[2][1], m22 = m[2][2];
-  const float tx = t.x, ty = t.y, tz = t.z;
-  for (int i = 0; i < n; ++i) {
-    float s, c;
-    sinCos(std::clamp(angle * w[i], -1.5707963f, 1.5707963f), s, c);
-    const float y = p[3 * i + 1] - cy, z = p[3 * i + 2] - cz;
-    const float x1 = p[3 * i], y1 = cy + y * c - z * s, z1 = cz + y * s + z * c;
-    q[3 * i + 0] = m00 * x1 + m10 * y1 + m20 * z1 + tx;
-    q[3 * i + 1] = m01 * x1 + m11 * y1 + m21 * z1 + ty;
-    q[3 * i + 2] = m02 * x1 + m12 * y1 + m22 * z1 + tz;
-  }
 }
 
 }  // namespace
@@ -308,8 +278,11 @@ void deform(const Rig& rig, const fap::Frame& frame, Pose& pose, bool normals) {
           moveRigidly(head.m, head.t, head.identity, o, out, normals ? &nrm : nullptr);
           break;
         }
-        turnLid(eye.centre, angle, o.lid_weight, head.m, head.t, o.rest, out);
-        if (normals) deformedNormals(o, out, head.m, nrm);
+        // The lid turns whole about the eyeball's centre, then with the head: one rigid motion.
+        const glm::mat3 r = rotationX(angle);
+        const glm::mat3 m = head.m * r;
+        moveRigidly(m, head.m * (eye.centre - r * eye.centre) + head.t, false, o, out,
+                    normals ? &nrm : nullptr);
         break;
       }
       case ObjectMotion::jaw:
@@ -370,7 +343,7 @@ void deformReference(const Rig& rig, const fap::Frame& frame, Pose& pose) {
         }
         case ObjectMotion::eyelid: {
           const EyeRig& eye = rig.eyes[static_cast<size_t>(o.side)];
-          p = eye.centre + turn(lidAngle(rig, o, d) * o.lid_weight[i], x) * (p - eye.centre);
+          p = eye.centre + turn(lidAngle(rig, o, d), x) * (p - eye.centre);
           break;
         }
         case ObjectMotion::jaw:

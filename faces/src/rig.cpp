@@ -331,9 +331,8 @@ fap::Result<Rig> buildRig(const Face& face) {
       o.motion = ObjectMotion::eyelid;
       o.side = (k == ObjectKind::lid_upper_l || k == ObjectKind::lid_lower_l) ? 0 : 1;
       o.upper_lid = k == ObjectKind::lid_upper_l || k == ObjectKind::lid_upper_r;
-      // The whole lid turns as a cap about the eyeball's centre: a stretched lid would cut
-      // inside the eyeball and vanish, a turned one stays on its sphere.
-      o.lid_weight.assign(n, 1.0f);
+      // The whole lid turns as a cap about the eyeball's centre (deform.cpp): a stretched lid
+      // would cut inside the eyeball and vanish, a turned one stays on its sphere.
     } else if (k == ObjectKind::teeth_lower) {
       o.motion = ObjectMotion::jaw;
     } else if (k == ObjectKind::tongue && rig.tongue_half_width > 0 && hasPoint(face, {6, 1}) &&
@@ -370,12 +369,6 @@ fap::Result<Rig> buildRig(const Face& face) {
         rig_of[o.source[i]] = i;
       for (uint32_t& v : o.pupil_vertices)
         v = rig_of[v];
-    }
-    if (o.motion == ObjectMotion::eyelid) {
-      std::vector<float> w(n);
-      for (size_t i = 0; i < n; ++i)
-        w[i] = o.lid_weight[o.source[i]];
-      o.lid_weight = std::move(w);
     }
     rig.objects.push_back(std::move(o));
   }

@@ -22,7 +22,7 @@ enum class ObjectMotion : uint8_t {
   fixed,       // with the skull only (upper teeth, mouth cavity, hair, extras)
   propagated,  // each vertex follows its feature-point triangle (skin, lips, nose, brows, ears)
   eyeball,     // turns about its centre (yaw, pitch), moves in depth, dilates its pupil
-  eyelid,      // closes over the eyeball by turning about the eyeball's centre
+  eyelid,      // closes over the eyeball by turning whole about the eyeball's centre
   jaw,         // rigidly with the jaw (lower teeth)
   tongue,      // with the jaw, bent by the tongue FAPs
 };
@@ -52,7 +52,6 @@ struct ObjectRig {
   std::vector<uint32_t> indices;             // triangles in rig order
   std::vector<Run> runs;                     // propagated and tongue objects
   std::vector<float> w0, w1, w2;             // #V weights of each vertex's triangle corners
-  std::vector<float> lid_weight;             // eyelids: 0 where the lid is fixed, 1 at its margin
   std::vector<uint32_t> pupil_vertices;      // eyeballs: the pupil's vertices, rig order
   std::vector<uint8_t> outside;              // #V: 1 where the vertex lay outside every triangle
 };
