@@ -19,5 +19,5 @@ target_link_libraries(toonface PRIVATE toon::fap toon::face toon::dialog toon::r
 target_compile_definitions(toonface PRIVATE TOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The generator of the bundled faces (faces/models/*.glb).
-add_executable(facegen facegen/facegen.cpp facegen/preview.cpp)
+add_executable(facegen facegen/facegen.cpp)
 target_link_libraries(facegen PRIVATE toon::face toon_options)

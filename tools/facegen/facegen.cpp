@@ -1,7 +1,6 @@
 // facegen: makes the bundled cartoon faces from parameters, deterministically.
 //   facegen OUT_DIR                     writes OUT_DIR/pip.glb and OUT_DIR/olli.glb
 //   facegen --check DIR                 exit 1 unless DIR holds what facegen makes
-//   facegen --preview FACE OUT.png [E]  a quick software picture (front and three quarters)
 // The same build gives the same bytes: a test regenerates the faces and compares them with the
 // committed ones in faces/models/.
 // SPDX-License-Identifier: GPL-3.0-or-later
@@ -14,11 +13,8 @@
 #include <tuple>
 #include <vector>
 
-#include "preview.h"
-#include "toon/face/deform.h"
 #include "toon/face/face.h"
 #include "toon/face/gltf_io.h"
-#include "toon/fap/expression_lines.h"
 
 namespace {
 
@@ -299,11 +295,13 @@ Face makeFace(const Params& q) {
     for (int upper = 1; upper >= 0; --upper) {
       const float sgn = upper ? 1.0f : -1.0f;
       const float margin = sgn * q.iris_angle;
-      const float far = sgn * 2.9f;  // far behind the eye: the lid turns as a cap, its far edge stays hidden
+      // far behind the eye: the lid turns as a cap, its far edge stays hidden
+      const float far = sgn * 2.9f;
       Builder b;
-      // outer surface from the margin to the far edge, then the inner surface back: one strip
+      // outer surface from the margin to the far edge, then the inner surface back: one strip;
+      // dense rows, since a lid turns as a cap and its chords must stay outside the eyeball
       b.grid(
-          res(10), res(24),  // dense rows: a lid turns as a cap and its chords must stay outside the eyeball
+          res(10), res(24),
           [&](float u, float v) {
             const float w = (u - 0.5f) * 2 * wmax;
             // v in [0, 0.5]: outer, margin → far; v in (0.5, 1]: inner, far → margin.
@@ -682,45 +680,6 @@ Params olli() {
 
 }  // namespace
 
-// facegen --preview FACE.glb OUT.png [EXPR_FILE]: the face from the front and at three quarters,
-// neutral or showing the first line of an expression file.
-int preview(int argc, char** argv) {
-  auto face = toon::face::loadFace(argv[2]);
-  if (!face) {
-    std::fprintf(stderr, "%s\n", face.error().text().c_str());
-    return 1;
-  }
-  auto rig = toon::face::buildRig(face.value());
-  if (!rig) {
-    std::fprintf(stderr, "%s\n", rig.error().text().c_str());
-    return 1;
-  }
-  toon::fap::Frame frame;
-  if (argc > 4) {
-    auto lines = toon::fap::readExpressionLines(argv[4]);
-    if (!lines || lines.value().empty()) {
-      std::fprintf(stderr, "cannot read %s\n", argv[4]);
-      return 1;
-    }
-    frame = lines.value()[0].frame;
-  }
-  toon::face::Pose pose = toon::face::restPose(rig.value());
-  toon::face::deform(rig.value(), frame, pose);
-  // back to object order for drawing
-  std::vector<std::vector<vec3>> pos(face.value().objects.size());
-  for (size_t i = 0; i < pos.size(); ++i) {
-    const auto& o = rig.value().objects[i];
-    pos[i].resize(o.source.size());
-    for (size_t k = 0; k < o.source.size(); ++k)
-      pos[i][o.source[k]] = pose.positions[i][k];
-  }
-  const std::string out = argv[3];
-  bool ok = facegen::writePreview(face.value(), pos, out, 512, 0.0f);
-  ok = ok && facegen::writePreview(face.value(), pos, out.substr(0, out.size() - 4) + "-side.png",
-                                   512, 0.7f);
-  return ok ? 0 : 1;
-}
-
 // facegen --check DIR: the faces in DIR are the ones this generator makes (same objects, topology
 // and materials; positions and points within 1e-6 m, which absorbs libm's last-bit differences
 // between machines).
@@ -765,11 +724,9 @@ int check(const std::string& dir) {
 }
 
 int main(int argc, char** argv) {
-  if (argc >= 4 && std::string(argv[1]) == "--preview") return preview(argc, argv);
   if (argc == 3 && std::string(argv[1]) == "--check") return check(argv[2]);
   if (argc != 2) {
-    std::fprintf(stderr,
-                 "usage: facegen OUT_DIR | --check DIR | --preview FACE.glb OUT.png [EXPR]\n");
+    std::fprintf(stderr, "usage: facegen OUT_DIR | --check DIR\n");
     return 2;
   }
   for (const Params& q : {pip(), olli()}) {
