@@ -53,6 +53,24 @@ GLuint compile(GLenum kind, const char* source, std::string& log) {
   return s;
 }
 
+// A buffer of vec3s bound to attribute `location` of the bound vertex array; draw() rewrites it
+// each frame.
+GLuint vec3Attribute(GLuint location, const std::vector<glm::vec3>& data) {
+  GLuint buffer = 0;
+  glGenBuffers(1, &buffer);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(glm::vec3)),
+               data.data(), GL_DYNAMIC_DRAW);
+  glVertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glEnableVertexAttribArray(location);
+  return buffer;
+}
+
+void rewrite(GLuint buffer, const glm::vec3* data, size_t count) {
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(count * sizeof(glm::vec3)), data);
+}
+
 }  // namespace
 
 struct Renderer::Gl {
@@ -129,19 +147,8 @@ fap::Result<std::unique_ptr<Renderer>> Renderer::create(const face::Face& face,
                 obj.kind != face::ObjectKind::teeth_lower && obj.kind != face::ObjectKind::tongue;
     glGenVertexArrays(1, &m.vao);
     glBindVertexArray(m.vao);
-    glGenBuffers(1, &m.positions);
-    glBindBuffer(GL_ARRAY_BUFFER, m.positions);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(o.rest.size() * sizeof(glm::vec3)),
-                 o.rest.data(), GL_DYNAMIC_DRAW);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-    glEnableVertexAttribArray(0);
-    glGenBuffers(1, &m.normals);
-    glBindBuffer(GL_ARRAY_BUFFER, m.normals);
-    glBufferData(GL_ARRAY_BUFFER,
-                 static_cast<GLsizeiptr>(o.rest_normals.size() * sizeof(glm::vec3)),
-                 o.rest_normals.data(), GL_DYNAMIC_DRAW);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-    glEnableVertexAttribArray(1);
+    m.positions = vec3Attribute(0, o.rest);
+    m.normals = vec3Attribute(1, o.rest_normals);
     glGenBuffers(1, &m.indices);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.indices);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER,
@@ -198,14 +205,20 @@ void Renderer::draw(const face::Pose& pose) {
   glUniformMatrix4fv(g.u_view_proj, 1, GL_FALSE, glm::value_ptr(g.view_proj));
   glUniform3fv(g.u_light, 1, glm::value_ptr(g.light));
   glUniform1f(g.u_bands, static_cast<float>(std::max(1, options_.bands)));
+  // Each part of a mesh in its material's colour, or all in the colour already set.
+  auto drawParts = [&](const Gl::Mesh& m, bool coloured) {
+    glBindVertexArray(m.vao);
+    for (const Gl::Part& p : m.parts) {
+      if (coloured) glUniform3fv(g.u_color, 1, glm::value_ptr(p.color));
+      glDrawElements(
+          GL_TRIANGLES, static_cast<GLsizei>(p.count), GL_UNSIGNED_INT,
+          reinterpret_cast<const void*>(static_cast<uintptr_t>(p.first) * sizeof(uint32_t)));
+    }
+  };
   for (size_t i = 0; i < g.meshes.size(); ++i) {
     Gl::Mesh& m = g.meshes[i];
-    glBindBuffer(GL_ARRAY_BUFFER, m.positions);
-    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(m.vertices * sizeof(glm::vec3)),
-                    pose.positions[i].data());
-    glBindBuffer(GL_ARRAY_BUFFER, m.normals);
-    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(m.vertices * sizeof(glm::vec3)),
-                    pose.normals[i].data());
+    rewrite(m.positions, pose.positions[i].data(), m.vertices);
+    rewrite(m.normals, pose.normals[i].data(), m.vertices);
   }
   // Outlines: the back faces pushed out along the normals, in a flat dark colour.
   if (options_.outline > 0) {
@@ -214,29 +227,15 @@ void Renderer::draw(const face::Pose& pose) {
     glUniform1f(g.u_outline, options_.outline);
     glUniform3f(g.u_color, 0.12f, 0.08f, 0.07f);
     for (const Gl::Mesh& m : g.meshes) {
-      if (!m.outline) continue;
-      glBindVertexArray(m.vao);
-      for (const Gl::Part& p : m.parts) {
-        glDrawElements(
-            GL_TRIANGLES, static_cast<GLsizei>(p.count), GL_UNSIGNED_INT,
-            reinterpret_cast<const void*>(static_cast<uintptr_t>(p.first) * sizeof(uint32_t)));
-      }
+      if (m.outline) drawParts(m, false);
     }
   }
   glCullFace(GL_BACK);
   glUniform1i(g.u_flat, 0);
   glUniform1f(g.u_outline, 0.0f);
-  for (const Gl::Mesh& m : g.meshes) {
-    glBindVertexArray(m.vao);
-    for (const Gl::Part& p : m.parts) {
-      glUniform3fv(g.u_color, 1, glm::value_ptr(p.color));
-      glDrawElements(
-          GL_TRIANGLES, static_cast<GLsizei>(p.count), GL_UNSIGNED_INT,
-          reinterpret_cast<const void*>(static_cast<uintptr_t>(p.first) * sizeof(uint32_t)));
-    }
-  }
+  for (const Gl::Mesh& m : g.meshes)
+    drawParts(m, true);
   glBindVertexArray(0);
-  glFinish();
 }
 
 std::vector<uint8_t> Renderer::pixels() const {
