@@ -85,29 +85,6 @@ float pupilScale(const Rig& rig, const fap::Frame& f, int side) {
   return static_cast<float>(1.0 + v * fap::unitSize(rig.units, fap::Fapu::irisd) / radius);
 }
 
-// Normals of a deformed object: the authored normal turned by the change of the triangle normals,
-// so seams and smoothing groups survive and a rest pose gives back the authored normals. `m` is the
-// head's rotation, already in `pos`.
-void deformedNormals(const ObjectRig& o, const std::vector<glm::vec3>& pos, const glm::mat3& m,
-                     std::vector<glm::vec3>& out) {
-  std::fill(out.begin(), out.end(), glm::vec3(0));
-  const size_t nt = o.indices.size() / 3;
-  const uint32_t* idx = o.indices.data();
-  for (size_t t = 0; t < nt; ++t) {
-    const uint32_t a = idx[3 * t], b = idx[3 * t + 1], c = idx[3 * t + 2];
-    const glm::vec3 change =
-        glm::cross(pos[b] - pos[a], pos[c] - pos[a]) - m * o.rest_face_normals[t];
-    out[a] += change;
-    out[b] += change;
-    out[c] += change;
-  }
-  for (size_t i = 0; i < out.size(); ++i) {
-    const glm::vec3 n = m * o.rest_normals[i] + out[i] * o.inv_area[i];
-    const float l2 = glm::dot(n, n);
-    out[i] = l2 > 0 ? n * (1.0f / std::sqrt(l2)) : m * o.rest_normals[i];
-  }
-}
-
 // The head's rigid motion, p ↦ m·p + t, applied to every vertex as it is written.
 struct Rigid {
   glm::mat3 m{1.0f};
@@ -354,6 +331,26 @@ void deformReference(const Rig& rig, const fap::Frame& frame, Pose& pose) {
       }
       out[i] = rig.head_pivot + head * (p - rig.head_pivot);
     }
+  }
+}
+
+void deformedNormals(const ObjectRig& o, const std::vector<glm::vec3>& pos, const glm::mat3& m,
+                     std::vector<glm::vec3>& out) {
+  std::fill(out.begin(), out.end(), glm::vec3(0));
+  const size_t nt = o.indices.size() / 3;
+  const uint32_t* idx = o.indices.data();
+  for (size_t t = 0; t < nt; ++t) {
+    const uint32_t a = idx[3 * t], b = idx[3 * t + 1], c = idx[3 * t + 2];
+    const glm::vec3 change =
+        glm::cross(pos[b] - pos[a], pos[c] - pos[a]) - m * o.rest_face_normals[t];
+    out[a] += change;
+    out[b] += change;
+    out[c] += change;
+  }
+  for (size_t i = 0; i < out.size(); ++i) {
+    const glm::vec3 n = m * o.rest_normals[i] + out[i] * o.inv_area[i];
+    const float l2 = glm::dot(n, n);
+    out[i] = l2 > 0 ? n * (1.0f / std::sqrt(l2)) : m * o.rest_normals[i];
   }
 }
 

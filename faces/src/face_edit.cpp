@@ -3,10 +3,10 @@
 
 #include <array>
 
+#include "toon/face/deform.h"
 #include "toon/face/rig.h"
 
 namespace toon::face {
-namespace {}  // namespace
 
 fap::Result<Face> editedFace(const Face& face, std::span<const PointMove> moves) {
   fap::Result<Rig> built = buildRig(face);
@@ -54,28 +54,13 @@ fap::Result<Face> editedFace(const Face& face, std::span<const PointMove> moves)
       for (glm::vec3& p : obj.positions)
         p += rigid;
     }
-    // Normals from the new shape, turned from the authored ones by the change of the triangles.
-    std::vector<glm::vec3> change(obj.positions.size(), glm::vec3(0));
-    for (size_t t = 0; t + 2 < obj.indices.size(); t += 3) {
-      const uint32_t a = obj.indices[t], b = obj.indices[t + 1], c = obj.indices[t + 2];
-      const glm::vec3 now =
-          glm::cross(obj.positions[b] - obj.positions[a], obj.positions[c] - obj.positions[a]);
-      const Object& old = face.objects[oi];
-      const glm::vec3 before =
-          glm::cross(old.positions[b] - old.positions[a], old.positions[c] - old.positions[a]);
-      change[a] += now - before;
-      change[b] += now - before;
-      change[c] += now - before;
-    }
-    std::vector<glm::vec3> area(obj.positions.size(), glm::vec3(0));
+    // Normals from the new shape, as deform() turns them.
+    std::vector<glm::vec3> pos(o.source.size()), normals(o.source.size());
     for (size_t i = 0; i < o.source.size(); ++i)
-      area[o.source[i]] = o.area_normal[i];
-    for (size_t v = 0; v < obj.positions.size(); ++v) {
-      const float len = glm::length(area[v]);
-      const glm::vec3 n = obj.normals[v] + (len > 0 ? change[v] / len : glm::vec3(0));
-      const float l = glm::length(n);
-      if (l > 0) obj.normals[v] = n / l;
-    }
+      pos[i] = obj.positions[o.source[i]];
+    deformedNormals(o, pos, glm::mat3(1.0f), normals);
+    for (size_t i = 0; i < o.source.size(); ++i)
+      obj.normals[o.source[i]] = normals[i];
   }
   for (const PointMove& m : moves) {
     auto& p = out.points.position[rigPointIndex(m.point)];

@@ -112,18 +112,18 @@ void reorder(ObjectRig& o, const Object& obj) {
   o.indices.resize(obj.indices.size());
   for (size_t k = 0; k < obj.indices.size(); ++k)
     o.indices[k] = rig_of[obj.indices[k]];
-  o.area_normal.assign(n, glm::vec3(0));
+  std::vector<glm::vec3> around(n, glm::vec3(0));
   for (size_t t = 0; t + 2 < o.indices.size(); t += 3) {
     const uint32_t a = o.indices[t], b = o.indices[t + 1], c = o.indices[t + 2];
     const glm::vec3 nrm = glm::cross(o.rest[b] - o.rest[a], o.rest[c] - o.rest[a]);
-    o.area_normal[a] += nrm;
-    o.area_normal[b] += nrm;
-    o.area_normal[c] += nrm;
+    around[a] += nrm;
+    around[b] += nrm;
+    around[c] += nrm;
     o.rest_face_normals.push_back(nrm);
   }
   o.inv_area.resize(n);
   for (size_t i = 0; i < n; ++i) {
-    const float len = glm::length(o.area_normal[i]);
+    const float len = glm::length(around[i]);
     o.inv_area[i] = len > 0 ? 1.0f / len : 0.0f;
   }
 }

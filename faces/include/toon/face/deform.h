@@ -38,4 +38,10 @@ void deform(const Rig& rig, const fap::Frame& frame, Pose& pose, bool normals = 
 // it. Normals are left as they are.
 void deformReference(const Rig& rig, const fap::Frame& frame, Pose& pose);
 
+// The normals of object `o` at rig-order positions `pos` into `out` (#V): each authored normal
+// turned by the change of the triangle normals around it, so seams and smoothing groups survive and
+// the rest shape gives back the authored normals. `m` is a rotation already in `pos` (the head's).
+void deformedNormals(const ObjectRig& o, const std::vector<glm::vec3>& pos, const glm::mat3& m,
+                     std::vector<glm::vec3>& out);
+
 }  // namespace toon::face

@@ -46,8 +46,7 @@ struct ObjectRig {
   std::vector<uint32_t> source;         // rig vertex i is the object's vertex source[i]
   std::vector<glm::vec3> rest;          // #V neutral positions, rig order, metres
   std::vector<glm::vec3> rest_normals;  // #V neutral normals
-  std::vector<glm::vec3> area_normal;  // #V sum of the rest triangle normals (× 2 area) around each
-  std::vector<float> inv_area;         // #V 1 / |area_normal| (0 where it is 0)
+  std::vector<float> inv_area;  // #V 1 / |sum of the rest triangle normals around it| (0 if 0)
   std::vector<glm::vec3> rest_face_normals;  // #T rest triangle normals (× 2 area)
   std::vector<uint32_t> indices;             // triangles in rig order
   std::vector<Run> runs;                     // propagated and tongue objects
