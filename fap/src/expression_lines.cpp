@@ -7,14 +7,14 @@
 #include <cstring>
 #include <memory>
 
-#include "text_reader.h"
 #include "toon/fap/file_io.h"
+#include "toon/fap/text_reader.h"
 
 namespace toon::fap {
 namespace {
 
-using detail::LineSource;
-using detail::Tokens;
+using text::LineSource;
+using text::Tokens;
 
 // A label is one line of printable text without surrounding blanks.
 std::string cleanLabel(std::string_view label) {
@@ -34,7 +34,7 @@ Result<std::vector<ExpressionLine>> parseLines(LineSource& lines) {
   std::vector<ExpressionLine> out;
   const auto table = fapTable();
   while (std::optional<std::string_view> line = lines.next()) {
-    if (detail::isEmptyOrComment(*line)) continue;
+    if (text::isEmptyOrComment(*line)) continue;
     auto fail = [&](int column, std::string message) {
       return Error{lines.file(), lines.lineNumber(), column, std::move(message)};
     };
@@ -47,13 +47,13 @@ Result<std::vector<ExpressionLine>> parseLines(LineSource& lines) {
         return fail(tokens.column(),
                     "expected 68 values and then the end of the line or a "
                     "'# label', found a 69th value " +
-                        detail::quoted(t));
+                        text::quoted(t));
       }
-      const std::optional<int64_t> v = detail::parseInteger(t);
+      const std::optional<int64_t> v = text::parseInteger(t);
       if (!v) {
         return fail(tokens.column(), "value " + std::to_string(n + 1) + " (" +
                                          std::string(table[static_cast<size_t>(n)].name) +
-                                         "): expected an integer, found " + detail::quoted(t));
+                                         "): expected an integer, found " + text::quoted(t));
       }
       if (n == 0) {
         const std::optional<VisemeFap> viseme = unpackViseme(*v);

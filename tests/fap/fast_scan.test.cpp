@@ -10,7 +10,7 @@
 
 #include "fap_parser.h"
 #include "test_util.h"
-#include "text_reader.h"
+#include "toon/fap/text_reader.h"
 
 using namespace toon::fap;
 
@@ -19,9 +19,9 @@ namespace {
 // What the careful reader makes of a line: its integers, or nothing where a token is not one.
 std::optional<std::vector<int64_t>> carefulIntegers(std::string_view line) {
   std::vector<int64_t> out;
-  detail::Tokens tokens(line);
+  text::Tokens tokens(line);
   for (std::string_view t = tokens.next(); !t.empty(); t = tokens.next()) {
-    std::optional<int64_t> v = detail::parseInteger(t);
+    std::optional<int64_t> v = text::parseInteger(t);
     if (!v) return std::nullopt;
     out.push_back(*v);
   }

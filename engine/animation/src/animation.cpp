@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "toon/fap/file_io.h"
+#include "toon/fap/text_reader.h"
 
 namespace toon::anim {
 namespace {
@@ -101,31 +102,10 @@ struct Token {
 
 std::vector<Token> tokens(std::string_view line) {
   std::vector<Token> out;
-  size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r'))
-      ++i;
-    if (i >= line.size() || line[i] == '#') break;
-    const size_t start = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r')
-      ++i;
-    out.push_back({line.substr(start, i - start), static_cast<int>(start) + 1});
-  }
+  fap::text::Tokens t(line);
+  for (std::string_view w = t.next(); !w.empty(); w = t.next())
+    out.push_back({w, t.column()});
   return out;
-}
-
-std::optional<double> number(std::string_view s) {
-  double v = 0;
-  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v, std::chars_format::fixed);
-  if (ec != std::errc() || p != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
-
-std::string shown(std::string_view s) {
-  std::string out;
-  for (char c : s.substr(0, 24))
-    out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
-  return "'" + out + (s.size() > 24 ? "...'" : "'");
 }
 
 }  // namespace
@@ -134,31 +114,21 @@ fap::Result<Animation> parseAnimation(std::string_view text, std::string_view fi
                                       const ExpressionResolver& resolve) {
   Animation a;
   bool has_duration = false;
-  int line_no = 0;
-  size_t pos = 0;
+  fap::text::LineSource reader(text, file);
   auto fail = [&](int column, std::string message) {
-    return fap::Error{std::string(file), line_no, column, std::move(message)};
+    return fap::Error{std::string(file), reader.lineNumber(), column, std::move(message)};
   };
-  while (pos <= text.size()) {
-    size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    const std::string_view line = text.substr(pos, end - pos);
-    pos = end + 1;
-    ++line_no;
-    if (line.size() > 64 * 1024)
-      return fail(1, "line is longer than 65536 bytes; this is not a .anim file");
+  while (const std::optional<std::string_view> next = reader.next()) {
+    const std::string_view line = *next;
     const std::vector<Token> tok = tokens(line);
-    if (tok.empty()) {
-      if (end == text.size()) break;
-      continue;
-    }
+    if (tok.empty()) continue;
     const std::string_view word = tok[0].text;
     if (word == "duration") {
       if (tok.size() != 2) return fail(tok[0].column, "expected 'duration SECONDS'");
-      const std::optional<double> d = number(tok[1].text);
+      const std::optional<double> d = fap::text::parseNumber(tok[1].text);
       if (!d || *d <= 0 || *d > 1e6)
-        return fail(tok[1].column,
-                    "expected a duration in seconds above 0, found " + shown(tok[1].text));
+        return fail(tok[1].column, "expected a duration in seconds above 0, found " +
+                                       fap::text::quoted(tok[1].text));
       a.duration = *d;
       has_duration = true;
     } else if (word == "interpolation") {
@@ -170,10 +140,10 @@ fap::Result<Animation> parseAnimation(std::string_view text, std::string_view fi
     } else if (word == "key") {
       if (tok.size() < 3)
         return fail(tok[0].column, "expected 'key T FILE[#LABEL]' or 'key T = 68 values'");
-      const std::optional<double> t = number(tok[1].text);
+      const std::optional<double> t = fap::text::parseNumber(tok[1].text);
       if (!t || *t < 0 || *t > 1)
-        return fail(tok[1].column,
-                    "expected a fractional time from 0 to 1, found " + shown(tok[1].text));
+        return fail(tok[1].column, "expected a fractional time from 0 to 1, found " +
+                                       fap::text::quoted(tok[1].text));
       if (!a.keys.empty() && *t <= a.keys.back().t) {
         return fail(tok[1].column, "key times must increase: " + std::string(tok[1].text) +
                                        " after " + std::to_string(a.keys.back().t));
@@ -216,10 +186,11 @@ fap::Result<Animation> parseAnimation(std::string_view text, std::string_view fi
       }
       a.keys.push_back(std::move(key));
     } else {
-      return fail(tok[0].column, "expected duration, interpolation or key, found " + shown(word));
+      return fail(tok[0].column,
+                  "expected duration, interpolation or key, found " + fap::text::quoted(word));
     }
-    if (end == text.size()) break;
   }
+  if (reader.error()) return *reader.error();
   if (!has_duration)
     return fap::Error{std::string(file), 1, 1, "the animation has no 'duration SECONDS' line"};
   if (a.keys.empty()) return fap::Error{std::string(file), 1, 1, "the animation has no keys"};

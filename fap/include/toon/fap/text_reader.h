@@ -1,4 +1,4 @@
-// Line and token reading shared by the text readers (private to fap/).
+// Line and token reading shared by toonface's text readers: .fap, expression lines, .anim.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
@@ -11,10 +11,10 @@
 
 #include "toon/fap/result.h"
 
-namespace toon::fap::detail {
+namespace toon::fap::text {
 
-// No line of a FAP text format comes near this; a longer one is junk and is rejected at once, which
-// keeps memory bounded whatever the input.
+// No line of toonface's text formats comes near this; a longer one is junk and is rejected at once,
+// which keeps memory bounded whatever the input.
 inline constexpr size_t kMaxLineBytes = 64 * 1024;
 
 // Yields the lines of a text held in memory or read from a file in chunks, without their "\n" or
@@ -86,4 +86,4 @@ std::optional<double> parseNumber(std::string_view token);
 // A token shown in an error: quoted, cut to 24 bytes, unprintable bytes as \xNN.
 std::string quoted(std::string_view token);
 
-}  // namespace toon::fap::detail
+}  // namespace toon::fap::text
