@@ -2,6 +2,7 @@
 #include "toon/anim/animation.h"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -14,8 +15,8 @@ namespace {
 
 // The tangent at key i of one channel (Fritsch–Butland): zero at a turn, else a weighted harmonic
 // mean of the slopes beside it, which keeps every piece monotone between its keys.
-double tangent(const std::vector<double>& t, const std::vector<double>& v, size_t i) {
-  const size_t n = t.size();
+// `t` and `v` hold n keys.
+double tangent(const double* t, const double* v, size_t n, size_t i) {
   if (n < 2) return 0.0;
   auto slope = [&](size_t k) { return (v[k + 1] - v[k]) / (t[k + 1] - t[k]); };
   if (i == 0) return slope(0);
@@ -57,18 +58,17 @@ fap::Frame sample(const Animation& a, double seconds) {
   // Cubic Hermite with monotone tangents, channel by channel, from the keys around the interval.
   const size_t first = i > 0 ? i - 1 : i;
   const size_t last = std::min(a.keys.size() - 1, i + 2);
-  std::vector<double> t, v;  // at most four keys
-  t.reserve(4);
-  v.reserve(4);
+  const size_t n = last - first + 1;  // at most four keys
+  std::array<double, 4> t{}, v{};
   for (size_t k = first; k <= last; ++k)
-    t.push_back(a.keys[k].t);
+    t[k - first] = a.keys[k].t;
   const double h00 = 2 * s * s * s - 3 * s * s + 1, h10 = s * s * s - 2 * s * s + s;
   const double h01 = -2 * s * s * s + 3 * s * s, h11 = s * s * s - s * s;
   for (size_t f = 2; f < fap::kFapCount; ++f) {
-    v.clear();
     for (size_t k = first; k <= last; ++k)
-      v.push_back(a.keys[k].frame.values[f]);
-    const double m0 = tangent(t, v, i - first), m1 = tangent(t, v, i + 1 - first);
+      v[k - first] = a.keys[k].frame.values[f];
+    const double m0 = tangent(t.data(), v.data(), n, i - first),
+                 m1 = tangent(t.data(), v.data(), n, i + 1 - first);
     const double y = h00 * v[i - first] + h10 * h * m0 + h01 * v[i + 1 - first] + h11 * h * m1;
     // Rounding can step one unit past a key; the keys' range is the promise.
     const double lo = std::min(v[i - first], v[i + 1 - first]),
