@@ -2,6 +2,7 @@
 #include "toon/anim/layers.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace toon::anim {
@@ -40,12 +41,21 @@ void add(fap::Frame& out, Fap f, double v) {
   out.values[fap::fapIndex(f)] += rounded(v);
 }
 
-bool inGroup(size_t index, std::initializer_list<int> faps) {
-  for (int f : faps) {
-    if (static_cast<size_t>(f - 1) == index) return true;
-  }
-  return false;
-}
+// How blend() mixes each FAP with the layers, decided once per FAP rather than per frame.
+enum class Rule : uint8_t { file_and_mood, mouth, jaw, corners, lids, gaze_and_head };
+constexpr std::array<Rule, fap::kFapCount> kRules = [] {
+  std::array<Rule, fap::kFapCount> r{};  // brows, cheeks, pupils, nose, ears: file_and_mood
+  auto set = [&](Rule rule, std::initializer_list<int> faps) {  // by FAP number, 1-68
+    for (int f : faps)
+      r[static_cast<size_t>(f - 1)] = rule;
+  };
+  set(Rule::mouth, {4, 5, 8, 9, 10, 11, 16, 17, 51, 52, 55, 56, 57, 58, 43, 44, 45, 46, 47});
+  set(Rule::jaw, {3, 14, 15});
+  set(Rule::corners, {6, 7, 12, 13, 53, 54, 59, 60});
+  set(Rule::lids, {19, 20, 21, 22});
+  set(Rule::gaze_and_head, {23, 24, 25, 26, 48, 49, 50});
+  return r;
+}();
 
 }  // namespace
 
@@ -163,24 +173,29 @@ fap::Frame blend(const fap::Frame& base, const fap::Frame* speech, const fap::Fr
   for (size_t i = 2; i < fap::kFapCount; ++i) {
     const double b = base.values[i], m = w * mood.values[i], idl = idle.values[i];
     const double sp = speech != nullptr ? speech->values[i] : b;
-    double v = b;
-    // The mouth's opening and the tongue speak: speech replaces the played file, the mood's own
-    // opening shows at a third so that a smile does not hold the mouth open while talking.
-    if (inGroup(i, {4, 5, 8, 9, 10, 11, 16, 17, 51, 52, 55, 56, 57, 58, 43, 44, 45, 46, 47})) {
-      v = sp + (speech != nullptr ? m / 3 : m);
-    } else if (inGroup(i, {3, 14, 15})) {
-      // The jaw opens as far as speech or mood asks: a surprised face still talks.
-      v = std::max(sp, m + (speech != nullptr ? 0.0 : b));
-    } else if (inGroup(i, {6, 7, 12, 13, 53, 54, 59, 60})) {
-      // The corners: speech's plus the mood's, so a smile widens while the jaw opens.
-      v = sp + m;
-    } else if (inGroup(i, {19, 20, 21, 22})) {
-      // Eyelids: the most closed of file + mood and the blink, so blinks happen in any mood.
-      v = std::max(b + m, idl);
-    } else if (inGroup(i, {23, 24, 25, 26, 48, 49, 50})) {
-      v = b + m + idl;  // gaze and head: the file's, the mood's and idle motion together
-    } else {
-      v = b + m;  // brows, cheeks, pupils, nose, ears: the file's plus the mood's
+    double v = b + m;  // brows, cheeks, pupils, nose, ears: the file's plus the mood's
+    switch (kRules[i]) {
+      case Rule::mouth:
+        // The mouth's opening and the tongue speak: speech replaces the played file, the mood's
+        // own opening shows at a third so that a smile does not hold the mouth open while talking.
+        v = sp + (speech != nullptr ? m / 3 : m);
+        break;
+      case Rule::jaw:
+        // The jaw opens as far as speech or mood asks: a surprised face still talks.
+        v = std::max(sp, m + (speech != nullptr ? 0.0 : b));
+        break;
+      case Rule::corners:
+        v = sp + m;  // speech's plus the mood's, so a smile widens while the jaw opens
+        break;
+      case Rule::lids:
+        // The most closed of file + mood and the blink, so blinks happen in any mood.
+        v = std::max(b + m, idl);
+        break;
+      case Rule::gaze_and_head:
+        v = b + m + idl;  // the file's, the mood's and idle motion together
+        break;
+      case Rule::file_and_mood:
+        break;
     }
     out.values[i] = rounded(v);
     if (v != 0.0 || base.mask[i]) out.mask.set(i);
