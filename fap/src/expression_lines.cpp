@@ -170,4 +170,18 @@ Stream toStream(const std::vector<ExpressionLine>& lines, double fps) {
   return stream;
 }
 
+ExpressionRef parseExpressionRef(std::string_view text) {
+  const size_t hash = text.find('#');
+  if (hash == std::string_view::npos) return {std::string(text), {}};
+  return {std::string(text.substr(0, hash)), std::string(text.substr(hash + 1))};
+}
+
+const ExpressionLine* findExpression(const std::vector<ExpressionLine>& lines,
+                                     std::string_view label) {
+  for (const ExpressionLine& l : lines) {
+    if (label.empty() || l.label == label) return &l;
+  }
+  return nullptr;
+}
+
 }  // namespace toon::fap

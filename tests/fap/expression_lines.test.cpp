@@ -134,3 +134,20 @@ TEST_CASE("parseExpressionLines rejects: binary junk and an endless line") {
   CHECK(r.error().line == 1);
   checkError(parseExpressionLines(std::string(1u << 20, ' ')), 1, 65537, "longer than");
 }
+
+TEST_CASE("FILE#LABEL names one line of an expression file") {
+  const ExpressionRef plain = parseExpressionRef("faces.expr");
+  CHECK(plain.file == "faces.expr");
+  CHECK(plain.label.empty());
+  const ExpressionRef labelled = parseExpressionRef("a/faces.expr#big smile#2");
+  CHECK(labelled.file == "a/faces.expr");
+  CHECK(labelled.label == "big smile#2");
+
+  auto lines = parseExpressionLines(line({{3, 1}}) + "  # calm\n" + line({{3, 2}}) +
+                                    "  # big smile#2\n");
+  REQUIRE(lines.ok());
+  REQUIRE(findExpression(lines.value(), "") == &lines.value()[0]);
+  REQUIRE(findExpression(lines.value(), "big smile#2") == &lines.value()[1]);
+  CHECK(findExpression(lines.value(), "frown") == nullptr);
+  CHECK(findExpression({}, "") == nullptr);
+}

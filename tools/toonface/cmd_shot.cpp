@@ -54,27 +54,19 @@ int run(Args& args) {
   }
   fap::Frame frame;
   if (expr) {
-    const size_t hash = expr->find('#');
-    const std::string file = expr->substr(0, hash);
-    const std::string label = hash == std::string::npos ? "" : expr->substr(hash + 1);
+    const auto [file, label] = fap::parseExpressionRef(*expr);
     auto lines = fap::readExpressionLines(file);
     if (!lines) {
       std::fprintf(stderr, "%s\n", lines.error().text().c_str());
       return 1;
     }
-    bool found = false;
-    for (const fap::ExpressionLine& l : lines.value()) {
-      if (label.empty() || l.label == label) {
-        frame = l.frame;
-        found = true;
-        break;
-      }
-    }
-    if (!found) {
+    const fap::ExpressionLine* chosen = fap::findExpression(lines.value(), label);
+    if (chosen == nullptr) {
       std::fprintf(stderr, "%s: no expression%s\n", file.c_str(),
                    label.empty() ? "" : (" labelled " + label).c_str());
       return 1;
     }
+    frame = chosen->frame;
   }
   auto context = render::OffscreenContext::create();
   if (!context) {

@@ -163,26 +163,17 @@ fap::Result<Animation> parseAnimation(std::string_view text, std::string_view fi
       } else {
         if (tok.size() != 3)
           return fail(tok[3].column, "expected the end of the line after the file name");
-        const std::string source(tok[2].text);
-        const size_t hash = source.find('#');
-        const std::string path = source.substr(0, hash);
-        const std::string label = hash == std::string::npos ? "" : source.substr(hash + 1);
+        const auto [path, label] = fap::parseExpressionRef(tok[2].text);
         auto lines = resolve(path);
         if (!lines) return fail(tok[2].column, "cannot read " + path + ": " + lines.error().text());
-        const fap::ExpressionLine* chosen = nullptr;
-        for (const fap::ExpressionLine& l : lines.value()) {
-          if (label.empty() || l.label == label) {
-            chosen = &l;
-            break;
-          }
-        }
+        const fap::ExpressionLine* chosen = fap::findExpression(lines.value(), label);
         if (chosen == nullptr) {
           return fail(tok[2].column, label.empty()
                                          ? path + " holds no expression"
                                          : path + " has no line labelled '" + label + "'");
         }
         key.frame = chosen->frame;
-        key.source = source;
+        key.source = std::string(tok[2].text);
       }
       a.keys.push_back(std::move(key));
     } else {

@@ -22,6 +22,19 @@ struct ExpressionLine {
   friend bool operator==(const ExpressionLine&, const ExpressionLine&) = default;
 };
 
+// One line of an expression file, written FILE or FILE#LABEL (animation keys, toonface shot).
+struct ExpressionRef {
+  std::string file;
+  std::string label;  // empty: the file's first line
+};
+
+// Splits FILE#LABEL at its first '#'.
+ExpressionRef parseExpressionRef(std::string_view text);
+
+// The line labelled `label` (the first line where `label` is empty), or nullptr where none is.
+const ExpressionLine* findExpression(const std::vector<ExpressionLine>& lines,
+                                     std::string_view label);
+
 // Parses expression-line text; `file` names the source in errors. Blank lines and lines starting
 // with '#' are skipped. Fails on the first problem with file:line:column and what was expected.
 Result<std::vector<ExpressionLine>> parseExpressionLines(std::string_view text,
