@@ -46,3 +46,6 @@ add_test(NAME cli.fap COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fap.sh $<TARGET_FI
 add_test(NAME cli.face COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/face.sh $<TARGET_FILE:toonface>
   $<TARGET_FILE:facegen> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.bot COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bot.sh $<TARGET_FILE:toonface>)
+
+# The sources as .clang-format lays them out.
+add_test(NAME format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format.sh ${PROJECT_SOURCE_DIR})

@@ -143,8 +143,8 @@ TEST_CASE("FILE#LABEL names one line of an expression file") {
   CHECK(labelled.file == "a/faces.expr");
   CHECK(labelled.label == "big smile#2");
 
-  auto lines = parseExpressionLines(line({{3, 1}}) + "  # calm\n" + line({{3, 2}}) +
-                                    "  # big smile#2\n");
+  auto lines =
+      parseExpressionLines(line({{3, 1}}) + "  # calm\n" + line({{3, 2}}) + "  # big smile#2\n");
   REQUIRE(lines.ok());
   REQUIRE(findExpression(lines.value(), "") == &lines.value()[0]);
   REQUIRE(findExpression(lines.value(), "big smile#2") == &lines.value()[1]);
