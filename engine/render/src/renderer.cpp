@@ -17,23 +17,35 @@ layout(location = 1) in vec3 normal;
 uniform mat4 view_proj;
 uniform float outline;
 out vec3 v_normal;
+out vec3 v_position;
 void main() {
   v_normal = normal;
+  v_position = position;
   gl_Position = view_proj * vec4(position + normal * outline, 1.0);
 }
 )";
 
 // Cel shading: the diffuse light in a few flat bands, and a flat colour for the outline pass.
+// Glossy parts (the eyes) get a hard-edged white highlight where the light's reflection meets the
+// camera, the cartoon catch-light.
 constexpr const char* kFragment = R"(#version 330 core
 in vec3 v_normal;
+in vec3 v_position;
 uniform vec3 color;
 uniform vec3 light;
+uniform vec3 camera;
 uniform float bands;
 uniform int flat_color;
+uniform int gloss;
 out vec4 frag;
 void main() {
   if (flat_color == 1) { frag = vec4(color, 1.0); return; }
-  float d = max(dot(normalize(v_normal), light), 0.0);
+  vec3 n = normalize(v_normal);
+  if (gloss == 1) {
+    vec3 h = normalize(light + normalize(camera - v_position));
+    if (dot(n, h) > 0.985) { frag = vec4(1.0); return; }
+  }
+  float d = max(dot(n, light), 0.0);
   float q = min(floor(d * bands + 0.35) / bands, 1.0);
   frag = vec4(color * mix(0.72, 1.0, q), 1.0);
 }
@@ -83,12 +95,25 @@ struct Renderer::Gl {
     size_t vertices = 0;
     std::vector<Part> parts;
     bool outline = true;
+    bool gloss = false;
   };
   GLuint program = 0, fbo = 0, color = 0, depth = 0;
-  GLint u_view_proj = -1, u_outline = -1, u_color = -1, u_light = -1, u_bands = -1, u_flat = -1;
+  GLint u_view_proj = -1, u_outline = -1, u_color = -1, u_light = -1, u_bands = -1, u_flat = -1,
+        u_camera = -1, u_gloss = -1;
   std::vector<Mesh> meshes;
   glm::mat4 view_proj{1.0f};
+  glm::vec3 camera{0, 0, 1};
   glm::vec3 light{0, 0, 1};
+  glm::vec3 centre{0.0f};  // of the face's bounds
+  float radius = 1.0f;
+
+  // The framebuffer's colour and depth storage at a size.
+  void allocate(int width, int height) {
+    glBindRenderbuffer(GL_RENDERBUFFER, color);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+  }
 };
 
 fap::Result<std::unique_ptr<Renderer>> Renderer::create(const face::Face& face,
@@ -114,17 +139,16 @@ fap::Result<std::unique_ptr<Renderer>> Renderer::create(const face::Face& face,
   g.u_light = glGetUniformLocation(g.program, "light");
   g.u_bands = glGetUniformLocation(g.program, "bands");
   g.u_flat = glGetUniformLocation(g.program, "flat_color");
+  g.u_camera = glGetUniformLocation(g.program, "camera");
+  g.u_gloss = glGetUniformLocation(g.program, "gloss");
 
   // The framebuffer: colour and depth.
   glGenFramebuffers(1, &g.fbo);
   glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
   glGenRenderbuffers(1, &g.color);
-  glBindRenderbuffer(GL_RENDERBUFFER, g.color);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, options.width, options.height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.color);
   glGenRenderbuffers(1, &g.depth);
-  glBindRenderbuffer(GL_RENDERBUFFER, g.depth);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, options.width, options.height);
+  g.allocate(options.width, options.height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.color);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.depth);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
     return fap::Error{"", 0, 0, "the offscreen framebuffer is incomplete"};
@@ -145,6 +169,7 @@ fap::Result<std::unique_ptr<Renderer>> Renderer::create(const face::Face& face,
     m.outline = obj.kind != face::ObjectKind::mouth_cavity &&
                 obj.kind != face::ObjectKind::teeth_upper &&
                 obj.kind != face::ObjectKind::teeth_lower && obj.kind != face::ObjectKind::tongue;
+    m.gloss = obj.kind == face::ObjectKind::eyeball_l || obj.kind == face::ObjectKind::eyeball_r;
     glGenVertexArrays(1, &m.vao);
     glBindVertexArray(m.vao);
     m.positions = vec3Attribute(0, o.rest);
@@ -164,19 +189,34 @@ fap::Result<std::unique_ptr<Renderer>> Renderer::create(const face::Face& face,
   }
   glBindVertexArray(0);
 
-  // The camera frames the face's bounds from the front (turned by yaw), 30° field of view.
-  const glm::vec3 centre = 0.5f * (lo + hi);
-  const float radius = 0.5f * glm::length(hi - lo);
-  const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
+  g.centre = 0.5f * (lo + hi);
+  g.radius = 0.5f * glm::length(hi - lo);
+  g.light = glm::normalize(glm::vec3(-0.35f, 0.55f, 1.0f));
+  r->setView(View{options.yaw, 0.0f, 1.0f});
+  return r;
+}
+
+void Renderer::setView(const View& view) {
+  // The camera frames the face's bounds (30° field of view), turned by yaw and raised by pitch.
+  Gl& g = *gl_;
+  const float aspect = static_cast<float>(options_.width) / static_cast<float>(options_.height);
   const float fov = glm::radians(30.0f);
   const float fit = std::max(1.0f, 1.0f / aspect);
-  const float distance = 0.82f * radius * fit / std::tan(fov / 2);
-  const glm::vec3 eye =
-      centre + distance * glm::vec3(std::sin(options.yaw), 0.0f, std::cos(options.yaw));
-  g.view_proj = glm::perspective(fov, aspect, distance * 0.1f, distance * 4.0f) *
-                glm::lookAt(eye, centre, glm::vec3(0, 1, 0));
-  g.light = glm::normalize(glm::vec3(-0.35f, 0.55f, 1.0f));
-  return r;
+  const float distance = 0.82f * g.radius * fit / std::tan(fov / 2) / std::max(view.zoom, 0.05f);
+  const float pitch = std::clamp(view.pitch, -1.4f, 1.4f);
+  g.camera = g.centre + distance * glm::vec3(std::sin(view.yaw) * std::cos(pitch), std::sin(pitch),
+                                             std::cos(view.yaw) * std::cos(pitch));
+  g.view_proj = glm::perspective(fov, aspect, distance * 0.1f, distance + g.radius * 4.0f) *
+                glm::lookAt(g.camera, g.centre, glm::vec3(0, 1, 0));
+  view_ = view;
+}
+
+void Renderer::resize(int width, int height) {
+  if (width == options_.width && height == options_.height) return;
+  options_.width = std::max(width, 1);
+  options_.height = std::max(height, 1);
+  gl_->allocate(options_.width, options_.height);
+  setView(view_);
 }
 
 Renderer::~Renderer() {
@@ -204,6 +244,8 @@ void Renderer::draw(const face::Pose& pose) {
   glUseProgram(g.program);
   glUniformMatrix4fv(g.u_view_proj, 1, GL_FALSE, glm::value_ptr(g.view_proj));
   glUniform3fv(g.u_light, 1, glm::value_ptr(g.light));
+  glUniform3fv(g.u_camera, 1, glm::value_ptr(g.camera));
+  glUniform1i(g.u_gloss, 0);
   glUniform1f(g.u_bands, static_cast<float>(std::max(1, options_.bands)));
   // Each part of a mesh in its material's colour, or all in the colour already set.
   auto drawParts = [&](const Gl::Mesh& m, bool coloured) {
@@ -233,14 +275,35 @@ void Renderer::draw(const face::Pose& pose) {
   glCullFace(GL_BACK);
   glUniform1i(g.u_flat, 0);
   glUniform1f(g.u_outline, 0.0f);
-  for (const Gl::Mesh& m : g.meshes)
+  for (const Gl::Mesh& m : g.meshes) {
+    if (m.gloss) glUniform1i(g.u_gloss, 1);
     drawParts(m, true);
+    if (m.gloss) glUniform1i(g.u_gloss, 0);
+  }
   glBindVertexArray(0);
 }
 
+void Renderer::finish() const {
+  glFinish();
+}
+
+void Renderer::present(int width, int height) const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->fbo);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  glBlitFramebuffer(0, 0, options_.width, options_.height, 0, 0, width, height, GL_COLOR_BUFFER_BIT,
+                    GL_LINEAR);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
 std::vector<uint8_t> Renderer::pixels() const {
+  std::vector<uint8_t> rgb;
+  readPixels(rgb);
+  return rgb;
+}
+
+void Renderer::readPixels(std::vector<uint8_t>& rgb) const {
   const int w = options_.width, h = options_.height;
-  std::vector<uint8_t> rgb(static_cast<size_t>(w * h * 3));
+  rgb.resize(static_cast<size_t>(w) * static_cast<size_t>(h) * 3);
   glBindFramebuffer(GL_FRAMEBUFFER, gl_->fbo);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
@@ -251,7 +314,6 @@ std::vector<uint8_t> Renderer::pixels() const {
                      rgb.begin() + static_cast<ptrdiff_t>(static_cast<size_t>(y + 1) * row),
                      rgb.begin() + static_cast<ptrdiff_t>(static_cast<size_t>(h - 1 - y) * row));
   }
-  return rgb;
 }
 
 }  // namespace toon::render

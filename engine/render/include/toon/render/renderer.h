@@ -26,6 +26,13 @@ struct RenderOptions {
   float yaw = 0.0f;                           // camera turned about the face's vertical axis, rad
 };
 
+// Where the camera looks from, relative to the framing of the face's bounds.
+struct View {
+  float yaw = 0.0f;    // turned about the face's vertical axis, rad (positive: from its left)
+  float pitch = 0.0f;  // raised above the face's horizontal plane, rad
+  float zoom = 1.0f;   // > 1 comes closer
+};
+
 class Renderer {
  public:
   // Uploads the face's meshes and builds the shaders; the camera frames the face's bounds.
@@ -40,14 +47,30 @@ class Renderer {
 
   // The framebuffer as width × height × 3 bytes, top row first.
   std::vector<uint8_t> pixels() const;
+  // The same into `rgb` (resized once; per-frame use allocates nothing after the first).
+  void readPixels(std::vector<uint8_t>& rgb) const;
+
+  // Copies the last drawing to the current context's default framebuffer (a window), scaled to
+  // width × height pixels.
+  void present(int width, int height) const;
+
+  // Waits until the GL has finished drawing (benchmarks split draw from readback with it).
+  void finish() const;
+
+  // Moves the camera; the next draw uses it.
+  void setView(const View& view);
+  // Changes the image size (a resized window); the next draw uses it.
+  void resize(int width, int height);
 
   const RenderOptions& options() const { return options_; }
+  const View& view() const { return view_; }
 
   struct Gl;
 
  private:
   Renderer() = default;
   RenderOptions options_;
+  View view_;
   std::unique_ptr<Gl> gl_;
 };
 

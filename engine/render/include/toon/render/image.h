@@ -1,0 +1,30 @@
+// RGB pictures on the CPU: labels drawn with stb_easy_font, contact sheets of rendered cells.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace toon::render {
+
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<uint8_t> rgb;  // width × height × 3, top row first
+};
+
+// Draws ASCII text with its top-left corner at (x, y), each font pixel `scale` pixels wide, clipped
+// to the image.
+void drawText(Image& image, int x, int y, std::string_view text, int scale, const uint8_t color[3]);
+
+// The width in pixels of text drawn at `scale`.
+int textWidth(std::string_view text, int scale);
+
+// Cells (all one size) laid out `columns` to a row on a background, each with its label centred
+// under it.
+Image contactSheet(const std::vector<Image>& cells, const std::vector<std::string>& labels,
+                   int columns, const uint8_t background[3]);
+
+}  // namespace toon::render

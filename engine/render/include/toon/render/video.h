@@ -1,0 +1,67 @@
+// Moving pictures out: MP4 (H.264, AAC when audio is given) by piping raw RGB frames to ffmpeg,
+// or a folder of numbered PNG frames (with the audio copied beside them) where a folder is asked
+// for or ffmpeg is missing. A progress bar on stderr for anything longer than a second.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "toon/fap/result.h"
+
+namespace toon::render {
+
+// Whether `ffmpeg` is on the PATH.
+bool ffmpegAvailable();
+
+struct VideoFormat {
+  int width = 640;
+  int height = 480;
+  double fps = 25.0;
+  std::string audio_wav;  // a WAV file muxed in as AAC; empty: no sound
+};
+
+// Where frames go: an MP4 file (path ending in .mp4, .mkv or .mov) or a folder of PNGs
+// (frame_00000.png, …; audio.wav beside them).
+class FrameSink {
+ public:
+  // Opens the sink; a video path without ffmpeg fails naming the Debian package.
+  static fap::Result<std::unique_ptr<FrameSink>> open(const std::string& path,
+                                                      const VideoFormat& format);
+  virtual ~FrameSink() = default;
+  // Appends one frame, width × height × 3 bytes, top row first.
+  virtual fap::Status write(const std::vector<uint8_t>& rgb) = 0;
+  // Completes the output (an MP4 appears at its path only now, whole); the path written.
+  virtual fap::Result<std::string> finish() = 0;
+  int64_t frames() const { return frames_; }
+
+ protected:
+  int64_t frames_ = 0;
+};
+
+// Whether a path names a video file rather than a folder of frames.
+bool isVideoPath(const std::string& path);
+
+// A one-line progress bar on stderr, drawn only once the work has taken a second and only when
+// stderr is a terminal or TOON_PROGRESS=1.
+class Progress {
+ public:
+  Progress(std::string label, int64_t total);
+  ~Progress();
+  void update(int64_t done);
+  void finish();
+
+ private:
+  std::string label_;
+  int64_t total_;
+  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_draw_{};
+  bool enabled_;
+  bool drawn_ = false;
+};
+
+}  // namespace toon::render

@@ -1,0 +1,57 @@
+// A GLFW window with an OpenGL 3.3 core context: resizable; the left mouse button orbits the face,
+// the wheel zooms, Ctrl+R resets the view, Esc or the close button ends. The only code that
+// includes GLFW. SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "toon/fap/result.h"
+#include "toon/render/renderer.h"
+
+namespace toon::render {
+
+// Whether a window can be opened here: a display ($DISPLAY or $WAYLAND_DISPLAY) is named.
+bool displayAvailable();
+
+class Window {
+ public:
+  // Opens a window of width × height screen pixels and makes its context current on this thread;
+  // fails saying why (no display, no GL 3.3).
+  static fap::Result<std::unique_ptr<Window>> create(const std::string& title, int width,
+                                                     int height);
+  ~Window();
+  Window(const Window&) = delete;
+  Window& operator=(const Window&) = delete;
+
+  // False once the user closed the window or pressed Esc.
+  bool isOpen() const;
+  void close();
+
+  // Handles pending input; `wait_s` > 0 sleeps until input arrives or that many seconds pass.
+  void poll(double wait_s = 0.0);
+
+  // Shows the renderer's last drawing, first resizing it to the window's framebuffer (so the next
+  // draw matches the window) and moving its camera to the user's view; then swaps buffers.
+  void show(Renderer& renderer);
+
+  // The framebuffer's size in pixels.
+  int width() const;
+  int height() const;
+
+  // The camera as the user has orbited and zoomed it.
+  const View& view() const { return view_; }
+
+  // The GLFW window, for a UI layer (Dear ImGui) that draws into it.
+  void* handle() const { return window_; }
+
+ private:
+  Window() = default;
+  void* window_ = nullptr;
+  View view_;
+  bool dragging_ = false;
+  double last_x_ = 0, last_y_ = 0;
+  friend struct WindowCallbacks;
+};
+
+}  // namespace toon::render
