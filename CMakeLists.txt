@@ -18,10 +18,12 @@ include(cmake/toon.cmake)
 
 add_subdirectory(fap)
 add_subdirectory(faces)
+add_subdirectory(expressions)
 add_subdirectory(engine/animation)
 add_subdirectory(engine/dialog)
 if(NOT TOON_FUZZ)
   add_subdirectory(engine/render)
+  add_subdirectory(engine/app)
 endif()
 if(TOON_FUZZ)
   # The fuzz build (preset "fuzz", clang) holds the libraries and the libFuzzer targets only.

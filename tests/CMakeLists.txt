@@ -16,8 +16,11 @@ add_executable(toon_tests
   dialog/bot.test.cpp
   dialog/bots.test.cpp
   anim/animation.test.cpp
-  anim/layers.test.cpp)
-target_link_libraries(toon_tests PRIVATE toon::fap toon::face toon::anim toon::dialog doctest::doctest
+  anim/layers.test.cpp
+  anim/animator.test.cpp
+  expr/sets.test.cpp)
+target_link_libraries(toon_tests PRIVATE toon::fap toon::face toon::anim toon::expr toon::dialog
+  doctest::doctest
   toon_options)
 # Reference-vs-fast tests reach the modules' private headers.
 target_include_directories(toon_tests PRIVATE ${PROJECT_SOURCE_DIR}/fap/src)
@@ -29,8 +32,10 @@ doctest_discover_tests(toon_tests)
 
 # Rendering, offscreen through EGL (Mesa's llvmpipe needs no display and no GPU).
 add_executable(toon_render_tests main.cpp render/render.test.cpp)
-target_link_libraries(toon_render_tests PRIVATE toon::render doctest::doctest toon_options)
-target_compile_definitions(toon_render_tests PRIVATE TOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(toon_render_tests PRIVATE toon::render toon::anim doctest::doctest
+  toon_options)
+target_compile_definitions(toon_render_tests PRIVATE TOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TOON_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 # Mesa's driver keeps a few allocations to the end of the process; LeakSanitizer would blame us.
 # AddressSanitizer's other checks stay on.
 doctest_discover_tests(toon_render_tests PROPERTIES ENVIRONMENT
@@ -45,6 +50,14 @@ add_test(NAME cli.fap COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fap.sh $<TARGET_FI
   ${PROJECT_SOURCE_DIR}/../shared/mpeg4-samples)
 add_test(NAME cli.face COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/face.sh $<TARGET_FILE:toonface>
   $<TARGET_FILE:facegen> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.play COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/play.sh $<TARGET_FILE:toonface>
+  ${PROJECT_SOURCE_DIR}/../shared/mpeg4-samples)
+# A real GLFW window on a virtual X display.
+add_test(NAME cli.window COMMAND xvfb-run -a -s "-screen 0 800x600x24"
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/window.sh $<TARGET_FILE:toonface>)
+# Mesa's driver keeps a few allocations to the end of the process (see the render tests above).
+set_tests_properties(cli.play cli.window PROPERTIES ENVIRONMENT
+  "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 add_test(NAME cli.bot COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bot.sh $<TARGET_FILE:toonface>)
 
 # The sources as .clang-format lays them out.

@@ -7,14 +7,17 @@ add_executable(toonface
   toonface/bench_fap.cpp
   toonface/bench_deform.cpp
   toonface/bench_dialog.cpp
+  toonface/bench_render.cpp
   toonface/cmd_bot.cpp
   toonface/cmd_face.cpp
+  toonface/cmd_play.cpp
   toonface/cmd_shot.cpp
+  toonface/scene_arg.cpp
   toonface/data_dir.cpp
   toonface/load_stream.cpp)
 find_package(Eigen3 CONFIG QUIET)
 toon_require("Eigen (the blendshape baseline of bench deform)" "libeigen3-dev" Eigen3_FOUND)
-target_link_libraries(toonface PRIVATE toon::fap toon::face toon::dialog toon::render Eigen3::Eigen
+target_link_libraries(toonface PRIVATE toon::fap toon::face toon::dialog toon::render toon::app Eigen3::Eigen
   toon_options)
 target_compile_definitions(toonface PRIVATE TOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -1,5 +1,6 @@
 # engine/animation — keyframed animations (.anim), sampling of animations and .fap streams, clocks.
 toon_module(anim SOURCES
   src/animation.cpp
+  src/animator.cpp
   src/layers.cpp
   PUBLIC_DEPS toon::fap)

@@ -4,10 +4,14 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
+#include "toon/anim/animation.h"
 #include "toon/face/gltf_io.h"
+#include "toon/fap/fap_file.h"
+#include "toon/render/image.h"
 #include "toon/render/offscreen.h"
 
 using namespace toon;
@@ -134,4 +138,73 @@ TEST_CASE("render: closed eyelids hide the pupils") {
   const size_t shut = pupil_pixels(shot(s, closed));
   CHECK(open > 40);
   CHECK(shut < open / 10);
+}
+
+namespace {
+
+// Pixels (out of width × height) whose colour differs between two pictures.
+size_t changedPixels(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
+  size_t n = 0;
+  for (size_t i = 0; i + 2 < a.size(); i += 3) {
+    if (a[i] != b[i] || a[i + 1] != b[i + 1] || a[i + 2] != b[i + 2]) ++n;
+  }
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("render: the Xface samples make visible motion on both bundled faces") {
+  for (const char* sample : {"xface_joy.fap", "xface_test.fap"}) {
+    auto stream = fap::readFap(std::string(TOON_SHARED_DIR) + "/mpeg4-samples/" + sample);
+    REQUIRE(stream.ok());
+    for (const char* name : {"pip", "olli"}) {
+      INFO(sample << " on " << name);
+      Scene s = scene(name);
+      const std::vector<uint8_t> first = shot(s, anim::sample(stream.value(), 0.0));
+      size_t most = 0;
+      const double length = fap::duration(stream.value());
+      for (int k = 1; k <= 8; ++k)
+        most = std::max(
+            most, changedPixels(first, shot(s, anim::sample(stream.value(), length * k / 8.0))));
+      // at 320×240, a mouth opening or a smile changes well over a thousand pixels
+      CHECK(most > 1000);
+    }
+  }
+}
+
+TEST_CASE("render: a contact sheet lays cells out in rows with a label under each") {
+  Scene s = scene("pip");
+  const auto& o = s.renderer->options();
+  render::Image cell{o.width, o.height, shot(s, fap::Frame{})};
+  const uint8_t paper[3] = {255, 255, 255};
+  const render::Image sheet =
+      render::contactSheet({cell, cell, cell}, {"a", "bb", "ccc"}, 2, paper);
+  CHECK(sheet.width == 2 * o.width);
+  CHECK(sheet.height > 2 * o.height);
+  // The first cell is copied as it is; the empty fourth place is paper.
+  CHECK(std::equal(cell.rgb.begin(), cell.rgb.begin() + o.width * 3, sheet.rgb.begin()));
+  const size_t last = sheet.rgb.size() - 3;
+  CHECK(sheet.rgb[last] == 255);
+  // The labels left ink below the first row of cells.
+  const int label_row = o.height + 2;
+  size_t ink = 0;
+  for (int y = label_row; y < label_row + 14; ++y) {
+    for (int x = 0; x < sheet.width; ++x) {
+      if (sheet.rgb[(static_cast<size_t>(y) * static_cast<size_t>(sheet.width) +
+                     static_cast<size_t>(x)) *
+                    3] < 100)
+        ++ink;
+    }
+  }
+  CHECK(ink > 20);
+}
+
+TEST_CASE("render: the eyes carry a white highlight") {
+  Scene s = scene("pip");
+  const std::vector<uint8_t> px = shot(s, fap::Frame{});
+  size_t white = 0;
+  for (size_t i = 0; i + 2 < px.size(); i += 3) {
+    if (px[i] == 255 && px[i + 1] == 255 && px[i + 2] == 255) ++white;
+  }
+  CHECK(white > 4);
 }

@@ -30,5 +30,6 @@ inline void keep(const T& value) {
 int benchFap(Args& args);
 int benchDeform(Args& args);
 int benchDialog(Args& args);
+int benchRender(Args& args);
 
 }  // namespace toon::cli

@@ -19,7 +19,11 @@ constexpr std::string_view kHelp =
     "      (from ../shared/corpora/aiml), and median / p99 reply times over mixed inputs\n";
 
 int run(Args& args) {
-  return runVerb(args, {{"fap", benchFap}, {"deform", benchDeform}, {"dialog", benchDialog}},
+  return runVerb(args,
+                 {{"fap", benchFap},
+                  {"deform", benchDeform},
+                  {"dialog", benchDialog},
+                  {"render", benchRender}},
                  kHelp);
 }
 

@@ -8,6 +8,7 @@
 
 #include "command.h"
 #include "load_stream.h"
+#include "scene_arg.h"
 #include "toon/fap/fap_table.h"
 
 namespace toon::cli {
@@ -28,15 +29,6 @@ constexpr std::string_view kHelp =
     "Formats: .fap is the MPEG-4 ASCII FAP format (Xface and Greta dialects accepted); .expr "
     "holds\n"
     "expression lines, 68 integers per line. See docs/formats.md.\n";
-
-std::optional<double> fpsOption(Args& args) {
-  std::optional<std::string> text = args.option("--fps");
-  if (!text) return 25.0;
-  char* end = nullptr;
-  const double fps = std::strtod(text->c_str(), &end);
-  if (end == text->c_str() || *end != '\0' || !(fps > 0.0) || fps > 1000.0) return std::nullopt;
-  return fps;
-}
 
 void printError(const fap::Error& e) {
   std::fprintf(stderr, "%s\n", e.text().c_str());

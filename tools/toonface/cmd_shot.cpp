@@ -1,57 +1,97 @@
-// toonface shot: one frame of a face, rendered offscreen to PNG.
+// toonface shot and toonface sheet: pictures of a face, rendered offscreen to PNG.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <cstdio>
 #include <cstdlib>
 
 #include "command.h"
-#include "data_dir.h"
-#include "toon/face/gltf_io.h"
+#include "scene_arg.h"
+#include "toon/face/deform.h"
 #include "toon/fap/expression_lines.h"
+#include "toon/render/image.h"
 #include "toon/render/offscreen.h"
 #include "toon/render/renderer.h"
 
 namespace toon::cli {
 namespace {
 
-constexpr std::string_view kHelp =
+constexpr std::string_view kShotHelp =
     "usage:\n"
     "  toonface shot [--face F] [--expr FILE[#LABEL]] [--size WxH] [--yaw DEGREES] -o OUT.png\n"
     "      renders one frame offscreen (EGL; no display needed): the face (pip) neutral, or "
     "showing\n"
     "      the first expression line of FILE (or the one labelled LABEL)\n";
 
-int run(Args& args) {
-  if (args.wantsHelp()) {
-    std::fwrite(kHelp.data(), 1, kHelp.size(), stdout);
-    return 0;
-  }
-  const std::string face_path = args.option("--face").value_or(bundledFacePaths()[0]);
-  const std::optional<std::string> expr = args.option("--expr");
-  const std::optional<std::string> size = args.option("--size");
-  const std::optional<std::string> yaw = args.option("--yaw");
+constexpr std::string_view kSheetHelp =
+    "usage:\n"
+    "  toonface sheet [--face F] [--sets DIR] [--size WxH] -o SHEET.png\n"
+    "      a labelled contact sheet: neutral, the 15 MPEG-4 visemes and the 6 expressions on the\n"
+    "      face (pip), from the viseme and emotion sets in DIR (the bundled generic ones); each\n"
+    "      cell WxH (240x240)\n";
+
+// The -o / --out path, or a usage error.
+std::optional<std::string> outPath(Args& args) {
   std::optional<std::string> out = args.option("-o");
   if (!out) out = args.option("--out");
+  return out;
+}
+
+// Pictures of one scene, offscreen.
+struct Camera {
+  std::unique_ptr<render::OffscreenContext> context;
+  std::unique_ptr<render::Renderer> renderer;
+  face::Pose pose;
+
+  bool open(const char* program, const app::Scene& scene, const render::RenderOptions& options) {
+    auto c = render::OffscreenContext::create();
+    if (!c) {
+      std::fprintf(stderr, "%s: %s\n", program, c.error().text().c_str());
+      return false;
+    }
+    context = std::move(c.value());
+    auto r = render::Renderer::create(scene.face, scene.rig, options);
+    if (!r) {
+      std::fprintf(stderr, "%s: %s\n", program, r.error().text().c_str());
+      return false;
+    }
+    renderer = std::move(r.value());
+    pose = face::restPose(scene.rig);
+    return true;
+  }
+
+  render::Image shoot(const app::Scene& scene, const fap::Frame& frame) {
+    face::deform(scene.rig, frame, pose);
+    renderer->draw(pose);
+    render::Image image{renderer->options().width, renderer->options().height, {}};
+    renderer->readPixels(image.rgb);
+    return image;
+  }
+};
+
+bool save(const std::string& path, const render::Image& image) {
+  if (fap::Status s = render::writePng(path, image.width, image.height, image.rgb); !s) {
+    std::fprintf(stderr, "%s\n", s.error().text().c_str());
+    return false;
+  }
+  std::printf("%s: %dx%d\n", path.c_str(), image.width, image.height);
+  return true;
+}
+
+int shot(Args& args) {
+  if (args.wantsHelp()) {
+    std::fwrite(kShotHelp.data(), 1, kShotHelp.size(), stdout);
+    return 0;
+  }
+  const SceneArgs scene_args = takeSceneArgs(args);
+  const std::optional<std::string> expr = args.option("--expr");
+  const std::optional<std::string> yaw = args.option("--yaw");
+  const std::optional<std::string> out = outPath(args);
   if (!args.finish()) return 2;
   if (!out) return usageError(args, "needs -o OUT.png (see --help)");
   render::RenderOptions options;
-  if (size && std::sscanf(size->c_str(), "%dx%d", &options.width, &options.height) != 2) {
-    return usageError(args, "--size must be WIDTHxHEIGHT, e.g. 640x480");
-  }
-  if (options.width < 16 || options.height < 16 || options.width > 8192 || options.height > 8192) {
-    return usageError(args, "--size must be 16..8192 on each side");
-  }
+  if (!applySize(args, scene_args, options)) return 2;
   if (yaw) options.yaw = static_cast<float>(std::atof(yaw->c_str()) * 3.14159265358979 / 180.0);
-  auto face = face::loadFace(face_path);
-  if (!face) {
-    std::fprintf(stderr, "%s\n(the bundled faces: toonface face list)\n",
-                 face.error().text().c_str());
-    return 1;
-  }
-  auto rig = face::buildRig(face.value());
-  if (!rig) {
-    std::fprintf(stderr, "%s\n", rig.error().text().c_str());
-    return 1;
-  }
+  std::optional<app::Scene> scene = loadSceneOrSay(scene_args);
+  if (!scene) return 1;
   fap::Frame frame;
   if (expr) {
     const auto [file, label] = fap::parseExpressionRef(*expr);
@@ -68,33 +108,56 @@ int run(Args& args) {
     }
     frame = chosen->frame;
   }
-  auto context = render::OffscreenContext::create();
-  if (!context) {
-    std::fprintf(stderr, "%s: %s\n", args.program().c_str(), context.error().text().c_str());
-    return 1;
+  Camera camera;
+  if (!camera.open(args.program().c_str(), *scene, options)) return 1;
+  return save(*out, camera.shoot(*scene, frame)) ? 0 : 1;
+}
+
+int sheet(Args& args) {
+  if (args.wantsHelp()) {
+    std::fwrite(kSheetHelp.data(), 1, kSheetHelp.size(), stdout);
+    return 0;
   }
-  auto renderer = render::Renderer::create(face.value(), rig.value(), options);
-  if (!renderer) {
-    std::fprintf(stderr, "%s: %s\n", args.program().c_str(), renderer.error().text().c_str());
-    return 1;
+  const SceneArgs scene_args = takeSceneArgs(args);
+  const std::optional<std::string> out = outPath(args);
+  if (!args.finish()) return 2;
+  if (!out) return usageError(args, "needs -o SHEET.png (see --help)");
+  render::RenderOptions options;
+  options.width = options.height = 240;
+  if (!applySize(args, scene_args, options)) return 2;
+  std::optional<app::Scene> scene = loadSceneOrSay(scene_args);
+  if (!scene) return 1;
+  Camera camera;
+  if (!camera.open(args.program().c_str(), *scene, options)) return 1;
+  std::vector<render::Image> cells;
+  std::vector<std::string> labels;
+  cells.push_back(camera.shoot(*scene, fap::Frame{}));
+  labels.emplace_back("neutral");
+  for (const fap::VisemeInfo& v : fap::visemeTable()) {
+    const auto i = static_cast<size_t>(v.viseme);
+    cells.push_back(camera.shoot(*scene, scene->sets.visemes[i]));
+    labels.push_back(std::to_string(i) + " " + std::string(v.name));
   }
-  face::Pose pose = face::restPose(rig.value());
-  face::deform(rig.value(), frame, pose);
-  renderer.value()->draw(pose);
-  if (fap::Status s =
-          render::writePng(*out, options.width, options.height, renderer.value()->pixels());
-      !s) {
-    std::fprintf(stderr, "%s\n", s.error().text().c_str());
-    return 1;
+  for (const fap::ExpressionInfo& e : fap::expressionTable()) {
+    const auto i = static_cast<size_t>(e.expression);
+    if (i == 0) continue;
+    cells.push_back(camera.shoot(*scene, scene->sets.emotions[i]));
+    labels.emplace_back(e.name);
   }
-  std::printf("%s: %dx%d\n", out->c_str(), options.width, options.height);
-  return 0;
+  const uint8_t paper[3] = {237, 242, 250};  // the renderer's background
+  return save(*out, render::contactSheet(cells, labels, 6, paper)) ? 0 : 1;
 }
 
 }  // namespace
 
 const Command& shotCommand() {
-  static const Command c{"shot", "render one frame of a face to PNG, offscreen", kHelp, run};
+  static const Command c{"shot", "render one frame of a face to PNG, offscreen", kShotHelp, shot};
+  return c;
+}
+
+const Command& sheetCommand() {
+  static const Command c{"sheet", "a labelled contact sheet of the visemes and expressions",
+                         kSheetHelp, sheet};
   return c;
 }
 

@@ -20,5 +20,7 @@ const Command& benchCommand();
 const Command& faceCommand();
 const Command& botCommand();
 const Command& shotCommand();
+const Command& sheetCommand();
+const Command& playCommand();
 
 }  // namespace toon::cli

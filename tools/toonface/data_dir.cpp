@@ -14,6 +14,10 @@ std::vector<std::string> bundledFacePaths() {
   return {dataDir() + "/faces/models/pip.glb", dataDir() + "/faces/models/olli.glb"};
 }
 
+std::string bundledSetsPath() {
+  return dataDir() + "/expressions/sets/generic";
+}
+
 std::string bundledBotPath() {
   return dataDir() + "/engine/dialog/bots/toon";
 }

@@ -14,6 +14,9 @@ std::string dataDir();
 // The bundled faces, pip first.
 std::vector<std::string> bundledFacePaths();
 
+// The bundled viseme and emotion FAP sets (visemes.expr, emotions.expr).
+std::string bundledSetsPath();
+
 // The bundled bot's folder.
 std::string bundledBotPath();
 

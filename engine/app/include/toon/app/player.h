@@ -1,0 +1,49 @@
+// Showing an animation: rendered offline to a video or PNG frames, or live in a window against a
+// clock. Both take a sampler, the frame the face shows at a time (usually anim::frameAt).
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <functional>
+#include <limits>
+#include <string>
+
+#include "toon/anim/clock.h"
+#include "toon/app/scene.h"
+#include "toon/fap/frame.h"
+#include "toon/fap/result.h"
+#include "toon/render/renderer.h"
+
+namespace toon::app {
+
+using Sampler = std::function<fap::Frame(double seconds)>;
+
+struct OfflineJob {
+  double duration = 1.0;         // seconds
+  double fps = 25.0;             // frames per second: round(duration × fps) frames, k at k / fps
+  std::string out;               // x.mp4 (ffmpeg) or a folder of PNG frames
+  std::string audio_wav;         // muxed into the video, or copied beside the frames
+  render::RenderOptions render;  // size, background
+  std::string label = "render";  // the progress bar's
+};
+
+struct OfflineResult {
+  std::string path;  // what was written
+  int64_t frames = 0;
+};
+
+// Renders the job offscreen (EGL) frame by frame into its output.
+fap::Result<OfflineResult> renderOffline(const Scene& scene, const Sampler& sample,
+                                         const OfflineJob& job);
+
+struct WindowJob {
+  std::string title = "toonface";
+  int width = 800, height = 600;
+  double duration = std::numeric_limits<double>::infinity();  // seconds; then the window closes
+};
+
+// Plays in a GLFW window, sampling at the clock's time each displayed frame, until the window is
+// closed or the clock passes the duration. Fails where no window can be opened.
+fap::Status playInWindow(const Scene& scene, const Sampler& sample, const anim::Clock& clock,
+                         const WindowJob& job);
+
+}  // namespace toon::app

@@ -1,0 +1,23 @@
+// A face ready to animate: the glTF face, its rig and the viseme and emotion FAP sets.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <string>
+
+#include "toon/expr/sets.h"
+#include "toon/face/face.h"
+#include "toon/face/rig.h"
+#include "toon/fap/result.h"
+
+namespace toon::app {
+
+struct Scene {
+  face::Face face;
+  face::Rig rig;
+  expr::ExpressionSets sets;
+};
+
+// Loads the face at `face_path` (.glb/.gltf), binds its rig and reads the sets in `sets_folder`.
+fap::Result<Scene> loadScene(const std::string& face_path, const std::string& sets_folder);
+
+}  // namespace toon::app

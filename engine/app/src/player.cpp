@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "toon/app/player.h"
+
+#include <cmath>
+
+#include "toon/face/deform.h"
+#include "toon/render/offscreen.h"
+#include "toon/render/video.h"
+#include "toon/render/window.h"
+
+namespace toon::app {
+
+fap::Result<OfflineResult> renderOffline(const Scene& scene, const Sampler& sample,
+                                         const OfflineJob& job) {
+  if (!(job.fps > 0) || !(job.duration >= 0) || !std::isfinite(job.duration)) {
+    return fap::Error{job.out, 0, 0, "needs a finite duration and a positive frame rate"};
+  }
+  auto context = render::OffscreenContext::create();
+  if (!context) return context.error();
+  auto renderer = render::Renderer::create(scene.face, scene.rig, job.render);
+  if (!renderer) return renderer.error();
+  render::VideoFormat format{job.render.width, job.render.height, job.fps, job.audio_wav};
+  auto sink = render::FrameSink::open(job.out, format);
+  if (!sink) return sink.error();
+  const auto frames = static_cast<int64_t>(std::llround(job.duration * job.fps));
+  face::Pose pose = face::restPose(scene.rig);
+  std::vector<uint8_t> rgb;
+  render::Progress progress(job.label + " " + job.out, frames);
+  for (int64_t k = 0; k < frames; ++k) {
+    face::deform(scene.rig, sample(static_cast<double>(k) / job.fps), pose);
+    renderer.value()->draw(pose);
+    renderer.value()->readPixels(rgb);
+    if (fap::Status s = sink.value()->write(rgb); !s) return s.error();
+    progress.update(k + 1);
+  }
+  progress.finish();
+  auto path = sink.value()->finish();
+  if (!path) return path.error();
+  return OfflineResult{path.value(), frames};
+}
+
+fap::Status playInWindow(const Scene& scene, const Sampler& sample, const anim::Clock& clock,
+                         const WindowJob& job) {
+  auto window = render::Window::create(job.title, job.width, job.height);
+  if (!window) return window.error();
+  render::RenderOptions options;
+  options.width = window.value()->width();
+  options.height = window.value()->height();
+  auto renderer = render::Renderer::create(scene.face, scene.rig, options);
+  if (!renderer) return renderer.error();
+  face::Pose pose = face::restPose(scene.rig);
+  while (window.value()->isOpen()) {
+    const double t = clock.now();
+    if (t > job.duration) break;
+    window.value()->poll();
+    face::deform(scene.rig, sample(t), pose);
+    renderer.value()->draw(pose);
+    window.value()->show(*renderer.value());
+  }
+  return fap::Ok{};
+}
+
+}  // namespace toon::app

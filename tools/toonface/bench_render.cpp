@@ -1,0 +1,101 @@
+// toonface bench render: frames per second offscreen (deformation + draw + readback) and the share
+// of each step, beside the GL floor measured in the same run: clearing and reading back a frame
+// with nothing drawn.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <chrono>
+#include <cstdio>
+#include <random>
+
+#include "bench.h"
+#include "scene_arg.h"
+#include "toon/face/deform.h"
+#include "toon/render/offscreen.h"
+
+namespace toon::cli {
+
+int benchRender(Args& args) {
+  const SceneArgs scene_args = takeSceneArgs(args);
+  const std::optional<std::string> frames_text = args.option("--frames");
+  if (!args.finish()) return 2;
+  const int frames = frames_text ? std::atoi(frames_text->c_str()) : 60;
+  if (frames < 1) return usageError(args, "--frames must be at least 1");
+  std::optional<app::Scene> scene = loadSceneOrSay(scene_args);
+  if (!scene) return 1;
+  auto context = render::OffscreenContext::create();
+  if (!context) {
+    std::fprintf(stderr, "%s: %s\n", args.program().c_str(), context.error().text().c_str());
+    return 1;
+  }
+  std::printf("bench render: %s, %d frames of visemes and expressions, best of 3 runs\n",
+              context.value()->description().c_str(), frames);
+  std::printf("  %-9s %8s %8s %8s %8s %8s %10s %8s\n", "size", "fps", "deform", "draw", "readback",
+              "floor", "floor fps", "vs floor");
+
+  // A sequence walking through the viseme and emotion sets.
+  std::vector<fap::Frame> sequence;
+  for (int i = 0; i < frames; ++i) {
+    const size_t k = static_cast<size_t>(i);
+    sequence.push_back(k % 2 == 0 ? scene->sets.visemes[k / 2 % scene->sets.visemes.size()]
+                                  : scene->sets.emotions[k / 2 % scene->sets.emotions.size()]);
+  }
+  using clock = std::chrono::steady_clock;
+  for (const auto& [w, h] : {std::pair{640, 480}, std::pair{1280, 720}}) {
+    render::RenderOptions options;
+    options.width = w;
+    options.height = h;
+    auto renderer = render::Renderer::create(scene->face, scene->rig, options);
+    if (!renderer) {
+      std::fprintf(stderr, "%s\n", renderer.error().text().c_str());
+      return 1;
+    }
+    render::Renderer& r = *renderer.value();
+    face::Pose pose = face::restPose(scene->rig);
+    std::vector<uint8_t> rgb;
+    double best = 1e300, t_deform = 0, t_draw = 0, t_read = 0;
+    for (int run = 0; run < 3; ++run) {
+      double d = 0, dr = 0, rd = 0;
+      for (const fap::Frame& f : sequence) {
+        const auto a = clock::now();
+        face::deform(scene->rig, f, pose);
+        const auto b = clock::now();
+        r.draw(pose);
+        r.finish();
+        const auto c = clock::now();
+        r.readPixels(rgb);
+        const auto e = clock::now();
+        d += std::chrono::duration<double>(b - a).count();
+        dr += std::chrono::duration<double>(c - b).count();
+        rd += std::chrono::duration<double>(e - c).count();
+      }
+      if (d + dr + rd < best) {
+        best = d + dr + rd;
+        t_deform = d;
+        t_draw = dr;
+        t_read = rd;
+      }
+    }
+    // The floor: an empty scene's clear and readback, same size.
+    face::Pose empty = pose;
+    for (auto& o : empty.positions)
+      for (auto& p : o)
+        p = glm::vec3(0.0f);
+    const double floor = bestSeconds(3, [&] {
+      for (int i = 0; i < frames; ++i) {
+        r.draw(empty);
+        r.readPixels(rgb);
+      }
+    });
+    keep(rgb);
+    char size[16];
+    std::snprintf(size, sizeof size, "%dx%d", w, h);
+    std::printf("  %-9s %8.1f %7.0f%% %7.0f%% %7.0f%% %7.1fms %10.1f %8.2f\n", size, frames / best,
+                100 * t_deform / best, 100 * t_draw / best, 100 * t_read / best,
+                1000 * floor / frames, frames / floor, best / floor);
+  }
+  std::printf(
+      "  (fps: deformation + draw + readback per frame; floor: clearing and reading back an empty\n"
+      "   frame; vs floor: a frame's time as a multiple of the floor's)\n");
+  return 0;
+}
+
+}  // namespace toon::cli

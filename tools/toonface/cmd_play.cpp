@@ -1,0 +1,141 @@
+// toonface play: a .fap stream, a .anim animation or expression lines on a face, in a window or
+// rendered offline.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <cstdio>
+#include <filesystem>
+
+#include "command.h"
+#include "load_stream.h"
+#include "scene_arg.h"
+#include "toon/anim/animator.h"
+#include "toon/app/player.h"
+#include "toon/fap/expression_lines.h"
+#include "toon/render/video.h"
+#include "toon/render/window.h"
+
+namespace toon::cli {
+namespace {
+
+constexpr std::string_view kHelp =
+    "usage:\n"
+    "  toonface play FILE [--face F] [--out OUT.mp4|DIR] [--fps N] [--size WxH] [--mood M]\n"
+    "                [--idle] [--hold SECONDS]\n"
+    "      plays FILE on the face (pip): a .fap stream at its own frame rate, a .anim animation,\n"
+    "      or an .expr file (one line is held for --hold seconds, 2; several play at --fps)\n"
+    "      In a window where there is a display; otherwise, or with --out, rendered offline to\n"
+    "      OUT.mp4 (H.264 via ffmpeg) or DIR/frame_00000.png…, duration × fps frames (fps: the\n"
+    "      stream's, else --fps, 25). --mood joy|sadness|anger|fear|disgust|surprise lays an\n"
+    "      expression over it; --idle adds blinks, glances and head motion.\n";
+
+bool endsWith(const std::string& s, std::string_view suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+int run(Args& args) {
+  if (args.wantsHelp()) {
+    std::fwrite(kHelp.data(), 1, kHelp.size(), stdout);
+    return 0;
+  }
+  const SceneArgs scene_args = takeSceneArgs(args);
+  std::optional<std::string> out = args.option("--out");
+  if (!out) out = args.option("-o");
+  const std::optional<double> fps_option = fpsOption(args);
+  const std::optional<std::string> mood = args.option("--mood");
+  const std::optional<std::string> hold = args.option("--hold");
+  const bool idle = args.flag("--idle");
+  const std::optional<std::string> file = args.shift();
+  if (!args.finish()) return 2;
+  if (!file) return usageError(args, "needs a FILE to play (see --help)");
+  if (!fps_option) return usageError(args, "--fps must be a number above 0 and at most 1000");
+  render::RenderOptions options;
+  if (!applySize(args, scene_args, options)) return 2;
+  const double hold_s = hold ? std::atof(hold->c_str()) : 2.0;
+  if (!(hold_s > 0) || hold_s > 3600) return usageError(args, "--hold must be 0..3600 seconds");
+
+  anim::Animator animator;
+  animator.idle_on = idle;
+  double fps = *fps_option;
+  if (endsWith(*file, ".anim")) {
+    auto a = anim::readAnimation(*file);
+    if (!a) {
+      std::fprintf(stderr, "%s\n", a.error().text().c_str());
+      return 1;
+    }
+    animator.base = std::move(a.value());
+  } else {
+    auto stream = loadStream(*file, fps);
+    if (!stream) {
+      std::fprintf(stderr, "%s\n", stream.error().text().c_str());
+      return 1;
+    }
+    if (streamFormat(*file) == StreamFormat::fap) fps = stream.value().fps;
+    if (streamFormat(*file) == StreamFormat::expression_lines &&
+        stream.value().frames.size() == 1) {
+      // One expression: hold it.
+      animator.base = stream.value().frames[0];
+    } else {
+      animator.base = std::move(stream.value());
+    }
+  }
+  double duration = anim::duration(animator.base);
+  if (std::holds_alternative<fap::Frame>(animator.base)) duration = hold_s;
+  std::optional<app::Scene> scene = loadSceneOrSay(scene_args);
+  if (!scene) return 1;
+  if (mood) {
+    const std::optional<fap::Expression> e = fap::expressionByName(*mood);
+    if (!e || *e == fap::Expression::neutral) {
+      return usageError(args, "--mood must be one of joy sadness anger fear disgust surprise");
+    }
+    animator.mood_on = true;
+    animator.mood.expression = scene->sets.emotions[static_cast<size_t>(*e)];
+    animator.mood.start = 0.0;
+    animator.mood.end = duration;
+  }
+  const app::Sampler sampler = [&animator](double t) { return anim::frameAt(animator, t); };
+
+  if (!out && !render::displayAvailable()) {
+    const std::string stem = std::filesystem::path(*file).stem().string();
+    out = "toonface-out/" + stem + ".mp4";
+    if (!render::ffmpegAvailable()) out = "toonface-out/" + stem;
+    std::error_code ec;
+    std::filesystem::create_directories("toonface-out", ec);
+    std::fprintf(stderr, "%s: no display; rendering to %s instead\n", args.program().c_str(),
+                 out->c_str());
+  }
+  if (out) {
+    app::OfflineJob job;
+    job.duration = duration;
+    job.fps = fps;
+    job.out = *out;
+    job.render = options;
+    job.label = "play";
+    auto r = app::renderOffline(*scene, sampler, job);
+    if (!r) {
+      std::fprintf(stderr, "%s\n", r.error().text().c_str());
+      return 1;
+    }
+    std::printf("%s: %lld frames at %g fps (%.2f s)\n", r.value().path.c_str(),
+                static_cast<long long>(r.value().frames), fps, duration);
+    return 0;
+  }
+  anim::WallClock clock;
+  app::WindowJob job;
+  job.title = "toonface play " + std::filesystem::path(*file).filename().string();
+  job.duration = duration;
+  if (fap::Status s = app::playInWindow(*scene, sampler, clock, job); !s) {
+    std::fprintf(stderr, "%s: %s\n", args.program().c_str(), s.error().text().c_str());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+const Command& playCommand() {
+  static const Command c{"play", "play a .fap, .anim or .expr file in a window or to video", kHelp,
+                         run};
+  return c;
+}
+
+}  // namespace toon::cli

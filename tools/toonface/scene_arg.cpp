@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "scene_arg.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "data_dir.h"
+
+namespace toon::cli {
+
+SceneArgs takeSceneArgs(Args& args) {
+  SceneArgs s;
+  s.face = args.option("--face").value_or(bundledFacePaths()[0]);
+  s.sets = args.option("--sets").value_or(bundledSetsPath());
+  s.size = args.option("--size");
+  return s;
+}
+
+bool applySize(const Args& args, const SceneArgs& scene_args, render::RenderOptions& options) {
+  if (scene_args.size &&
+      std::sscanf(scene_args.size->c_str(), "%dx%d", &options.width, &options.height) != 2) {
+    usageError(args, "--size must be WIDTHxHEIGHT, e.g. 640x480");
+    return false;
+  }
+  if (options.width < 16 || options.height < 16 || options.width > 8192 || options.height > 8192) {
+    usageError(args, "--size must be 16..8192 on each side");
+    return false;
+  }
+  return true;
+}
+
+std::optional<double> fpsOption(Args& args) {
+  std::optional<std::string> text = args.option("--fps");
+  if (!text) return 25.0;
+  char* end = nullptr;
+  const double fps = std::strtod(text->c_str(), &end);
+  if (end == text->c_str() || *end != '\0' || !(fps > 0.0) || fps > 1000.0) return std::nullopt;
+  return fps;
+}
+
+std::optional<app::Scene> loadSceneOrSay(const SceneArgs& scene_args) {
+  auto scene = app::loadScene(scene_args.face, scene_args.sets);
+  if (!scene) {
+    std::fprintf(stderr, "%s\n", scene.error().text().c_str());
+    if (scene.error().file == scene_args.face) {
+      std::fprintf(stderr, "(the bundled faces: toonface face list)\n");
+    }
+    return std::nullopt;
+  }
+  return std::move(scene.value());
+}
+
+}  // namespace toon::cli
