@@ -18,9 +18,11 @@ add_executable(toon_tests
   anim/animation.test.cpp
   anim/layers.test.cpp
   anim/animator.test.cpp
-  expr/sets.test.cpp)
+  expr/sets.test.cpp
+  speech/speech.test.cpp
+  audio/wav.test.cpp)
 target_link_libraries(toon_tests PRIVATE toon::fap toon::face toon::anim toon::expr toon::dialog
-  doctest::doctest
+  toon::speech toon::audio doctest::doctest
   toon_options)
 # Reference-vs-fast tests reach the modules' private headers.
 target_include_directories(toon_tests PRIVATE ${PROJECT_SOURCE_DIR}/fap/src)
@@ -55,9 +57,13 @@ add_test(NAME cli.play COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/play.sh $<TARGET_
 # A real GLFW window on a virtual X display.
 add_test(NAME cli.window COMMAND xvfb-run -a -s "-screen 0 800x600x24"
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/window.sh $<TARGET_FILE:toonface>)
+add_test(NAME cli.say COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/say.sh $<TARGET_FILE:toonface>)
 # Mesa's driver keeps a few allocations to the end of the process (see the render tests above).
-set_tests_properties(cli.play cli.window PROPERTIES ENVIRONMENT
+set_tests_properties(cli.play cli.window cli.say PROPERTIES ENVIRONMENT
   "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+# Sound through RtAudio into a PulseAudio null sink the script starts.
+add_test(NAME audio.device COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/audio.sh
+  $<TARGET_FILE:toon_tests>)
 add_test(NAME cli.bot COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bot.sh $<TARGET_FILE:toonface>)
 
 # The sources as .clang-format lays them out.

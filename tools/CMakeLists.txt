@@ -8,9 +8,11 @@ add_executable(toonface
   toonface/bench_deform.cpp
   toonface/bench_dialog.cpp
   toonface/bench_render.cpp
+  toonface/bench_speech.cpp
   toonface/cmd_bot.cpp
   toonface/cmd_face.cpp
   toonface/cmd_play.cpp
+  toonface/cmd_say.cpp
   toonface/cmd_shot.cpp
   toonface/scene_arg.cpp
   toonface/data_dir.cpp

@@ -1,6 +1,7 @@
 # engine/app — wires the pipeline: scenes (face + rig + FAP sets), offline and windowed playback,
-# and (with speech) say and the conversation loop.
+# speech for the face, and the conversation loop.
 toon_module(app SOURCES
   src/player.cpp
   src/scene.cpp
-  PUBLIC_DEPS toon::anim toon::expr toon::face toon::render)
+  src/talk.cpp
+  PUBLIC_DEPS toon::anim toon::expr toon::face toon::render toon::speech toon::audio)

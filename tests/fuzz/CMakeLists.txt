@@ -1,6 +1,6 @@
 # libFuzzer targets, one per reader. With TOON_FUZZ (preset "fuzz", clang) they are real fuzzers;
 # in the ordinary build the same sources link a small main that replays the corpus, as a test.
-set(TOON_FUZZ_TARGETS fuzz_fap_file fuzz_expression_lines fuzz_gltf fuzz_aiml fuzz_anim)
+set(TOON_FUZZ_TARGETS fuzz_fap_file fuzz_expression_lines fuzz_gltf fuzz_aiml fuzz_anim fuzz_wav)
 set(TOON_SAMPLES ${PROJECT_SOURCE_DIR}/../shared/mpeg4-samples)
 
 foreach(target ${TOON_FUZZ_TARGETS})
@@ -9,13 +9,17 @@ foreach(target ${TOON_FUZZ_TARGETS})
     add_executable(${target} ${target}.cpp)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_libraries(${target} PRIVATE toon::fap toon::face toon::anim toon::dialog toon_options)
+    target_link_libraries(${target} PRIVATE toon::fap toon::face toon::anim toon::dialog toon::audio
+      toon_options)
   else()
     add_executable(${target}_replay ${target}.cpp replay_main.cpp)
-    target_link_libraries(${target}_replay PRIVATE toon::fap toon::face toon::anim toon::dialog toon_options)
+    target_link_libraries(${target}_replay PRIVATE toon::fap toon::face toon::anim toon::dialog
+      toon::audio toon_options)
     set(seeds ${TOON_SAMPLES})
     if(target STREQUAL "fuzz_gltf")
       set(seeds ${PROJECT_SOURCE_DIR}/faces/models)
+    elseif(target STREQUAL "fuzz_wav")
+      set(seeds)
     elseif(target STREQUAL "fuzz_aiml")
       set(seeds ${PROJECT_SOURCE_DIR}/engine/dialog/bots/toon/aiml)
     endif()
@@ -32,4 +36,5 @@ if(TOON_FUZZ)
   target_compile_options(toon_face PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
   target_compile_options(toon_dialog PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
   target_compile_options(toon_anim PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  target_compile_options(toon_audio PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
 endif()

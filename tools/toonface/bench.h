@@ -31,5 +31,6 @@ int benchFap(Args& args);
 int benchDeform(Args& args);
 int benchDialog(Args& args);
 int benchRender(Args& args);
+int benchSpeech(Args& args);
 
 }  // namespace toon::cli

@@ -23,7 +23,8 @@ int run(Args& args) {
                  {{"fap", benchFap},
                   {"deform", benchDeform},
                   {"dialog", benchDialog},
-                  {"render", benchRender}},
+                  {"render", benchRender},
+                  {"speech", benchSpeech}},
                  kHelp);
 }
 

@@ -9,6 +9,7 @@
 #include "scene_arg.h"
 #include "toon/anim/animator.h"
 #include "toon/app/player.h"
+#include "toon/app/talk.h"
 #include "toon/fap/expression_lines.h"
 #include "toon/render/video.h"
 #include "toon/render/window.h"
@@ -87,10 +88,7 @@ int run(Args& args) {
     if (!e || *e == fap::Expression::neutral) {
       return usageError(args, "--mood must be one of joy sadness anger fear disgust surprise");
     }
-    animator.mood_on = true;
-    animator.mood.expression = scene->sets.emotions[static_cast<size_t>(*e)];
-    animator.mood.start = 0.0;
-    animator.mood.end = duration;
+    app::setMood(animator, *scene, e, 1.0f, 0.0, duration);
   }
   const app::Sampler sampler = [&animator](double t) { return anim::frameAt(animator, t); };
 

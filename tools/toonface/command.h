@@ -22,5 +22,7 @@ const Command& botCommand();
 const Command& shotCommand();
 const Command& sheetCommand();
 const Command& playCommand();
+const Command& sayCommand();
+const Command& voicesCommand();
 
 }  // namespace toon::cli

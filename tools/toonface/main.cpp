@@ -11,10 +11,10 @@ namespace {
 
 using toon::cli::Command;
 
-std::array<const Command*, 7> allCommands() {
-  return {&toon::cli::playCommand(), &toon::cli::shotCommand(), &toon::cli::sheetCommand(),
-          &toon::cli::fapCommand(),  &toon::cli::faceCommand(), &toon::cli::botCommand(),
-          &toon::cli::benchCommand()};
+std::array<const Command*, 9> allCommands() {
+  return {&toon::cli::sayCommand(),  &toon::cli::voicesCommand(), &toon::cli::playCommand(),
+          &toon::cli::shotCommand(), &toon::cli::sheetCommand(),  &toon::cli::fapCommand(),
+          &toon::cli::faceCommand(), &toon::cli::botCommand(),    &toon::cli::benchCommand()};
 }
 
 void printUsage() {

@@ -1,0 +1,44 @@
+// Speech for the face: text → espeak-ng audio and phonemes → a viseme track, and the animator that
+// speaks it with a mood.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "toon/anim/animator.h"
+#include "toon/app/scene.h"
+#include "toon/audio/wav.h"
+#include "toon/expr/coarticulation.h"
+#include "toon/speech/synthesizer.h"
+
+namespace toon::app {
+
+struct Spoken {
+  speech::Utterance utterance;
+  anim::VisemeTrack track;  // seconds from the utterance's first sample
+};
+
+// Synthesizes `text` and makes its viseme track (phoneme samples / sample rate = times).
+fap::Result<Spoken> speak(std::string_view text, const speech::VoiceOptions& voice,
+                          const expr::CoarticulationOptions& coarticulation = {},
+                          const speech::ChunkSink& sink = {});
+
+// The timed phonemes of an utterance, seconds from its start.
+std::vector<expr::TimedPhoneme> timedPhonemes(const speech::Utterance& utterance);
+
+// The track moved `seconds` later.
+anim::VisemeTrack shifted(anim::VisemeTrack track, double seconds);
+
+// The utterance as a WAV's PCM.
+audio::Pcm pcm(const speech::Utterance& utterance);
+
+// An animator for a scene: its viseme sets, idle on, no speech yet.
+anim::Animator animatorFor(const Scene& scene);
+
+// Shows `mood` (joy … surprise; neutral or nullopt: none) at `intensity` from `start` to `end`.
+void setMood(anim::Animator& animator, const Scene& scene, std::optional<fap::Expression> mood,
+             float intensity, double start, double end);
+
+}  // namespace toon::app

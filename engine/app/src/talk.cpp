@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "toon/app/talk.h"
+
+namespace toon::app {
+
+std::vector<expr::TimedPhoneme> timedPhonemes(const speech::Utterance& u) {
+  std::vector<expr::TimedPhoneme> out;
+  out.reserve(u.phonemes.size());
+  for (const speech::PhonemeEvent& p : u.phonemes)
+    out.push_back({p.name, static_cast<double>(p.sample) / u.sample_rate});
+  return out;
+}
+
+fap::Result<Spoken> speak(std::string_view text, const speech::VoiceOptions& voice,
+                          const expr::CoarticulationOptions& coarticulation,
+                          const speech::ChunkSink& sink) {
+  auto u = speech::synthesize(text, voice, sink);
+  if (!u) return u.error();
+  Spoken s;
+  s.utterance = std::move(u.value());
+  const std::vector<expr::TimedPhoneme> phonemes = timedPhonemes(s.utterance);
+  s.track =
+      expr::visemeTrack(phonemes, s.utterance.seconds(), s.utterance.language, coarticulation);
+  return s;
+}
+
+anim::VisemeTrack shifted(anim::VisemeTrack track, double seconds) {
+  for (anim::VisemeKey& k : track.keys)
+    k.time += seconds;
+  return track;
+}
+
+audio::Pcm pcm(const speech::Utterance& u) {
+  return audio::Pcm{u.sample_rate, 1, u.pcm};
+}
+
+anim::Animator animatorFor(const Scene& scene) {
+  anim::Animator a;
+  a.visemes = scene.sets.visemes;
+  a.idle_on = true;
+  return a;
+}
+
+void setMood(anim::Animator& animator, const Scene& scene, std::optional<fap::Expression> mood,
+             float intensity, double start, double end) {
+  if (!mood || *mood == fap::Expression::neutral) {
+    animator.mood_on = false;
+    return;
+  }
+  animator.mood_on = true;
+  animator.mood.expression = scene.sets.emotions[static_cast<size_t>(*mood)];
+  animator.mood.intensity = intensity;
+  animator.mood.start = start;
+  animator.mood.end = end;
+}
+
+}  // namespace toon::app

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# toonface say and voices, run as a user would: a sentence's video has duration × fps frames and
+# an audio track as long as its WAV; the .fap stream checks and moves the mouth; bad input is named.
+# usage: say.sh TOONFACE
+set -euo pipefail
+toonface=$(realpath "$1")
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+probe() { ffprobe -v error -select_streams "$2" -show_entries "$3" -of csv=p=0 "$1"; }
+
+"$toonface" voices | grep -q '^en-us ' || fail "voices lists en-us"
+text="Hello there. My name is Pip, and I like to talk."
+
+"$toonface" say "$text" --out "$work/s.wav" >"$work/out"
+grep -q 'at 22050 Hz' "$work/out" || fail "say to WAV: $(cat "$work/out")"
+wav_s=$(probe "$work/s.wav" a:0 stream=duration)
+
+"$toonface" say "$text" --size 160x120 --mood joy --out "$work/s.mp4" >"$work/out"
+frames=$(ffprobe -v error -select_streams v:0 -count_frames -show_entries stream=nb_read_frames -of csv=p=0 "$work/s.mp4")
+expected=$(python3 -c "print(round($wav_s * 25))")
+[ "$frames" = "$expected" ] || fail "s.mp4 has $frames frames; the speech is $wav_s s = $expected at 25 fps"
+audio_s=$(probe "$work/s.mp4" a:0 stream=duration)
+python3 -c "import sys; sys.exit(0 if abs($audio_s - $wav_s) < 0.06 else 1)" ||
+  fail "the video's audio lasts $audio_s s, the WAV $wav_s s"
+[ "$(probe "$work/s.mp4" a:0 stream=codec_name)" = aac ] || fail "the audio is not AAC"
+ls "$work" | grep -q 'audio.wav\|\.part' && fail "temporary files were left behind: $(ls "$work")"
+
+# The FAP stream other MPEG-4 players can play: checks, and the jaw moves.
+"$toonface" say "$text" --out "$work/s.fap" --fps 30 >/dev/null
+"$toonface" fap check "$work/s.fap" | grep -q ': ok' || fail "s.fap does not check"
+"$toonface" fap info "$work/s.fap" | grep -q 'fps: *30' || fail "s.fap is not at 30 fps"
+"$toonface" fap info "$work/s.fap" | grep -Eq 'open_jaw .*max +[1-9][0-9]{2}' || fail "the jaw does not open in s.fap"
+
+# A folder: PNG frames and the audio beside them.
+"$toonface" say "Hi." --size 64x64 --out "$work/dir" >/dev/null
+[ -s "$work/dir/audio.wav" ] && [ -s "$work/dir/frame_00000.png" ] || fail "say into a folder"
+
+# A voice that is not there falls back and says so.
+"$toonface" say "hello" --voice xx-nowhere --out "$work/x.wav" 2>"$work/err" >/dev/null
+grep -q "voice 'xx-nowhere' is not installed" "$work/err" || fail "fallback notice: $(cat "$work/err")"
+
+# Headless without --out: written to toonface-out/ and said so.
+(cd "$work" && env -u DISPLAY -u WAYLAND_DISPLAY "$toonface" say "Hi." --size 32x32 2>err >/dev/null)
+grep -q 'no display; writing toonface-out/say.mp4' "$work/err" || fail "headless say: $(cat "$work/err")"
+
+set +e
+"$toonface" say 2>"$work/e1"; rc1=$?
+"$toonface" say "hi" --rate 9 2>"$work/e2"; rc2=$?
+"$toonface" say "hi" --face "$work/none.glb" --out "$work/n.mp4" 2>"$work/e3"; rc3=$?
+set -e
+[ $rc1 -eq 2 ] && grep -q 'needs the TEXT' "$work/e1" || fail "no text: $(cat "$work/e1")"
+[ $rc2 -eq 2 ] && grep -q 'rate' "$work/e2" || fail "bad rate: $(cat "$work/e2")"
+[ $rc3 -eq 1 ] && grep -q 'none.glb' "$work/e3" || fail "missing face: $(cat "$work/e3")"
+echo "say: ok"

@@ -1,0 +1,189 @@
+// toonface say: the face speaks a text with lip-sync, in a window with sound, or into a video with
+// sound, a WAV, a .fap stream or PNG frames; toonface voices lists espeak-ng's voices.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <cstdio>
+#include <filesystem>
+
+#include "command.h"
+#include "scene_arg.h"
+#include "toon/app/player.h"
+#include "toon/app/talk.h"
+#include "toon/audio/output.h"
+#include "toon/fap/fap_file.h"
+#include "toon/render/video.h"
+#include "toon/render/window.h"
+
+namespace toon::cli {
+namespace {
+
+constexpr std::string_view kSayHelp =
+    "usage:\n"
+    "  toonface say \"TEXT\" [--voice V] [--rate WPM] [--mood M] [--face F] [--fps N] [--size "
+    "WxH]\n"
+    "               [--out x.mp4|x.wav|x.fap|DIR] [--null-audio]\n"
+    "      speaks TEXT with lip-sync: in a window with sound where there is a display (the null\n"
+    "      sink where there is no sound card), otherwise, or with --out, written as a video with\n"
+    "      sound (H.264 + AAC), the audio alone (.wav), the FAP stream (.fap, at --fps, 25) or a\n"
+    "      folder of PNG frames and audio.wav. --voice: a language or voice (en-us; toonface\n"
+    "      voices lists them); --mood joy|sadness|anger|fear|disgust|surprise.\n";
+
+constexpr std::string_view kVoicesHelp =
+    "usage:\n"
+    "  toonface voices\n"
+    "      lists espeak-ng's installed voices: the language --voice takes, the name, the file\n";
+
+bool endsWith(const std::string& s, std::string_view suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+int say(Args& args) {
+  if (args.wantsHelp()) {
+    std::fwrite(kSayHelp.data(), 1, kSayHelp.size(), stdout);
+    return 0;
+  }
+  const SceneArgs scene_args = takeSceneArgs(args);
+  speech::VoiceOptions voice;
+  voice.voice = args.option("--voice").value_or("en-us");
+  const std::optional<std::string> rate = args.option("--rate");
+  const std::optional<std::string> mood_name = args.option("--mood");
+  std::optional<std::string> out = args.option("--out");
+  if (!out) out = args.option("-o");
+  const std::optional<double> fps = fpsOption(args);
+  const bool null_audio = args.flag("--null-audio");
+  const std::optional<std::string> text = args.shift();
+  if (!args.finish()) return 2;
+  if (!text) return usageError(args, "needs the TEXT to say (see --help)");
+  if (!fps) return usageError(args, "--fps must be a number above 0 and at most 1000");
+  if (rate) voice.rate = std::atoi(rate->c_str());
+  if (voice.rate < 80 || voice.rate > 450)
+    return usageError(args, "--rate must be 80..450 words per minute");
+  std::optional<fap::Expression> mood;
+  if (mood_name) {
+    mood = fap::expressionByName(*mood_name);
+    if (!mood)
+      return usageError(args, "--mood must be one of joy sadness anger fear disgust surprise");
+  }
+  render::RenderOptions options;
+  if (!applySize(args, scene_args, options)) return 2;
+
+  auto spoken = app::speak(*text, voice);
+  if (!spoken) {
+    std::fprintf(stderr, "%s: %s\n", args.program().c_str(), spoken.error().text().c_str());
+    return 1;
+  }
+  const speech::Utterance& u = spoken.value().utterance;
+  if (!u.notice.empty()) std::fprintf(stderr, "%s: %s\n", args.program().c_str(), u.notice.c_str());
+  if (out && endsWith(*out, ".wav")) {
+    if (fap::Status s = audio::writeWav(*out, app::pcm(u)); !s) {
+      std::fprintf(stderr, "%s\n", s.error().text().c_str());
+      return 1;
+    }
+    std::printf("%s: %.2f s at %d Hz, %zu phonemes\n", out->c_str(), u.seconds(), u.sample_rate,
+                u.phonemes.size());
+    return 0;
+  }
+  std::optional<app::Scene> scene = loadSceneOrSay(scene_args);
+  if (!scene) return 1;
+  anim::Animator animator = app::animatorFor(*scene);
+  animator.speech = spoken.value().track;
+  app::setMood(animator, *scene, mood, 0.8f, 0.0, u.seconds());
+  const app::Sampler sampler = [&animator](double t) { return anim::frameAt(animator, t); };
+
+  if (out && endsWith(*out, ".fap")) {
+    fap::Stream stream;
+    stream.fps = *fps;
+    const auto frames = static_cast<int64_t>(std::llround(u.seconds() * *fps));
+    for (int64_t k = 0; k < frames; ++k)
+      stream.frames.push_back(sampler(static_cast<double>(k) / *fps));
+    if (fap::Status s = fap::writeFap(*out, stream); !s) {
+      std::fprintf(stderr, "%s\n", s.error().text().c_str());
+      return 1;
+    }
+    std::printf("%s: %lld frames at %g fps (%.2f s)\n", out->c_str(),
+                static_cast<long long>(frames), *fps, u.seconds());
+    return 0;
+  }
+  if (!out && !render::displayAvailable()) {
+    out = render::ffmpegAvailable() ? "toonface-out/say.mp4" : "toonface-out/say";
+    std::error_code ec;
+    std::filesystem::create_directories("toonface-out", ec);
+    std::fprintf(stderr, "%s: no display; writing %s instead\n", args.program().c_str(),
+                 out->c_str());
+  }
+  if (out) {
+    // The audio goes in beside the frames: a WAV next to the output while the video is made.
+    const std::string wav = *out + ".audio.wav";
+    if (fap::Status s = audio::writeWav(wav, app::pcm(u)); !s) {
+      std::fprintf(stderr, "%s\n", s.error().text().c_str());
+      return 1;
+    }
+    app::OfflineJob job;
+    job.duration = u.seconds();
+    job.fps = *fps;
+    job.out = *out;
+    job.audio_wav = wav;
+    job.render = options;
+    job.label = "say";
+    auto r = app::renderOffline(*scene, sampler, job);
+    std::error_code ec;
+    std::filesystem::remove(wav, ec);
+    if (!r) {
+      std::fprintf(stderr, "%s\n", r.error().text().c_str());
+      return 1;
+    }
+    std::printf("%s: %lld frames at %g fps (%.2f s), with sound\n", r.value().path.c_str(),
+                static_cast<long long>(r.value().frames), *fps, u.seconds());
+    return 0;
+  }
+  // Live: the audio device's position is the clock.
+  std::string notice;
+  std::unique_ptr<audio::Output> output = audio::Output::open(u.sample_rate, notice, null_audio);
+  std::fprintf(stderr, "%s: %s\n", args.program().c_str(), notice.c_str());
+  const double start = static_cast<double>(output->enqueue(u.pcm)) / u.sample_rate;
+  animator.speech = app::shifted(spoken.value().track, start);
+  app::setMood(animator, *scene, mood, 0.8f, start, start + u.seconds());
+  const audio::Output* o = output.get();
+  anim::AudioClock clock([o] { return o->framesConsumed(); }, [o] { return o->latencyFrames(); },
+                         u.sample_rate);
+  app::WindowJob job;
+  job.title = "toonface say";
+  job.duration = start + u.seconds() + 0.6;
+  if (fap::Status s = app::playInWindow(*scene, sampler, clock, job); !s) {
+    std::fprintf(stderr, "%s: %s\n", args.program().c_str(), s.error().text().c_str());
+    return 1;
+  }
+  return 0;
+}
+
+int voices(Args& args) {
+  if (args.wantsHelp()) {
+    std::fwrite(kVoicesHelp.data(), 1, kVoicesHelp.size(), stdout);
+    return 0;
+  }
+  if (!args.finish()) return 2;
+  auto list = speech::voices();
+  if (!list) {
+    std::fprintf(stderr, "%s: %s\n", args.program().c_str(), list.error().text().c_str());
+    return 1;
+  }
+  std::printf("%-14s %-28s %s\n", "language", "name", "file");
+  for (const speech::Voice& v : list.value())
+    std::printf("%-14s %-28s %s\n", v.language.c_str(), v.name.c_str(), v.file.c_str());
+  return 0;
+}
+
+}  // namespace
+
+const Command& sayCommand() {
+  static const Command c{"say", "speak a text with lip-sync, in a window or to video/WAV/.fap",
+                         kSayHelp, say};
+  return c;
+}
+
+const Command& voicesCommand() {
+  static const Command c{"voices", "list the installed espeak-ng voices", kVoicesHelp, voices};
+  return c;
+}
+
+}  // namespace toon::cli
