@@ -58,12 +58,16 @@ add_test(NAME cli.play COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/play.sh $<TARGET_
 add_test(NAME cli.window COMMAND xvfb-run -a -s "-screen 0 800x600x24"
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/window.sh $<TARGET_FILE:toonface>)
 add_test(NAME cli.say COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/say.sh $<TARGET_FILE:toonface>)
+add_test(NAME cli.chat COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/chat.sh $<TARGET_FILE:toonface>
+  ${PROJECT_SOURCE_DIR})
 # Mesa's driver keeps a few allocations to the end of the process (see the render tests above).
-set_tests_properties(cli.play cli.window cli.say PROPERTIES ENVIRONMENT
+set_tests_properties(cli.play cli.window cli.say cli.chat PROPERTIES ENVIRONMENT
   "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 # Sound through RtAudio into a PulseAudio null sink the script starts.
 add_test(NAME audio.device COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/audio.sh
   $<TARGET_FILE:toon_tests>)
+set_tests_properties(audio.device PROPERTIES ENVIRONMENT
+  "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 add_test(NAME cli.bot COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bot.sh $<TARGET_FILE:toonface>)
 
 # The sources as .clang-format lays them out.

@@ -5,11 +5,13 @@ add_executable(toonface
   toonface/cmd_bench.cpp
   toonface/cmd_fap.cpp
   toonface/bench_fap.cpp
+  toonface/bench_chat.cpp
   toonface/bench_deform.cpp
   toonface/bench_dialog.cpp
   toonface/bench_render.cpp
   toonface/bench_speech.cpp
   toonface/cmd_bot.cpp
+  toonface/cmd_chat.cpp
   toonface/cmd_face.cpp
   toonface/cmd_play.cpp
   toonface/cmd_say.cpp

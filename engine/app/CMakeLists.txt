@@ -1,7 +1,10 @@
 # engine/app — wires the pipeline: scenes (face + rig + FAP sets), offline and windowed playback,
 # speech for the face, and the conversation loop.
 toon_module(app SOURCES
+  src/chat.cpp
+  src/chat_window.cpp
   src/player.cpp
   src/scene.cpp
   src/talk.cpp
-  PUBLIC_DEPS toon::anim toon::expr toon::face toon::render toon::speech toon::audio)
+  PUBLIC_DEPS toon::anim toon::expr toon::face toon::render toon::speech toon::audio
+  toon::dialog)

@@ -32,5 +32,6 @@ int benchDeform(Args& args);
 int benchDialog(Args& args);
 int benchRender(Args& args);
 int benchSpeech(Args& args);
+int benchChat(Args& args);
 
 }  // namespace toon::cli

@@ -24,7 +24,8 @@ int run(Args& args) {
                   {"deform", benchDeform},
                   {"dialog", benchDialog},
                   {"render", benchRender},
-                  {"speech", benchSpeech}},
+                  {"speech", benchSpeech},
+                  {"chat", benchChat}},
                  kHelp);
 }
 

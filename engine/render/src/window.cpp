@@ -24,7 +24,7 @@ struct WindowCallbacks {
   static void button(GLFWwindow* w, int button, int action, int /*mods*/) {
     Window& self = of(w);
     if (button != GLFW_MOUSE_BUTTON_LEFT) return;
-    self.dragging_ = action == GLFW_PRESS;
+    self.dragging_ = action == GLFW_PRESS && !self.mouse_blocked_;
     glfwGetCursorPos(w, &self.last_x_, &self.last_y_);
   }
   static void cursor(GLFWwindow* w, double x, double y) {
@@ -38,6 +38,7 @@ struct WindowCallbacks {
   }
   static void scroll(GLFWwindow* w, double /*dx*/, double dy) {
     Window& self = of(w);
+    if (self.mouse_blocked_) return;
     self.view_.zoom = std::clamp(self.view_.zoom * (dy > 0 ? 1.1f : 1.0f / 1.1f), 0.3f, 6.0f);
   }
   static void key(GLFWwindow* w, int key, int /*scancode*/, int action, int mods) {
@@ -116,9 +117,13 @@ int Window::height() const {
   return h;
 }
 
-void Window::show(Renderer& renderer) {
+void Window::show(Renderer& renderer, const std::function<void()>& overlay) {
   const int w = std::max(width(), 1), h = std::max(height(), 1);
   renderer.present(w, h);
+  if (overlay) {
+    glViewport(0, 0, w, h);
+    overlay();
+  }
   glfwSwapBuffers(static_cast<GLFWwindow*>(window_));
   renderer.resize(w, h);
   renderer.setView(view_);

@@ -3,6 +3,7 @@
 // includes GLFW. SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -31,9 +32,10 @@ class Window {
   // Handles pending input; `wait_s` > 0 sleeps until input arrives or that many seconds pass.
   void poll(double wait_s = 0.0);
 
-  // Shows the renderer's last drawing, first resizing it to the window's framebuffer (so the next
-  // draw matches the window) and moving its camera to the user's view; then swaps buffers.
-  void show(Renderer& renderer);
+  // Shows the renderer's last drawing and whatever `overlay` draws over it, then swaps buffers;
+  // afterwards resizes the renderer to the window's framebuffer (so the next draw matches the
+  // window) and moves its camera to the user's view.
+  void show(Renderer& renderer, const std::function<void()>& overlay = {});
 
   // The framebuffer's size in pixels.
   int width() const;
@@ -41,6 +43,9 @@ class Window {
 
   // The camera as the user has orbited and zoomed it.
   const View& view() const { return view_; }
+
+  // While true, the mouse does not move the view (a UI layer over the face has it).
+  void blockMouse(bool blocked) { mouse_blocked_ = blocked; }
 
   // The GLFW window, for a UI layer (Dear ImGui) that draws into it.
   void* handle() const { return window_; }
@@ -50,6 +55,7 @@ class Window {
   void* window_ = nullptr;
   View view_;
   bool dragging_ = false;
+  bool mouse_blocked_ = false;
   double last_x_ = 0, last_y_ = 0;
   friend struct WindowCallbacks;
 };

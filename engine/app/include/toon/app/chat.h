@@ -1,0 +1,87 @@
+// The main job: a conversation with the cartoon face. The bot answers, the face speaks the answer
+// with lip-sync and the bot's mood, and idles between turns; in a window with sound and an input
+// line, or headless: lines from stdin, replies to stdout, each turn written as a video.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <cstdio>
+#include <istream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "toon/app/scene.h"
+#include "toon/app/talk.h"
+#include "toon/dialog/bot.h"
+#include "toon/render/renderer.h"
+
+namespace toon::app {
+
+struct ChatOptions {
+  std::string face;  // .glb/.gltf
+  std::string sets;  // viseme and emotion sets folder
+  std::string bot;   // AIML bot folder
+  speech::VoiceOptions voice;
+  std::string out_dir = "toonface-out";  // headless: one video per turn here
+  std::string log;                       // appends the conversation here; empty: no transcript
+  double fps = 25.0;
+  render::RenderOptions render;  // headless videos' size
+  bool null_audio = false;       // window: play into the null sink even where there is sound
+  uint32_t seed = 0;             // the bot's <random> choices; 0: from the system
+};
+
+// Makes a typed line safe for the bot and the voice: invalid UTF-8 and control characters become
+// spaces, runs of spaces one, and at most `max_bytes` are kept (at a character boundary). `notice`
+// says what was changed, or stays empty.
+std::string sanitizeInput(std::string_view line, std::string& notice, size_t max_bytes = 1000);
+
+struct Turn {
+  int number = 0;
+  std::string input;  // as sanitised
+  std::string reply;  // what the face says
+  std::optional<fap::Expression> mood;
+  float mood_intensity = 0.0f;
+  Spoken spoken;
+  std::vector<std::string> notices;  // the bot's and the voice's, for the user
+  // Latency from the line to: the bot's reply, espeak-ng's first audio, speech and track ready.
+  double bot_ms = 0, first_audio_ms = 0, ready_ms = 0;
+};
+
+class Conversation {
+ public:
+  // Loads the face, the sets and the bot; a bot with errors still starts with what loaded (the
+  // problems go to `notices`), a bot with nothing loaded or a missing face fails.
+  static fap::Result<std::unique_ptr<Conversation>> open(const ChatOptions& options,
+                                                         std::vector<std::string>& notices);
+
+  // The bot's answer to a (sanitised) line, spoken: the audio and its viseme track.
+  fap::Result<Turn> respond(const std::string& line);
+
+  // Appends the turn to the transcript (--log), if there is one.
+  void log(const Turn& turn);
+
+  const Scene& scene() const { return scene_; }
+  const ChatOptions& options() const { return options_; }
+  std::string botName() const;
+
+ private:
+  Conversation() = default;
+  ChatOptions options_;
+  Scene scene_;
+  dialog::Bot bot_;
+  dialog::Session session_;
+  int turns_ = 0;
+};
+
+// The animator for a turn spoken from `start` seconds on the clock: its speech and its mood.
+void speakTurn(anim::Animator& animator, const Scene& scene, const Turn& turn, double start);
+
+// Headless chat: reads lines from `in` until its end or "quit", writes replies (and each turn's
+// video path) to `out`, notices to stderr. Returns the exit status.
+int chatHeadless(Conversation& conversation, std::istream& in, std::FILE* out);
+
+// Chat in a window with sound; fails where no window can be opened.
+fap::Status chatInWindow(Conversation& conversation);
+
+}  // namespace toon::app

@@ -1,0 +1,237 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "toon/app/chat.h"
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+
+#include "toon/app/player.h"
+#include "toon/render/video.h"
+
+namespace toon::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// A headless turn's video rests before and after the speech (seconds).
+constexpr double kLeadIn = 0.3;
+constexpr double kTail = 0.5;
+
+double msSince(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+// The length of the valid UTF-8 sequence at s[i], or 0.
+size_t utf8Length(std::string_view s, size_t i) {
+  const auto c = static_cast<unsigned char>(s[i]);
+  size_t n = 0;
+  if (c < 0x80) return 1;
+  if (c >= 0xC2 && c <= 0xDF)
+    n = 2;
+  else if (c >= 0xE0 && c <= 0xEF)
+    n = 3;
+  else if (c >= 0xF0 && c <= 0xF4)
+    n = 4;
+  else
+    return 0;
+  if (i + n > s.size()) return 0;
+  for (size_t k = 1; k < n; ++k) {
+    if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return 0;
+  }
+  const auto c1 = static_cast<unsigned char>(s[i + 1]);
+  if ((c == 0xE0 && c1 < 0xA0) || (c == 0xED && c1 > 0x9F) || (c == 0xF0 && c1 < 0x90) ||
+      (c == 0xF4 && c1 > 0x8F))
+    return 0;  // overlong, surrogate or beyond U+10FFFF
+  return n;
+}
+
+// The local time, for a file name ("20261214-235452") or to read ("2026-12-14 23:54:52").
+std::string now(bool for_file_name) {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  if (for_file_name) {
+    std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::localtime(&t));
+  } else {
+    std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S", std::localtime(&t));
+  }
+  return buf;
+}
+
+}  // namespace
+
+std::string sanitizeInput(std::string_view line, std::string& notice, size_t max_bytes) {
+  std::string out;
+  bool replaced = false, cut = false;
+  for (size_t i = 0; i < line.size();) {
+    const size_t n = utf8Length(line, i);
+    const bool control = n == 1 && (static_cast<unsigned char>(line[i]) < 0x20 || line[i] == 0x7f);
+    if (n == 0 || control) {
+      if (!(control && (line[i] == '\t' || line[i] == '\r' || line[i] == '\n'))) replaced = true;
+      if (!out.empty() && out.back() != ' ') out += ' ';
+      i += n == 0 ? 1 : n;
+      continue;
+    }
+    if (line[i] == ' ' && (out.empty() || out.back() == ' ')) {
+      ++i;
+      continue;
+    }
+    if (out.size() + n > max_bytes) {
+      cut = true;
+      break;
+    }
+    out.append(line.substr(i, n));
+    i += n;
+  }
+  while (!out.empty() && out.back() == ' ')
+    out.pop_back();
+  notice.clear();
+  if (replaced) notice = "characters that are not text were left out";
+  if (cut) {
+    notice += (notice.empty() ? "" : "; ");
+    notice += "the line was cut to its first " + std::to_string(max_bytes) + " bytes";
+  }
+  return out;
+}
+
+fap::Result<std::unique_ptr<Conversation>> Conversation::open(const ChatOptions& options,
+                                                              std::vector<std::string>& notices) {
+  std::unique_ptr<Conversation> c(new Conversation());
+  c->options_ = options;
+  auto scene = loadScene(options.face, options.sets);
+  if (!scene) return scene.error();
+  c->scene_ = std::move(scene.value());
+  dialog::Options bot_options;
+  bot_options.seed = options.seed;
+  c->bot_ = dialog::Bot(bot_options);
+  const dialog::LoadReport report = c->bot_.load(options.bot);
+  for (const dialog::LoadProblem& p : report.problems)
+    notices.push_back(p.text());
+  if (c->bot_.categoryCount() == 0) {
+    return fap::Error{options.bot, 0, 0, "no AIML categories loaded: nothing to chat with"};
+  }
+  return c;
+}
+
+std::string Conversation::botName() const {
+  return bot_.property("name").value_or("bot");
+}
+
+fap::Result<Turn> Conversation::respond(const std::string& line) {
+  const Clock::time_point start = Clock::now();
+  Turn turn;
+  turn.number = ++turns_;
+  turn.input = line;
+  const dialog::Reply reply = bot_.respond(session_, line);
+  turn.bot_ms = msSince(start);
+  turn.reply = reply.text.empty() ? "Hmm." : reply.text;
+  turn.notices = reply.notices;
+  if (reply.mood) {
+    turn.mood = fap::expressionByName(reply.mood->emotion);
+    turn.mood_intensity = reply.mood->intensity;
+  }
+  bool first = true;
+  auto spoken = speak(turn.reply, options_.voice, {},
+                      [&](std::span<const int16_t> pcm, std::span<const speech::PhonemeEvent>) {
+                        if (first && !pcm.empty()) {
+                          turn.first_audio_ms = msSince(start);
+                          first = false;
+                        }
+                        return true;
+                      });
+  if (!spoken) return spoken.error();
+  turn.spoken = std::move(spoken.value());
+  if (!turn.spoken.utterance.notice.empty()) turn.notices.push_back(turn.spoken.utterance.notice);
+  turn.ready_ms = msSince(start);
+  return turn;
+}
+
+void Conversation::log(const Turn& turn) {
+  if (options_.log.empty()) return;
+  std::ofstream out(options_.log, std::ios::app);
+  const std::string at = now(false);
+  out << "[" << at << "] you: " << turn.input << "\n[" << at << "] " << botName() << ": "
+      << turn.reply << "\n";
+}
+
+void speakTurn(anim::Animator& animator, const Scene& scene, const Turn& turn, double start) {
+  animator.speech = shifted(turn.spoken.track, start);
+  setMood(animator, scene, turn.mood, turn.mood ? std::max(turn.mood_intensity, 0.3f) : 0.0f, start,
+          start + turn.spoken.utterance.seconds() + 1.0);
+}
+
+int chatHeadless(Conversation& c, std::istream& in, std::FILE* out) {
+  std::error_code ec;
+  std::filesystem::create_directories(c.options().out_dir, ec);
+  if (ec) {
+    std::fprintf(stderr, "%s: cannot make the folder: %s\n", c.options().out_dir.c_str(),
+                 ec.message().c_str());
+    return 1;
+  }
+  const bool video = render::ffmpegAvailable();
+  if (!video) {
+    std::fprintf(stderr,
+                 "toonface chat: ffmpeg is not installed; each turn is written as PNG "
+                 "frames and a WAV instead of a video\n");
+  }
+  const std::string prefix = c.options().out_dir + "/chat-" + now(true) + "-turn";
+  std::string line;
+  while (std::getline(in, line)) {
+    std::string notice;
+    const std::string clean = sanitizeInput(line, notice);
+    if (!notice.empty()) std::fprintf(stderr, "toonface chat: %s\n", notice.c_str());
+    if (clean.empty()) {
+      std::fprintf(stderr, "toonface chat: (an empty line; type something to say, or quit)\n");
+      continue;
+    }
+    if (clean == "quit" || clean == "exit" || clean == "bye!") break;
+    auto turn = c.respond(clean);
+    if (!turn) {
+      std::fprintf(stderr, "toonface chat: %s\n", turn.error().text().c_str());
+      continue;
+    }
+    for (const std::string& n : turn.value().notices)
+      std::fprintf(stderr, "toonface chat: %s\n", n.c_str());
+    std::fprintf(out, "%s: %s\n", c.botName().c_str(), turn.value().reply.c_str());
+    std::fflush(out);
+    c.log(turn.value());
+    // The turn as a video: a moment of rest, the speech with its mood, a moment of rest, idle
+    // life throughout; the sound padded with the same silences.
+    const Turn& t = turn.value();
+    anim::Animator animator = animatorFor(c.scene());
+    speakTurn(animator, c.scene(), t, kLeadIn);
+    audio::Pcm sound = pcm(t.spoken.utterance);
+    const auto silence = [&](double seconds) {
+      return static_cast<size_t>(seconds * sound.sample_rate);
+    };
+    sound.samples.insert(sound.samples.begin(), silence(kLeadIn), int16_t{0});
+    sound.samples.insert(sound.samples.end(), silence(kTail), int16_t{0});
+    char number[16];
+    std::snprintf(number, sizeof number, "%02d", t.number);
+    OfflineJob job;
+    job.out = prefix + number + (video ? ".mp4" : "");
+    job.duration = sound.seconds();
+    job.fps = c.options().fps;
+    job.render = c.options().render;
+    job.label = "turn";
+    job.audio_wav = job.out + ".wav";
+    if (fap::Status s = audio::writeWav(job.audio_wav, sound); !s) {
+      std::fprintf(stderr, "toonface chat: %s\n", s.error().text().c_str());
+      continue;
+    }
+    auto r = renderOffline(
+        c.scene(), [&animator](double at) { return anim::frameAt(animator, at); }, job);
+    std::filesystem::remove(job.audio_wav, ec);
+    if (!r) {
+      std::fprintf(stderr, "toonface chat: %s\n", r.error().text().c_str());
+      continue;
+    }
+    std::fprintf(out, "  video: %s (%.2f s of speech from %.2f s; %.2f s, %lld frames)\n",
+                 r.value().path.c_str(), t.spoken.utterance.seconds(), kLeadIn, job.duration,
+                 static_cast<long long>(r.value().frames));
+    std::fflush(out);
+  }
+  return 0;
+}
+
+}  // namespace toon::app

@@ -1,0 +1,113 @@
+// toonface bench chat: a scripted conversation with the bundled face and bot, timing each turn from
+// Enter to the first audio sample and the first mouth motion, beside espeak-ng's own time to its
+// first audio (the baseline, measured in the same turn).
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include "bench.h"
+#include "data_dir.h"
+#include "scene_arg.h"
+#include "toon/app/chat.h"
+#include "toon/audio/output.h"
+
+namespace toon::cli {
+namespace {
+
+constexpr const char* kScript[] = {"hello",
+                                   "what is your name?",
+                                   "my name is Ada",
+                                   "how are you?",
+                                   "tell me a joke",
+                                   "what can you do?",
+                                   "what is a viseme?",
+                                   "do you like music?",
+                                   "what is my name?",
+                                   "are you a robot?",
+                                   "why?",
+                                   "I am happy today",
+                                   "tell me another joke",
+                                   "what colour do you like?",
+                                   "thank you",
+                                   "goodbye"};
+
+double percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[static_cast<size_t>(p * static_cast<double>(v.size() - 1))];
+}
+
+}  // namespace
+
+int benchChat(Args& args) {
+  const SceneArgs scene_args = takeSceneArgs(args);
+  const std::optional<std::string> rounds_text = args.option("--rounds");
+  if (!args.finish()) return 2;
+  const int rounds = rounds_text ? std::atoi(rounds_text->c_str()) : 3;
+  if (rounds < 1) return usageError(args, "--rounds must be at least 1");
+  app::ChatOptions o;
+  o.face = scene_args.face;
+  o.sets = scene_args.sets;
+  o.bot = bundledBotPath();
+  o.seed = 1;
+  std::vector<std::string> notices;
+  auto c = app::Conversation::open(o, notices);
+  if (!c) {
+    std::fprintf(stderr, "%s\n", c.error().text().c_str());
+    return 1;
+  }
+  // The live path's audio: one stream for the conversation (the null sink: no device here needed).
+  std::string notice;
+  std::unique_ptr<audio::Output> out = audio::Output::open(22050, notice, true);
+  (void)c.value()->respond("warm up");  // espeak loads its voice once
+  std::vector<double> bot, espeak, ready, audio_due, mouth, overhead;
+  using Clock = std::chrono::steady_clock;
+  for (int r = 0; r < rounds; ++r) {
+    for (const char* line : kScript) {
+      const auto enter = Clock::now();
+      auto turn = c.value()->respond(line);
+      if (!turn) {
+        std::fprintf(stderr, "%s\n", turn.error().text().c_str());
+        return 1;
+      }
+      out->clear();
+      const int64_t start = out->enqueue(turn.value().spoken.utterance.pcm);
+      // When the first sample is heard: the clock (consumed − latency) reaches its frame.
+      const double waiting =
+          static_cast<double>(start - (out->framesConsumed() - out->latencyFrames())) /
+          out->sampleRate();
+      const double now_ms = std::chrono::duration<double, std::milli>(Clock::now() - enter).count();
+      const double due = now_ms + 1000.0 * waiting;
+      // The mouth moves from the track's first key (one anticipation before the sound), but not
+      // before the track exists.
+      const double first_key = turn.value().spoken.track.keys.empty()
+                                   ? 0.0
+                                   : turn.value().spoken.track.keys.front().time;
+      bot.push_back(turn.value().bot_ms);
+      espeak.push_back(turn.value().first_audio_ms - turn.value().bot_ms);
+      ready.push_back(turn.value().ready_ms);
+      audio_due.push_back(due);
+      mouth.push_back(std::max(now_ms, due + 1000.0 * first_key));
+      overhead.push_back(due - turn.value().first_audio_ms);
+    }
+  }
+  std::printf("bench chat: %d turns of a scripted conversation with %s, null-sink audio (%s)\n",
+              static_cast<int>(bot.size()), c.value()->botName().c_str(), notice.c_str());
+  std::printf("  %-44s %9s %9s %9s\n", "ms from Enter", "median", "p90", "max");
+  auto row = [](const char* what, const std::vector<double>& v) {
+    std::printf("  %-44s %9.2f %9.2f %9.2f\n", what, percentile(v, 0.5), percentile(v, 0.9),
+                percentile(v, 1.0));
+  };
+  row("bot reply (AIML)", bot);
+  row("espeak-ng to its first audio (baseline)", espeak);
+  row("speech and viseme track ready", ready);
+  row("first audio sample due at the device", audio_due);
+  row("first mouth motion", mouth);
+  row("beyond espeak's first audio (target < 50)", overhead);
+  std::printf(
+      "  (a sound card adds its buffer; PulseAudio adds ~160 ms of pre-fill, measured and\n"
+      "   subtracted by the clock, and 1-2 s once when the stream opens)\n");
+  return 0;
+}
+
+}  // namespace toon::cli

@@ -1,0 +1,88 @@
+// toonface chat: talk with the cartoon face — the main job, what tools/run starts.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <cstdio>
+#include <iostream>
+
+#include "command.h"
+#include "data_dir.h"
+#include "scene_arg.h"
+#include "toon/app/chat.h"
+#include "toon/render/window.h"
+
+namespace toon::cli {
+namespace {
+
+constexpr std::string_view kHelp =
+    "usage:\n"
+    "  toonface chat [--face F] [--bot DIR] [--voice V] [--log FILE] [--headless] [--out DIR]\n"
+    "                [--size WxH] [--fps N] [--null-audio] [--seed N]\n"
+    "      talk with the face (pip) and the bundled bot (Toony): type a line, the bot answers,\n"
+    "      the face says it with lip-sync and the bot's mood, and idles between turns.\n"
+    "      In a window with sound where there is a display (Esc or 'quit' ends). Headless (no\n"
+    "      display, or --headless): lines from stdin, replies to stdout, each turn written as a\n"
+    "      lip-synced video with sound into DIR (./toonface-out; PNG frames and a WAV where "
+    "ffmpeg\n"
+    "      is missing), its path printed. --log appends the conversation to FILE.\n";
+
+int run(Args& args) {
+  if (args.wantsHelp()) {
+    std::fwrite(kHelp.data(), 1, kHelp.size(), stdout);
+    return 0;
+  }
+  const SceneArgs scene_args = takeSceneArgs(args);
+  app::ChatOptions o;
+  o.face = scene_args.face;
+  o.sets = scene_args.sets;
+  o.bot = args.option("--bot").value_or(bundledBotPath());
+  o.voice.voice = args.option("--voice").value_or("en-us");
+  o.log = args.option("--log").value_or("");
+  o.out_dir = args.option("--out").value_or("toonface-out");
+  const std::optional<std::string> seed = args.option("--seed");
+  const std::optional<double> fps = fpsOption(args);
+  const bool headless_flag = args.flag("--headless");
+  o.null_audio = args.flag("--null-audio");
+  if (!args.finish()) return 2;
+  if (!args.rest().empty()) return usageError(args, "unexpected " + args.rest()[0]);
+  if (!fps) return usageError(args, "--fps must be a number above 0 and at most 1000");
+  o.fps = *fps;
+  if (seed) o.seed = static_cast<uint32_t>(std::strtoul(seed->c_str(), nullptr, 10));
+  o.render.width = 480;
+  o.render.height = 360;
+  if (!applySize(args, scene_args, o.render)) return 2;
+
+  const bool headless = headless_flag || !render::displayAvailable();
+  if (headless) {
+    std::fprintf(stderr,
+                 "toonface chat: %s; headless: type a line and press Enter, replies are printed "
+                 "and each turn is written as a video into %s/ (quit or Ctrl-D ends)\n",
+                 headless_flag ? "--headless" : "no display", o.out_dir.c_str());
+  }
+  std::vector<std::string> notices;
+  auto conversation = app::Conversation::open(o, notices);
+  for (const std::string& n : notices)
+    std::fprintf(stderr, "toonface chat: %s\n", n.c_str());
+  if (!conversation) {
+    std::fprintf(stderr, "%s\n", conversation.error().text().c_str());
+    if (conversation.error().file == o.face) {
+      std::fprintf(stderr, "(the bundled faces: toonface face list; they live in %s)\n",
+                   (dataDir() + "/faces/models").c_str());
+    }
+    return 1;
+  }
+  if (headless) return app::chatHeadless(*conversation.value(), std::cin, stdout);
+  if (fap::Status s = app::chatInWindow(*conversation.value()); !s) {
+    std::fprintf(stderr, "toonface chat: %s; going on headless\n", s.error().text().c_str());
+    return app::chatHeadless(*conversation.value(), std::cin, stdout);
+  }
+  return 0;
+}
+
+}  // namespace
+
+const Command& chatCommand() {
+  static const Command c{"chat", "talk with the cartoon face (the main job; tools/run starts it)",
+                         kHelp, run};
+  return c;
+}
+
+}  // namespace toon::cli
