@@ -43,6 +43,9 @@ grep -q 'no display; rendering to toonface-out/open.mp4' "$work/err" || fail "he
 # shot and sheet.
 "$toonface" shot --expr "$work/open.expr" --size 80x60 -o "$work/shot.png" | grep -q '80x60' || fail "shot"
 "$toonface" sheet --size 64x64 -o "$work/sheet.png" | grep -q '384x' || fail "sheet is 6 cells wide"
+"$toonface" shot --background 203040 --size 32x32 -o "$work/bg.png" >/dev/null
+corner=$(ffmpeg -nostdin -v error -i "$work/bg.png" -f rawvideo -pix_fmt rgb24 - | head -c 3 | od -An -tx1 | tr -d ' ')
+[ "$corner" = 203040 ] || fail "--background 203040 gave a corner of $corner"
 
 # Bad input: named, non-zero, nothing half-written.
 set +e

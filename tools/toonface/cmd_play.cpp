@@ -20,7 +20,7 @@ namespace {
 constexpr std::string_view kHelp =
     "usage:\n"
     "  toonface play FILE [--face F] [--out OUT.mp4|DIR] [--fps N] [--size WxH] [--mood M]\n"
-    "                [--idle] [--hold SECONDS]\n"
+    "                [--background RRGGBB] [--idle] [--hold SECONDS]\n"
     "      plays FILE on the face (pip): a .fap stream at its own frame rate, a .anim animation,\n"
     "      or an .expr file (one line is held for --hold seconds, 2; several play at --fps)\n"
     "      In a window where there is a display; otherwise, or with --out, rendered offline to\n"

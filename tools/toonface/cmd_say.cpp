@@ -46,6 +46,8 @@ int say(Args& args) {
   speech::VoiceOptions voice;
   voice.voice = args.option("--voice").value_or("en-us");
   const std::optional<std::string> rate = args.option("--rate");
+  const std::optional<std::string> pitch = args.option("--pitch");
+  const std::optional<std::string> volume = args.option("--volume");
   const std::optional<std::string> mood_name = args.option("--mood");
   std::optional<std::string> out = args.option("--out");
   if (!out) out = args.option("-o");

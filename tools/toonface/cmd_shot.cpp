@@ -1,5 +1,6 @@
 // toonface shot and toonface sheet: pictures of a face, rendered offscreen to PNG.
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -16,14 +17,15 @@ namespace {
 
 constexpr std::string_view kShotHelp =
     "usage:\n"
-    "  toonface shot [--face F] [--expr FILE[#LABEL]] [--size WxH] [--yaw DEGREES] -o OUT.png\n"
+    "  toonface shot [--face F] [--expr FILE[#LABEL]] [--size WxH] [--yaw DEGREES]\n"
+    "                [--background RRGGBB] -o OUT.png\n"
     "      renders one frame offscreen (EGL; no display needed): the face (pip) neutral, or "
     "showing\n"
     "      the first expression line of FILE (or the one labelled LABEL)\n";
 
 constexpr std::string_view kSheetHelp =
     "usage:\n"
-    "  toonface sheet [--face F] [--sets DIR] [--size WxH] -o SHEET.png\n"
+    "  toonface sheet [--face F] [--sets DIR] [--size WxH] [--background RRGGBB] -o SHEET.png\n"
     "      a labelled contact sheet: neutral, the 15 MPEG-4 visemes and the 6 expressions on the\n"
     "      face (pip), from the viseme and emotion sets in DIR (the bundled generic ones); each\n"
     "      cell WxH (240x240)\n";
@@ -144,7 +146,9 @@ int sheet(Args& args) {
     cells.push_back(camera.shoot(*scene, scene->sets.emotions[i]));
     labels.emplace_back(e.name);
   }
-  const uint8_t paper[3] = {237, 242, 250};  // the renderer's background
+  const uint8_t paper[3] = {static_cast<uint8_t>(std::lround(options.background.r * 255.0f)),
+                            static_cast<uint8_t>(std::lround(options.background.g * 255.0f)),
+                            static_cast<uint8_t>(std::lround(options.background.b * 255.0f))};
   return save(*out, render::contactSheet(cells, labels, 6, paper)) ? 0 : 1;
 }
 

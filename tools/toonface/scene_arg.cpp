@@ -13,6 +13,7 @@ SceneArgs takeSceneArgs(Args& args) {
   s.face = args.option("--face").value_or(bundledFacePaths()[0]);
   s.sets = args.option("--sets").value_or(bundledSetsPath());
   s.size = args.option("--size");
+  s.background = args.option("--background");
   return s;
 }
 
@@ -25,6 +26,20 @@ bool applySize(const Args& args, const SceneArgs& scene_args, render::RenderOpti
   if (options.width < 16 || options.height < 16 || options.width > 8192 || options.height > 8192) {
     usageError(args, "--size must be 16..8192 on each side");
     return false;
+  }
+  if (scene_args.background) {
+    std::string hex = *scene_args.background;
+    if (!hex.empty() && hex[0] == '#') hex.erase(0, 1);
+    unsigned rgb = 0;
+    char end = 0;
+    if (hex.size() != 6 || std::sscanf(hex.c_str(), "%6x%c", &rgb, &end) != 1) {
+      usageError(args, "--background must be a colour as RRGGBB, e.g. eef2fa");
+      return false;
+    }
+    // sRGB bytes to the renderer's linear-looking floats (it writes them back unchanged)
+    options.background = glm::vec3(static_cast<float>((rgb >> 16) & 0xff) / 255.0f,
+                                   static_cast<float>((rgb >> 8) & 0xff) / 255.0f,
+                                   static_cast<float>(rgb & 0xff) / 255.0f);
   }
   return true;
 }

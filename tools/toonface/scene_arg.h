@@ -16,13 +16,14 @@ struct SceneArgs {
   std::string face;  // --face F (default: the bundled pip)
   std::string sets;  // --sets DIR (default: the bundled generic sets)
   std::optional<std::string> size;
+  std::optional<std::string> background;  // --background RRGGBB
 };
 
-// Takes --face, --sets and --size from the arguments.
+// Takes --face, --sets, --size and --background from the arguments.
 SceneArgs takeSceneArgs(Args& args);
 
-// Parses --size WxH into options (within 16..8192); prints a usage error and returns false on
-// a bad value.
+// Parses --size WxH (within 16..8192) and --background RRGGBB into options; prints a usage error
+// and returns false on a bad value.
 bool applySize(const Args& args, const SceneArgs& scene_args, render::RenderOptions& options);
 
 // Takes --fps: 25 where absent, nullopt where it is not a number in (0, 1000].
