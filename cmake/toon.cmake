@@ -9,8 +9,10 @@ target_compile_options(toon_options INTERFACE
   -Wimplicit-fallthrough)
 # GCC 12 at -O3 reports -Wrestrict inside std::string's own operator+ (GCC bug 105329): a false
 # alarm in the standard library, not in our code.
+# It also reports -Wmaybe-uninitialized inside its own AVX-512 intrinsics when Eigen's small fixed
+# solves inline at -march=native (GCC bug 105593).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  target_compile_options(toon_options INTERFACE -Wno-restrict)
+  target_compile_options(toon_options INTERFACE -Wno-restrict -Wno-maybe-uninitialized)
 endif()
 if(TOON_WERROR)
   target_compile_options(toon_options INTERFACE -Werror)

@@ -1,0 +1,253 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "toon/expr/curve_set.h"
+
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "toon/fap/text_reader.h"
+
+namespace toon::expr {
+namespace {
+
+namespace text = fap::text;
+
+constexpr int kMaxSamples = 4096;
+constexpr int kMaxCurves = 1024;
+
+struct Reader {
+  text::LineSource lines;
+  std::string file;
+  fap::Error error(int column, const std::string& what) const {
+    return fap::Error{file, lines.lineNumber(), column, what};
+  }
+};
+
+}  // namespace
+
+const Curve* CurveSet::curve(int id) const {
+  for (const Curve& c : curves) {
+    if (c.id == id) return &c;
+  }
+  return nullptr;
+}
+
+fap::Result<CurveSet> parseCurveSet(std::string_view input, std::string_view file) {
+  Reader r{text::LineSource(input, file), std::string(file)};
+  CurveSet set;
+  bool have_header = false;
+  Curve* current = nullptr;
+  std::set<int> ids;
+  while (std::optional<std::string_view> line = r.lines.next()) {
+    if (text::isEmptyOrComment(*line)) continue;
+    text::Tokens t(*line);
+    const std::string_view word = t.next();
+    const int word_column = t.column();
+    auto integer = [&](const char* what, int lo, int hi) -> fap::Result<int> {
+      const std::string_view tok = t.next();
+      const std::optional<int64_t> v = text::parseInteger(tok);
+      if (tok.empty() || !v || *v < lo || *v > hi) {
+        return r.error(t.column(), std::string("expected ") + what + " (" + std::to_string(lo) +
+                                       ".." + std::to_string(hi) + "), found " +
+                                       (tok.empty() ? "the end of the line" : text::quoted(tok)));
+      }
+      return static_cast<int>(*v);
+    };
+    auto endOfLine = [&]() -> fap::Status {
+      const std::string_view extra = t.next();
+      if (!extra.empty()) return r.error(t.column(), "unexpected " + text::quoted(extra));
+      return fap::Ok{};
+    };
+    if (!have_header) {
+      if (word != "toonface-curves") {
+        return r.error(word_column, "expected the header 'toonface-curves 1'");
+      }
+      auto version = integer("the format version", 1, 1);
+      if (!version) return version.error();
+      if (auto s = endOfLine(); !s) return s.error();
+      have_header = true;
+      continue;
+    }
+    // A point line: three numbers, inside a curve.
+    if (const std::optional<double> x = text::parseNumber(word)) {
+      if (current == nullptr) return r.error(word_column, "a point outside any curve");
+      if (static_cast<int>(current->points.size()) >= set.samples) {
+        return r.error(word_column, "curve " + std::to_string(current->id) + " has more than " +
+                                        std::to_string(set.samples) + " points");
+      }
+      glm::dvec3 p{*x, 0, 0};
+      for (int k = 1; k < 3; ++k) {
+        const std::string_view tok = t.next();
+        const std::optional<double> v = text::parseNumber(tok);
+        if (!v) {
+          return r.error(t.column(), "expected a coordinate, found " +
+                                         (tok.empty() ? "the end of the line" : text::quoted(tok)));
+        }
+        p[k] = *v;
+      }
+      if (auto s = endOfLine(); !s) return s.error();
+      current->points.push_back(p);
+      continue;
+    }
+    if (current != nullptr && static_cast<int>(current->points.size()) != set.samples) {
+      return r.error(word_column, "curve " + std::to_string(current->id) + " has " +
+                                      std::to_string(current->points.size()) + " points, not " +
+                                      std::to_string(set.samples));
+    }
+    current = nullptr;
+    if (word == "expression") {
+      const std::string_view name = t.next();
+      if (name.empty()) return r.error(t.column(), "expected the expression's name");
+      set.expression = std::string(name);
+      if (auto s = endOfLine(); !s) return s.error();
+    } else if (word == "samples") {
+      if (set.samples != 0) return r.error(word_column, "a second 'samples' line");
+      auto m = integer("the samples per curve", 4, kMaxSamples);
+      if (!m) return m.error();
+      set.samples = m.value();
+      if (auto s = endOfLine(); !s) return s.error();
+    } else if (word == "curve") {
+      if (set.samples == 0) return r.error(word_column, "'samples' must come before the curves");
+      if (static_cast<int>(set.curves.size()) >= kMaxCurves) {
+        return r.error(word_column, "more than " + std::to_string(kMaxCurves) + " curves");
+      }
+      auto id = integer("a curve id", 0, kMaxCurves - 1);
+      if (!id) return id.error();
+      if (!ids.insert(id.value()).second) {
+        return r.error(t.column(), "curve " + std::to_string(id.value()) + " is defined twice");
+      }
+      const std::string_view kind = t.next();
+      if (kind != "open" && kind != "closed") {
+        return r.error(t.column(), "expected 'open' or 'closed', found " +
+                                       (kind.empty() ? "the end of the line" : text::quoted(kind)));
+      }
+      Curve c;
+      c.id = id.value();
+      c.closed = kind == "closed";
+      c.name = std::string(t.next());
+      if (auto s = endOfLine(); !s) return s.error();
+      set.curves.push_back(std::move(c));
+      current = &set.curves.back();
+    } else if (word == "patch") {
+      Patch p;
+      p.name = std::string(t.next());
+      if (p.name.empty()) return r.error(t.column(), "expected the patch's name");
+      bool have_curves = false;
+      for (std::string_view key = t.next(); !key.empty(); key = t.next()) {
+        if (key == "region") {
+          p.region = std::string(t.next());
+          if (p.region.empty()) return r.error(t.column(), "expected a region name");
+        } else if (key == "a") {
+          const std::string_view tok = t.next();
+          const std::optional<double> a = text::parseNumber(tok);
+          if (!a || !(*a > 0.0) || *a > 10.0) {
+            return r.error(t.column(), "expected a in (0, 10], found " + text::quoted(tok));
+          }
+          p.a = *a;
+        } else if (key == "rows") {
+          auto rows = integer("rows", 1, 256);
+          if (!rows) return rows.error();
+          p.rows = rows.value();
+        } else if (key == "curves") {
+          for (int k = 0; k < 4; ++k) {
+            auto id = integer("a curve id", 0, kMaxCurves - 1);
+            if (!id) return id.error();
+            const int column = t.column();
+            const Curve* c = set.curve(id.value());
+            if (c == nullptr) {
+              return r.error(column, "curve " + std::to_string(id.value()) + " is not defined");
+            }
+            if (k > 0 && c->closed != set.curve(p.curves[0])->closed) {
+              return r.error(column, "a patch's curves must be all open or all closed");
+            }
+            p.curves[static_cast<size_t>(k)] = id.value();
+          }
+          have_curves = true;
+        } else {
+          return r.error(t.column(),
+                         "expected region, a, rows or curves, found " + text::quoted(key));
+        }
+      }
+      if (!have_curves) return r.error(word_column, "the patch names no curves");
+      if (p.region.empty()) p.region = p.name;
+      set.patches.push_back(std::move(p));
+    } else if (word == "landmark") {
+      const std::string_view name = t.next();
+      const std::optional<fap::FeaturePointId> fp = fap::featurePointByName(name);
+      if (!fp)
+        return r.error(t.column(), "expected a feature point (2.1 …), found " + text::quoted(name));
+      if (t.next() != "curve") return r.error(t.column(), "expected 'curve'");
+      auto id = integer("a curve id", 0, kMaxCurves - 1);
+      if (!id) return id.error();
+      if (set.curve(id.value()) == nullptr) {
+        return r.error(t.column(), "curve " + std::to_string(id.value()) + " is not defined");
+      }
+      if (t.next() != "sample") return r.error(t.column(), "expected 'sample'");
+      auto j = integer("a sample number", 0, set.samples - 1);
+      if (!j) return j.error();
+      if (auto s = endOfLine(); !s) return s.error();
+      set.landmarks.push_back({*fp, id.value(), j.value()});
+    } else {
+      return r.error(word_column,
+                     "expected expression, samples, curve, patch, landmark or a point, found " +
+                         text::quoted(word));
+    }
+  }
+  if (r.lines.error()) return *r.lines.error();
+  if (current != nullptr && static_cast<int>(current->points.size()) != set.samples) {
+    return r.error(1, "curve " + std::to_string(current->id) + " has " +
+                          std::to_string(current->points.size()) + " points, not " +
+                          std::to_string(set.samples));
+  }
+  if (!have_header)
+    return fap::Error{r.file, 1, 1, "empty: expected the header 'toonface-curves 1'"};
+  if (set.patches.empty()) return r.error(1, "no patches");
+  return set;
+}
+
+fap::Result<CurveSet> readCurveSet(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return fap::Error{path, 0, 0, "cannot open"};
+  std::stringstream s;
+  s << in.rdbuf();
+  return parseCurveSet(s.str(), path);
+}
+
+std::string curveSetText(const CurveSet& set) {
+  std::string out = "toonface-curves 1\n";
+  if (!set.expression.empty()) out += "expression " + set.expression + "\n";
+  out += "samples " + std::to_string(set.samples) + "\n";
+  char buf[96];
+  for (const Curve& c : set.curves) {
+    out += "curve " + std::to_string(c.id) + (c.closed ? " closed" : " open");
+    if (!c.name.empty()) out += " " + c.name;
+    out += "\n";
+    for (const glm::dvec3& p : c.points) {
+      std::snprintf(buf, sizeof buf, "  %.9f %.9f %.9f\n", p.x, p.y, p.z);
+      out += buf;
+    }
+  }
+  for (const Patch& p : set.patches) {
+    std::snprintf(buf, sizeof buf, " a %.6f rows %d curves %d %d %d %d\n", p.a, p.rows, p.curves[0],
+                  p.curves[1], p.curves[2], p.curves[3]);
+    out += "patch " + p.name + " region " + p.region + buf;
+  }
+  for (const Landmark& l : set.landmarks) {
+    out += "landmark " + fap::featurePointName(l.point) + " curve " + std::to_string(l.curve) +
+           " sample " + std::to_string(l.sample) + "\n";
+  }
+  return out;
+}
+
+bool sameLayout(const CurveSet& a, const CurveSet& b) {
+  if (a.samples != b.samples || a.patches != b.patches || a.landmarks != b.landmarks ||
+      a.curves.size() != b.curves.size())
+    return false;
+  for (size_t i = 0; i < a.curves.size(); ++i) {
+    if (a.curves[i].id != b.curves[i].id || a.curves[i].closed != b.curves[i].closed) return false;
+  }
+  return true;
+}
+
+}  // namespace toon::expr
