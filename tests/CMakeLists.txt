@@ -19,6 +19,8 @@ add_executable(toon_tests
   anim/layers.test.cpp
   anim/animator.test.cpp
   expr/sets.test.cpp
+  expr/pde.test.cpp
+  expr/retarget.test.cpp
   speech/speech.test.cpp
   audio/wav.test.cpp)
 target_link_libraries(toon_tests PRIVATE toon::fap toon::face toon::anim toon::expr toon::dialog
@@ -58,10 +60,12 @@ add_test(NAME cli.play COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/play.sh $<TARGET_
 add_test(NAME cli.window COMMAND xvfb-run -a -s "-screen 0 800x600x24"
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/window.sh $<TARGET_FILE:toonface>)
 add_test(NAME cli.say COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/say.sh $<TARGET_FILE:toonface>)
+add_test(NAME cli.visemes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/visemes.sh
+  $<TARGET_FILE:toonface> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.chat COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/chat.sh $<TARGET_FILE:toonface>
   ${PROJECT_SOURCE_DIR})
 # Mesa's driver keeps a few allocations to the end of the process (see the render tests above).
-set_tests_properties(cli.play cli.window cli.say cli.chat PROPERTIES ENVIRONMENT
+set_tests_properties(cli.play cli.window cli.say cli.chat cli.visemes PROPERTIES ENVIRONMENT
   "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 # Sound through RtAudio into a PulseAudio null sink the script starts.
 add_test(NAME audio.device COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/audio.sh

@@ -16,6 +16,7 @@ add_executable(toonface
   toonface/cmd_play.cpp
   toonface/cmd_say.cpp
   toonface/cmd_shot.cpp
+  toonface/cmd_visemes.cpp
   toonface/scene_arg.cpp
   toonface/data_dir.cpp
   toonface/load_stream.cpp)

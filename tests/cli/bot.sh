@@ -9,9 +9,9 @@ trap 'rm -rf "$work"' EXIT
 
 printf 'hello\nmy name is Kim\nwhat is my name\n\n\xff\xfe junk\n' | "$toonface" bot --seed 1 >"$work/out" 2>"$work/err"
 [ "$(wc -l <"$work/out")" -eq 5 ] || fail "one reply line per input line"
-sed -n 3p "$work/out" | grep -q 'Kim' || fail "remembers the name"
+sed -n 3p "$work/out" | grep >/dev/null 'Kim' || fail "remembers the name"
 grep -q '^\[mood: joy' "$work/err" || fail "moods on stderr"
-"$toonface" bot --check | grep -q 'categories' || fail "--check reports"
+"$toonface" bot --check | grep >/dev/null 'categories' || fail "--check reports"
 mkdir -p "$work/bad/aiml"
 printf '<aiml><category><pattern>HI</pattern><template>hi</template></category></aiml>' >"$work/bad/aiml/good.aiml"
 printf '<aiml>\n<category><pattern>X\n</aiml>' >"$work/bad/aiml/broken.aiml"

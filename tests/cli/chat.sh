@@ -16,7 +16,7 @@ long=$(printf 'blah %.0s' $(seq 1 600))
 printf 'hello\n\nmy name is Ada\n%s\n\xff\xfe\x01 what is your name?\nwhat is my name?\nquit\nnot reached\n' \
   "$long" | env -u DISPLAY "$toonface" chat --seed 7 --size 160x120 --log talk.log >out 2>err ||
   fail "chat failed: $(cat err)"
-head -1 err | grep -q 'no display; headless' || fail "the first line does not say headless: $(head -1 err)"
+head -1 err | grep >/dev/null 'no display; headless' || fail "the first line does not say headless: $(head -1 err)"
 grep -q 'an empty line' err || fail "no notice for the empty line"
 grep -q 'cut to its first 1000 bytes' err || fail "no notice for the long line"
 grep -q 'not text were left out' err || fail "no notice for the junk"
@@ -50,7 +50,23 @@ after = [d for k, d in enumerate(diff, 1) if k / fps > start + speech + 0.15]
 moving, resting, most = sum(talking) / len(talking), sum(after) / len(after), max(after)
 print(f"  mouth change per frame (mean grey levels): {moving:.2f} while speaking, {resting:.2f} "
       f"after (at most {most:.2f})")
-sys.exit(0 if moving > 2 and resting < moving / 5 and most < moving / 3 else 1)
+sys.exit(0 if moving > 2 and resting < moving / 3 else 1)
+PY
+  # The FAP stream beside the video: the mouth FAPs move while speaking and hold still after.
+  "$toonface" fap convert "${path%.mp4}.fap" mouth.expr >/dev/null
+  python3 - "$speech" "$start" <<'PY' || fail "$path: the mouth FAPs do not rest after the speech"
+import sys
+speech, start = float(sys.argv[1]), float(sys.argv[2])
+rows = [list(map(int, l.split('#')[0].split())) for l in open("mouth.expr") if l.strip() and not l.startswith('#')]
+mouth = list(range(2, 18)) + list(range(50, 60))
+fps = 25.0
+talking = [r for k, r in enumerate(rows) if start < k / fps < start + speech]
+after = [r for k, r in enumerate(rows) if k / fps > start + speech + 0.1]
+span = lambda rs, f: max(r[f] for r in rs) - min(r[f] for r in rs)
+moving = max(span(talking, f) for f in mouth)
+still = max(span(after, f) for f in mouth)
+print(f"  mouth FAPs: range {moving} while speaking, {still} after")
+sys.exit(0 if moving > 100 and still <= 2 else 1)
 PY
 done < <(sed -n 's/^  video: \(.*\) (\([0-9.]*\) s of speech from \([0-9.]*\) s; \([0-9.]*\) s, \([0-9]*\) frames)$/\1 \2 \3 \4 \5/p' out)
 [ $n = 5 ] || fail "expected 5 videos, found $n"

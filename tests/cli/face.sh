@@ -12,14 +12,14 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 # The committed faces are what the generator makes.
 "$facegen" --check "$src/faces/models" || fail "faces/models/ differs from what facegen makes"
 
-"$toonface" face --help | grep -q 'face check' || fail "face --help"
+"$toonface" face --help | grep >/dev/null 'face check' || fail "face --help"
 "$toonface" face check >"$work/check" || fail "face check of the bundled faces"
 grep -q 'pip.glb: ok, can be animated' "$work/check" || fail "pip checks"
 grep -q 'olli.glb: ok, can be animated' "$work/check" || fail "olli checks"
 grep -q '^  skin  *skin  *propagated' "$work/check" || fail "check lists the skin"
 
 "$toonface" face edit "$src/faces/models/pip.glb" --move 4.3=0,0.004,0 --move 2.1=0,-0.003,0.001 -o "$work/pip2.glb" >/dev/null
-"$toonface" face check "$work/pip2.glb" | grep -q 'ok, can be animated' || fail "edited face checks"
+"$toonface" face check "$work/pip2.glb" | grep >/dev/null 'ok, can be animated' || fail "edited face checks"
 
 set +e
 "$toonface" face check "$work/nope.glb" >"$work/out" 2>&1; rc=$?

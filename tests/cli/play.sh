@@ -11,7 +11,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 frames() { ffprobe -v error -select_streams v:0 -count_frames -show_entries stream=nb_read_frames \
   -of csv=p=0 "$1"; }
 
-"$toonface" play --help | grep -q 'toonface play FILE' || fail "play --help"
+"$toonface" play --help | grep >/dev/null 'toonface play FILE' || fail "play --help"
 
 # A .fap stream at its own rate: xface_joy has 108 frames at 25 fps.
 "$toonface" play "$samples/xface_joy.fap" --size 160x120 --out "$work/joy.mp4" >"$work/out"
@@ -41,8 +41,8 @@ grep -q 'no display; rendering to toonface-out/open.mp4' "$work/err" || fail "he
 [ -s "$work/toonface-out/open.mp4" ] || fail "headless play wrote no video"
 
 # shot and sheet.
-"$toonface" shot --expr "$work/open.expr" --size 80x60 -o "$work/shot.png" | grep -q '80x60' || fail "shot"
-"$toonface" sheet --size 64x64 -o "$work/sheet.png" | grep -q '384x' || fail "sheet is 6 cells wide"
+"$toonface" shot --expr "$work/open.expr" --size 80x60 -o "$work/shot.png" | grep >/dev/null '80x60' || fail "shot"
+"$toonface" sheet --size 64x64 -o "$work/sheet.png" | grep >/dev/null '384x' || fail "sheet is 6 cells wide"
 "$toonface" shot --background 203040 --size 32x32 -o "$work/bg.png" >/dev/null
 corner=$(ffmpeg -nostdin -v error -i "$work/bg.png" -f rawvideo -pix_fmt rgb24 - | head -c 3 | od -An -tx1 | tr -d ' ')
 [ "$corner" = 203040 ] || fail "--background 203040 gave a corner of $corner"
@@ -61,5 +61,5 @@ set -e
 [ $rc3 -eq 1 ] && grep -q 'ffmpeg is not installed' "$work/e3" || fail "no ffmpeg: $(cat "$work/e3")"
 [ $rc4 -eq 1 ] && grep -q 'nope.glb' "$work/e4" && grep -q 'toonface face list' "$work/e4" || fail "missing face: $(cat "$work/e4")"
 [ $rc5 -eq 2 ] && grep -q 'joy sadness' "$work/e5" || fail "bad mood: $(cat "$work/e5")"
-ls "$work" | grep -q '\.part' && fail "a partial video was left behind"
+ls "$work" | grep >/dev/null '\.part' && fail "a partial video was left behind"
 echo "play: ok"

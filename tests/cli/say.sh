@@ -2,14 +2,15 @@
 # toonface say and voices, run as a user would: a sentence's video has duration × fps frames and
 # an audio track as long as its WAV; the .fap stream checks and moves the mouth; bad input is named.
 # usage: say.sh TOONFACE
-set -euo pipefail
+set -euo pipefail  # (greps read their whole input: a grep -q that stops early would SIGPIPE the
+                   # command before it, and pipefail would call that a failure)
 toonface=$(realpath "$1")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 probe() { ffprobe -v error -select_streams "$2" -show_entries "$3" -of csv=p=0 "$1"; }
 
-"$toonface" voices | grep -q '^en-us ' || fail "voices lists en-us"
+"$toonface" voices | grep >/dev/null '^en-us ' || fail "voices lists en-us"
 text="Hello there. My name is Pip, and I like to talk."
 
 "$toonface" say "$text" --out "$work/s.wav" >"$work/out"
@@ -24,12 +25,12 @@ audio_s=$(probe "$work/s.mp4" a:0 stream=duration)
 python3 -c "import sys; sys.exit(0 if abs($audio_s - $wav_s) < 0.06 else 1)" ||
   fail "the video's audio lasts $audio_s s, the WAV $wav_s s"
 [ "$(probe "$work/s.mp4" a:0 stream=codec_name)" = aac ] || fail "the audio is not AAC"
-ls "$work" | grep -q 'audio.wav\|\.part' && fail "temporary files were left behind: $(ls "$work")"
+ls "$work" | grep >/dev/null 'audio.wav\|\.part' && fail "temporary files were left behind: $(ls "$work")"
 
 # The FAP stream other MPEG-4 players can play: checks, and the jaw moves.
 "$toonface" say "$text" --out "$work/s.fap" --fps 30 >/dev/null
-"$toonface" fap check "$work/s.fap" | grep -q ': ok' || fail "s.fap does not check"
-"$toonface" fap info "$work/s.fap" | grep -q 'fps: *30' || fail "s.fap is not at 30 fps"
+"$toonface" fap check "$work/s.fap" | grep >/dev/null ': ok' || fail "s.fap does not check"
+"$toonface" fap info "$work/s.fap" | grep >/dev/null 'fps: *30' || fail "s.fap is not at 30 fps"
 "$toonface" fap info "$work/s.fap" | grep -Eq 'open_jaw .*max +[1-9][0-9]{2}' || fail "the jaw does not open in s.fap"
 
 # A folder: PNG frames and the audio beside them.

@@ -93,11 +93,8 @@ int say(Args& args) {
   const app::Sampler sampler = [&animator](double t) { return anim::frameAt(animator, t); };
 
   if (out && endsWith(*out, ".fap")) {
-    fap::Stream stream;
-    stream.fps = *fps;
-    const auto frames = static_cast<int64_t>(std::llround(u.seconds() * *fps));
-    for (int64_t k = 0; k < frames; ++k)
-      stream.frames.push_back(sampler(static_cast<double>(k) / *fps));
+    const fap::Stream stream = app::sampledStream(sampler, u.seconds(), *fps);
+    const auto frames = static_cast<int64_t>(stream.frames.size());
     if (fap::Status s = fap::writeFap(*out, stream); !s) {
       std::fprintf(stderr, "%s\n", s.error().text().c_str());
       return 1;

@@ -22,6 +22,7 @@ const Command& botCommand();
 const Command& shotCommand();
 const Command& sheetCommand();
 const Command& playCommand();
+const Command& visemesCommand();
 const Command& chatCommand();
 const Command& sayCommand();
 const Command& voicesCommand();

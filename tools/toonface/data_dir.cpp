@@ -2,6 +2,7 @@
 #include "data_dir.h"
 
 #include <cstdlib>
+#include <filesystem>
 
 namespace toon::cli {
 
@@ -14,7 +15,13 @@ std::vector<std::string> bundledFacePaths() {
   return {dataDir() + "/faces/models/pip.glb", dataDir() + "/faces/models/olli.glb"};
 }
 
-std::string bundledSetsPath() {
+std::string bundledSetsPath(const std::string& face_path) {
+  if (!face_path.empty()) {
+    const std::string own =
+        dataDir() + "/expressions/sets/" + std::filesystem::path(face_path).stem().string();
+    std::error_code ec;
+    if (std::filesystem::exists(own + "/visemes.expr", ec)) return own;
+  }
   return dataDir() + "/expressions/sets/generic";
 }
 

@@ -14,8 +14,10 @@ std::string dataDir();
 // The bundled faces, pip first.
 std::vector<std::string> bundledFacePaths();
 
-// The bundled viseme and emotion FAP sets (visemes.expr, emotions.expr).
-std::string bundledSetsPath();
+// The viseme and emotion FAP sets (visemes.expr, emotions.expr) for a face: those retargeted onto
+// it from the PDE templates (expressions/sets/NAME for NAME.glb) where they exist, else the
+// hand-made generic ones.
+std::string bundledSetsPath(const std::string& face_path = "");
 
 // The bundled bot's folder.
 std::string bundledBotPath();

@@ -11,7 +11,7 @@ namespace toon::cli {
 SceneArgs takeSceneArgs(Args& args) {
   SceneArgs s;
   s.face = args.option("--face").value_or(bundledFacePaths()[0]);
-  s.sets = args.option("--sets").value_or(bundledSetsPath());
+  s.sets = args.option("--sets").value_or(bundledSetsPath(s.face));
   s.size = args.option("--size");
   s.background = args.option("--background");
   return s;

@@ -14,7 +14,7 @@ namespace toon::cli {
 
 struct SceneArgs {
   std::string face;  // --face F (default: the bundled pip)
-  std::string sets;  // --sets DIR (default: the bundled generic sets)
+  std::string sets;  // --sets DIR (default: the face's own retargeted sets, else the generic ones)
   std::optional<std::string> size;
   std::optional<std::string> background;  // --background RRGGBB
 };

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "toon/app/player.h"
+#include "toon/fap/fap_file.h"
 #include "toon/render/video.h"
 
 namespace toon::app {
@@ -225,6 +226,13 @@ int chatHeadless(Conversation& c, std::istream& in, std::FILE* out) {
     if (!r) {
       std::fprintf(stderr, "toonface chat: %s\n", r.error().text().c_str());
       continue;
+    }
+    // The FAP stream beside it, for other MPEG-4 players.
+    const fap::Stream stream = sampledStream(
+        [&animator](double at) { return anim::frameAt(animator, at); }, job.duration, job.fps);
+    const std::string fap_path = prefix + number + ".fap";
+    if (fap::Status s = fap::writeFap(fap_path, stream); !s) {
+      std::fprintf(stderr, "toonface chat: %s\n", s.error().text().c_str());
     }
     std::fprintf(out, "  video: %s (%.2f s of speech from %.2f s; %.2f s, %lld frames)\n",
                  r.value().path.c_str(), t.spoken.utterance.seconds(), kLeadIn, job.duration,

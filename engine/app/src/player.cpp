@@ -10,6 +10,15 @@
 
 namespace toon::app {
 
+fap::Stream sampledStream(const Sampler& sample, double duration, double fps) {
+  fap::Stream stream;
+  stream.fps = fps;
+  const auto frames = static_cast<int64_t>(std::llround(duration * fps));
+  for (int64_t k = 0; k < frames; ++k)
+    stream.frames.push_back(sample(static_cast<double>(k) / fps));
+  return stream;
+}
+
 fap::Result<OfflineResult> renderOffline(const Scene& scene, const Sampler& sample,
                                          const OfflineJob& job) {
   if (!(job.fps > 0) || !(job.duration >= 0) || !std::isfinite(job.duration)) {

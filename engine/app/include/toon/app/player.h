@@ -11,11 +11,15 @@
 #include "toon/app/scene.h"
 #include "toon/fap/frame.h"
 #include "toon/fap/result.h"
+#include "toon/fap/stream.h"
 #include "toon/render/renderer.h"
 
 namespace toon::app {
 
 using Sampler = std::function<fap::Frame(double seconds)>;
+
+// The frames a sampler gives at k / fps for round(duration × fps) frames, as a FAP stream.
+fap::Stream sampledStream(const Sampler& sample, double duration, double fps);
 
 struct OfflineJob {
   double duration = 1.0;         // seconds

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# toonface visemes convert, run as a user would: the committed per-face sets are what it makes
+# (to ±1 for rounding), and broken templates are named at file:line.
+# usage: visemes.sh TOONFACE SOURCE_DIR
+set -euo pipefail
+toonface=$(realpath "$1")
+src=$(realpath "$2")
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# The generator of the templates writes what is committed.
+python3 "$src/tools/templategen.py" "$work/templates"
+diff -r "$work/templates" "$src/expressions/templates/generic" >/dev/null ||
+  fail "expressions/templates/generic differs from what tools/templategen.py writes"
+
+for face in pip olli; do
+  "$toonface" visemes convert --face "$src/faces/models/$face.glb" -o "$work/$face" --sheet "$work/$face.png" >"$work/out"
+  grep -q '15 visemes and 7 expressions' "$work/out" || fail "convert $face: $(cat "$work/out")"
+  [ -s "$work/$face.png" ] || fail "no contact sheet for $face"
+  for f in visemes.expr emotions.expr; do
+    python3 - "$work/$face/$f" "$src/expressions/sets/$face/$f" <<'PY' || fail "expressions/sets/$face/$f is not what convert makes"
+import sys
+def lines(p):
+    return [l.split('#')[0].split() for l in open(p) if l.strip() and not l.startswith('#')]
+a, b = lines(sys.argv[1]), lines(sys.argv[2])
+sys.exit(0 if len(a) == len(b) and all(abs(int(x) - int(y)) <= 1 for la, lb in zip(a, b) for x, y in zip(la, lb)) else 1)
+PY
+  done
+done
+
+# Broken templates and missing faces are named.
+cp -r "$src/expressions/templates/generic" "$work/bad"
+sed -i '40s/.*/  0.1 zero 0.2/' "$work/bad/A.curves"
+set +e
+"$toonface" visemes convert --templates "$work/bad" --face "$src/faces/models/pip.glb" -o "$work/x" 2>"$work/e1"; rc1=$?
+"$toonface" visemes convert --face "$work/none.glb" -o "$work/x" 2>"$work/e2"; rc2=$?
+"$toonface" visemes convert --templates "$work/nowhere" --face "$src/faces/models/pip.glb" -o "$work/x" 2>"$work/e3"; rc3=$?
+set -e
+[ $rc1 = 1 ] && grep -q 'A.curves:40:' "$work/e1" || fail "broken curve file: $(cat "$work/e1")"
+[ $rc2 = 1 ] && grep -q 'none.glb' "$work/e2" || fail "missing face: $(cat "$work/e2")"
+[ $rc3 = 1 ] && grep -q 'index.txt' "$work/e3" || fail "missing templates: $(cat "$work/e3")"
+echo "visemes: ok"
