@@ -35,8 +35,8 @@ target_compile_definitions(toon_tests PRIVATE
 doctest_discover_tests(toon_tests)
 
 # Rendering, offscreen through EGL (Mesa's llvmpipe needs no display and no GPU).
-add_executable(toon_render_tests main.cpp render/render.test.cpp)
-target_link_libraries(toon_render_tests PRIVATE toon::render toon::anim doctest::doctest
+add_executable(toon_render_tests main.cpp render/render.test.cpp app/editor.test.cpp)
+target_link_libraries(toon_render_tests PRIVATE toon::render toon::anim toon::app doctest::doctest
   toon_options)
 target_compile_definitions(toon_render_tests PRIVATE TOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TOON_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
@@ -62,10 +62,12 @@ add_test(NAME cli.window COMMAND xvfb-run -a -s "-screen 0 800x600x24"
 add_test(NAME cli.say COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/say.sh $<TARGET_FILE:toonface>)
 add_test(NAME cli.visemes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/visemes.sh
   $<TARGET_FILE:toonface> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.editor COMMAND xvfb-run -a -s "-screen 0 1200x760x24"
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/editor.sh $<TARGET_FILE:toonface>)
 add_test(NAME cli.chat COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/chat.sh $<TARGET_FILE:toonface>
   ${PROJECT_SOURCE_DIR})
 # Mesa's driver keeps a few allocations to the end of the process (see the render tests above).
-set_tests_properties(cli.play cli.window cli.say cli.chat cli.visemes PROPERTIES ENVIRONMENT
+set_tests_properties(cli.play cli.window cli.say cli.chat cli.visemes cli.editor PROPERTIES ENVIRONMENT
   "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 # Sound through RtAudio into a PulseAudio null sink the script starts.
 add_test(NAME audio.device COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/audio.sh

@@ -12,6 +12,7 @@ add_executable(toonface
   toonface/bench_speech.cpp
   toonface/cmd_bot.cpp
   toonface/cmd_chat.cpp
+  toonface/cmd_editor.cpp
   toonface/cmd_face.cpp
   toonface/cmd_play.cpp
   toonface/cmd_say.cpp

@@ -23,6 +23,7 @@ const Command& shotCommand();
 const Command& sheetCommand();
 const Command& playCommand();
 const Command& visemesCommand();
+const Command& editorCommand();
 const Command& chatCommand();
 const Command& sayCommand();
 const Command& voicesCommand();

@@ -36,10 +36,19 @@ bool Overlay::wantsInput() const {
   return io.WantCaptureMouse;
 }
 
-std::optional<std::string> Overlay::draw(const OverlayState& state) {
+void Overlay::beginFrame() {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
+}
+
+void Overlay::endFrame() {
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+std::optional<std::string> Overlay::draw(const OverlayState& state) {
+  beginFrame();
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   const float w = vp->Size.x, h = vp->Size.y;
   const ImGuiWindowFlags bare = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
@@ -85,8 +94,7 @@ std::optional<std::string> Overlay::draw(const OverlayState& state) {
     focus_ = true;
   }
   ImGui::End();
-  ImGui::Render();
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  endFrame();
   return entered;
 }
 

@@ -287,11 +287,19 @@ void Renderer::finish() const {
   glFinish();
 }
 
-void Renderer::present(int width, int height) const {
+glm::vec2 Renderer::project(const glm::vec3& point, bool* visible) const {
+  const glm::vec4 c = gl_->view_proj * glm::vec4(point, 1.0f);
+  if (visible != nullptr) *visible = c.w > 0;
+  const glm::vec2 ndc = c.w != 0 ? glm::vec2(c) / c.w : glm::vec2(0.0f);
+  return {(ndc.x * 0.5f + 0.5f) * static_cast<float>(options_.width),
+          (0.5f - ndc.y * 0.5f) * static_cast<float>(options_.height)};
+}
+
+void Renderer::present(int left, int width, int height) const {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->fbo);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-  glBlitFramebuffer(0, 0, options_.width, options_.height, 0, 0, width, height, GL_COLOR_BUFFER_BIT,
-                    GL_LINEAR);
+  glBlitFramebuffer(0, 0, options_.width, options_.height, left, 0, left + width, height,
+                    GL_COLOR_BUFFER_BIT, GL_LINEAR);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 namespace toon::render {
 
@@ -97,12 +98,20 @@ void Window::close() {
   glfwSetWindowShouldClose(static_cast<GLFWwindow*>(window_), GLFW_TRUE);
 }
 
+void Window::cancelClose() {
+  glfwSetWindowShouldClose(static_cast<GLFWwindow*>(window_), GLFW_FALSE);
+}
+
 void Window::poll(double wait_s) {
   if (wait_s > 0) {
     glfwWaitEventsTimeout(wait_s);
   } else {
     glfwPollEvents();
   }
+}
+
+void Window::makeCurrent() {
+  glfwMakeContextCurrent(static_cast<GLFWwindow*>(window_));
 }
 
 int Window::width() const {
@@ -117,15 +126,34 @@ int Window::height() const {
   return h;
 }
 
-void Window::show(Renderer& renderer, const std::function<void()>& overlay) {
+void Window::show(Renderer& renderer, const std::function<void()>& overlay, int left) {
   const int w = std::max(width(), 1), h = std::max(height(), 1);
-  renderer.present(w, h);
+  left = std::clamp(left, 0, w - 1);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, w, h);
+  glClearColor(0.93f, 0.95f, 0.98f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  renderer.present(left, w - left, h);
   if (overlay) {
     glViewport(0, 0, w, h);
     overlay();
   }
+  if (!screenshot_path_.empty()) {
+    std::vector<uint8_t> rgb(static_cast<size_t>(w) * static_cast<size_t>(h) * 3);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+    std::vector<uint8_t> flipped(rgb.size());
+    const size_t row = static_cast<size_t>(w) * 3;
+    for (int y = 0; y < h; ++y)
+      std::copy_n(rgb.begin() + static_cast<ptrdiff_t>(static_cast<size_t>(h - 1 - y) * row), row,
+                  flipped.begin() + static_cast<ptrdiff_t>(static_cast<size_t>(y) * row));
+    screenshot_status_ = writePng(screenshot_path_, w, h, flipped);
+    screenshot_path_.clear();
+  }
   glfwSwapBuffers(static_cast<GLFWwindow*>(window_));
-  renderer.resize(w, h);
+  renderer.resize(w - left, h);
   renderer.setView(view_);
 }
 

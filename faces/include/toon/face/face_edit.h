@@ -14,6 +14,7 @@ namespace toon::face {
 struct PointMove {
   fap::FeaturePointId point;
   glm::vec3 offset{0.0f};  // metres, face space
+  friend bool operator==(const PointMove&, const PointMove&) = default;
 };
 
 // A new face whose feature points are moved by the offsets and whose meshes follow: propagated

@@ -32,6 +32,10 @@ class Overlay {
   // they pressed Enter on a line this frame.
   std::optional<std::string> draw(const OverlayState& state);
 
+  // For other panels built with Dear ImGui's widgets: begins and ends (renders) one UI frame.
+  void beginFrame();
+  void endFrame();
+
   // Whether the overlay has the keyboard or the mouse (the view should not move then).
   bool wantsInput() const;
 

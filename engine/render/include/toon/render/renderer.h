@@ -51,11 +51,15 @@ class Renderer {
   void readPixels(std::vector<uint8_t>& rgb) const;
 
   // Copies the last drawing to the current context's default framebuffer (a window), scaled to
-  // width × height pixels.
-  void present(int width, int height) const;
+  // width × height pixels, `left` pixels from its left edge.
+  void present(int left, int width, int height) const;
 
   // Waits until the GL has finished drawing (benchmarks split draw from readback with it).
   void finish() const;
+
+  // Where a face-space point appears in the image, in pixels from the top left (and whether it is
+  // in front of the camera).
+  glm::vec2 project(const glm::vec3& point, bool* visible = nullptr) const;
 
   // Moves the camera; the next draw uses it.
   void setView(const View& view);

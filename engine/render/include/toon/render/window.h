@@ -28,6 +28,8 @@ class Window {
   // False once the user closed the window or pressed Esc.
   bool isOpen() const;
   void close();
+  // Takes back a close the user asked for (to ask about unsaved work first).
+  void cancelClose();
 
   // Handles pending input; `wait_s` > 0 sleeps until input arrives or that many seconds pass.
   void poll(double wait_s = 0.0);
@@ -35,7 +37,17 @@ class Window {
   // Shows the renderer's last drawing and whatever `overlay` draws over it, then swaps buffers;
   // afterwards resizes the renderer to the window's framebuffer (so the next draw matches the
   // window) and moves its camera to the user's view.
-  void show(Renderer& renderer, const std::function<void()>& overlay = {});
+  // `left` pixels at the window's left are left to the overlay (a side panel): the face fills the
+  // rest.
+  void show(Renderer& renderer, const std::function<void()>& overlay = {}, int left = 0);
+
+  // Makes this window's context current on the calling thread again (after offscreen work).
+  void makeCurrent();
+
+  // The next show() also saves what the window shows (face and overlay) as PNG at `path`; the
+  // result of the last such save.
+  void requestScreenshot(std::string path) { screenshot_path_ = std::move(path); }
+  const fap::Status& lastScreenshot() const { return screenshot_status_; }
 
   // The framebuffer's size in pixels.
   int width() const;
@@ -56,6 +68,8 @@ class Window {
   View view_;
   bool dragging_ = false;
   bool mouse_blocked_ = false;
+  std::string screenshot_path_;
+  fap::Status screenshot_status_ = fap::Ok{};
   double last_x_ = 0, last_y_ = 0;
   friend struct WindowCallbacks;
 };

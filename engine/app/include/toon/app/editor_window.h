@@ -1,0 +1,16 @@
+// The editor in a window: the face beside Dear ImGui panels for the FAP, face and animation
+// editors; with a script, the script's commands run one a frame (docs/editor.md).
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <string>
+
+#include "toon/app/editor.h"
+
+namespace toon::app {
+
+// Runs the editor until the user quits (or the script ends); the exit status: 0, or 1 where the
+// window could not open or a script command failed.
+int editInWindow(Editor& editor, const std::string& script_path = "");
+
+}  // namespace toon::app

@@ -1,0 +1,401 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "toon/app/editor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+#include "toon/face/gltf_io.h"
+#include "toon/fap/expression_lines.h"
+#include "toon/fap/text_reader.h"
+
+namespace toon::app {
+
+fap::Result<Editor> Editor::open(const std::string& face_path, const std::string& sets_folder) {
+  Editor e;
+  e.face_path_ = face_path;
+  e.sets_path_ = sets_folder;
+  auto face = face::loadFace(face_path);
+  if (!face) return face.error();
+  e.original_ = face.value();
+  auto scene = loadScene(face_path, sets_folder);
+  if (!scene) return scene.error();
+  e.scene_ = std::move(scene.value());
+  // Objects with at least one FAP's feature point.
+  for (size_t o = 0; o < e.scene_.face.objects.size(); ++o) {
+    if (!e.slidersOf(static_cast<int>(o)).empty())
+      e.editable_objects_.push_back(static_cast<int>(o));
+  }
+  e.doc_.animation.duration = 2.0;
+  e.saved_expression_ = e.saved_animation_ = e.saved_face_ = e.doc_;
+  return e;
+}
+
+std::vector<FapSlider> Editor::slidersOf(int object) const {
+  std::vector<FapSlider> out;
+  for (const fap::FapInfo& info : fap::fapTable()) {
+    if (info.motion == fap::Motion::high_level) continue;
+    const auto index = fap::featurePointIndex(info.point);
+    if (!index || scene_.face.point_object[static_cast<size_t>(*index)] != object) continue;
+    FapSlider s{info.fap, 0, 0};
+    // Sensible ranges: a translation up to most of its unit distance, a rotation to ±0.5 rad.
+    const int32_t reach = info.motion == fap::Motion::rotation ? 50000 : 1000;
+    s.hi = std::min(reach, info.limit);
+    s.lo = info.direction == fap::Direction::unidirectional ? 0 : -s.hi;
+    out.push_back(s);
+  }
+  return out;
+}
+
+void Editor::checkpoint() {
+  if (!undo_.empty() && undo_.back() == doc_) return;
+  undo_.push_back(doc_);
+  if (undo_.size() > 500) undo_.erase(undo_.begin());
+  redo_.clear();
+}
+
+bool Editor::undo() {
+  if (undo_.empty()) return false;
+  redo_.push_back(doc_);
+  const EditorSnapshot s = undo_.back();
+  undo_.pop_back();
+  restore(s);
+  return true;
+}
+
+bool Editor::redo() {
+  if (redo_.empty()) return false;
+  undo_.push_back(doc_);
+  const EditorSnapshot s = redo_.back();
+  redo_.pop_back();
+  restore(s);
+  return true;
+}
+
+void Editor::restore(const EditorSnapshot& s) {
+  const bool face_changed = s.moves != doc_.moves;
+  doc_ = s;
+  if (face_changed) (void)rebuildFace();
+}
+
+std::vector<std::string> Editor::unsaved() const {
+  std::vector<std::string> out;
+  if (doc_.expression != saved_expression_.expression) out.emplace_back("expression");
+  if (doc_.animation != saved_animation_.animation) out.emplace_back("animation");
+  if (doc_.moves != saved_face_.moves) out.emplace_back("face");
+  return out;
+}
+
+void Editor::setFap(fap::Fap fap, int32_t value) {
+  fap::setValue(doc_.expression, fap, value);
+}
+
+fap::Status Editor::applyLibrary(const std::string& name, float weight, bool blend) {
+  const fap::Frame* entry = nullptr;
+  if (auto v = fap::visemeByName(name)) entry = &scene_.sets.visemes[static_cast<size_t>(*v)];
+  if (auto x = fap::expressionByName(name)) entry = &scene_.sets.emotions[static_cast<size_t>(*x)];
+  if (entry == nullptr)
+    return fap::Error{"", 0, 0, "'" + name + "' is neither a viseme nor an expression"};
+  checkpoint();
+  for (size_t f = 2; f < fap::kFapCount; ++f) {
+    const double v = static_cast<double>(weight) * entry->values[f];
+    doc_.expression.values[f] =
+        static_cast<int32_t>(std::lround(blend ? doc_.expression.values[f] + v : v));
+    doc_.expression.mask.set(f);
+  }
+  return fap::Ok{};
+}
+
+void Editor::resetExpression() {
+  checkpoint();
+  doc_.expression = fap::Frame{};
+}
+
+glm::vec3 Editor::pointOffset(fap::FeaturePointId point) const {
+  for (const face::PointMove& m : doc_.moves) {
+    if (m.point == point) return m.offset;
+  }
+  return glm::vec3(0.0f);
+}
+
+fap::Status Editor::movePoint(fap::FeaturePointId point, glm::vec3 offset) {
+  const auto index = fap::featurePointIndex(point);
+  if (!index || !original_.points.present[static_cast<size_t>(*index)]) {
+    return fap::Error{"", 0, 0, "the face has no feature point " + fap::featurePointName(point)};
+  }
+  auto it = std::find_if(doc_.moves.begin(), doc_.moves.end(),
+                         [&](const face::PointMove& m) { return m.point == point; });
+  if (it == doc_.moves.end()) {
+    doc_.moves.push_back({point, offset});
+  } else {
+    it->offset = offset;
+  }
+  return rebuildFace();
+}
+
+fap::Status Editor::rebuildFace() {
+  auto edited = face::editedFace(original_, doc_.moves);
+  if (!edited) return edited.error();
+  auto rig = face::buildRig(edited.value());
+  if (!rig) return rig.error();
+  scene_.face = std::move(edited.value());
+  scene_.rig = std::move(rig.value());
+  ++face_version_;
+  return fap::Ok{};
+}
+
+void Editor::addKey(double t) {
+  checkpoint();
+  t = std::clamp(t, 0.0, 1.0);
+  auto& keys = doc_.animation.keys;
+  auto it = std::find_if(keys.begin(), keys.end(),
+                         [&](const anim::Key& k) { return std::abs(k.t - t) < 1e-9; });
+  if (it != keys.end()) {
+    it->frame = doc_.expression;
+    it->source.clear();
+    return;
+  }
+  anim::Key key{t, doc_.expression, ""};
+  for (size_t f = 0; f < fap::kFapCount; ++f)
+    key.frame.mask.set(f);
+  keys.insert(std::upper_bound(keys.begin(), keys.end(), t,
+                               [](double x, const anim::Key& k) { return x < k.t; }),
+              key);
+}
+
+void Editor::moveKey(size_t key, double t) {
+  auto& keys = doc_.animation.keys;
+  if (key >= keys.size()) return;
+  // Keys keep their order: a key moves only between its neighbours.
+  const double lo = key == 0 ? 0.0 : keys[key - 1].t + 1e-4;
+  const double hi = key + 1 == keys.size() ? 1.0 : keys[key + 1].t - 1e-4;
+  keys[key].t = std::clamp(t, lo, hi);
+}
+
+void Editor::deleteKey(size_t key) {
+  if (key >= doc_.animation.keys.size()) return;
+  checkpoint();
+  doc_.animation.keys.erase(doc_.animation.keys.begin() + static_cast<ptrdiff_t>(key));
+}
+
+void Editor::setDuration(double seconds) {
+  checkpoint();
+  doc_.animation.duration = std::clamp(seconds, 0.01, 3600.0);
+}
+
+void Editor::setInterpolation(anim::Interpolation interpolation) {
+  checkpoint();
+  doc_.animation.interpolation = interpolation;
+}
+
+fap::Status Editor::saveExpression(const std::string& path, const std::string& label) {
+  fap::ExpressionLine line{doc_.expression, label};
+  for (size_t f = 0; f < fap::kFapCount; ++f)
+    line.frame.mask.set(f);
+  if (fap::Status s = fap::writeExpressionLines(path, {line}); !s) return s;
+  saved_expression_.expression = doc_.expression;
+  return fap::Ok{};
+}
+
+fap::Status Editor::loadExpression(const std::string& ref) {
+  const auto [file, label] = fap::parseExpressionRef(ref);
+  auto lines = fap::readExpressionLines(file);
+  if (!lines) return lines.error();
+  const fap::ExpressionLine* l = fap::findExpression(lines.value(), label);
+  if (l == nullptr) return fap::Error{file, 0, 0, "no expression labelled '" + label + "'"};
+  checkpoint();
+  doc_.expression = l->frame;
+  saved_expression_.expression = doc_.expression;
+  return fap::Ok{};
+}
+
+fap::Status Editor::saveAnimation(const std::string& path) {
+  if (doc_.animation.keys.empty()) return fap::Error{path, 0, 0, "the animation has no keys"};
+  if (fap::Status s = anim::writeAnimation(path, doc_.animation); !s) return s;
+  saved_animation_.animation = doc_.animation;
+  return fap::Ok{};
+}
+
+fap::Status Editor::loadAnimation(const std::string& path) {
+  auto a = anim::readAnimation(path);
+  if (!a) return a.error();
+  checkpoint();
+  doc_.animation = a.value();
+  saved_animation_.animation = doc_.animation;
+  return fap::Ok{};
+}
+
+fap::Status Editor::saveFace(const std::string& path) {
+  if (fap::Status s = face::saveFace(path, scene_.face); !s) return s;
+  saved_face_.moves = doc_.moves;
+  return fap::Ok{};
+}
+
+// ---- scripts ----
+
+fap::Result<EditorScript> EditorScript::read(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return fap::Error{path, 0, 0, "cannot open"};
+  EditorScript s;
+  s.path_ = path;
+  std::string line;
+  while (std::getline(in, line))
+    s.lines_.push_back(line);
+  return s;
+}
+
+fap::Status EditorScript::step(Editor& e, EditorView& view, bool& quit,
+                               const std::function<void(const std::string&)>& screenshot) {
+  const int number = static_cast<int>(next_) + 1;
+  const std::string line = lines_[next_++];
+  if (fap::text::isEmptyOrComment(line)) return fap::Ok{};
+  fap::text::Tokens t(line);
+  const std::string command(t.next());
+  std::vector<std::string> args;
+  std::vector<int> columns;
+  for (std::string_view a = t.next(); !a.empty(); a = t.next()) {
+    args.emplace_back(a);
+    columns.push_back(t.column());
+  }
+  auto fail = [&](const std::string& what, size_t arg = 0) {
+    return fap::Error{path_, number, arg < columns.size() ? columns[arg] : 1, what};
+  };
+  auto number_at = [&](size_t i) -> std::optional<double> {
+    if (i >= args.size()) return std::nullopt;
+    return fap::text::parseNumber(args[i]);
+  };
+  auto need = [&](size_t n) { return args.size() == n; };
+  auto wrap = [&](fap::Status s) -> fap::Status {
+    if (s) return s;
+    return fail(s.error().text());
+  };
+  if (command == "object" && need(1)) {
+    const face::ObjectKind kind = face::objectKindByName(args[0]);
+    for (int o : e.editableObjects()) {
+      if (e.scene().face.objects[static_cast<size_t>(o)].kind == kind &&
+          kind != face::ObjectKind::extra) {
+        view.object = o;
+        view.tab = 0;
+        return fap::Ok{};
+      }
+    }
+    return fail("no editable object '" + args[0] + "' on this face", 0);
+  }
+  if (command == "fap" && need(2)) {
+    const auto f = fap::fapByName(args[0]);
+    const auto v = number_at(1);
+    if (!f) return fail("no FAP named '" + args[0] + "'", 0);
+    if (!v) return fail("expected a value", 1);
+    e.checkpoint();
+    e.setFap(*f, static_cast<int32_t>(std::lround(*v)));
+    return fap::Ok{};
+  }
+  if ((command == "apply" || command == "blend") && (need(1) || need(2))) {
+    const double w = args.size() == 2 ? number_at(1).value_or(-1) : 1.0;
+    if (w < 0 || w > 2) return fail("expected a weight 0..2", 1);
+    return wrap(e.applyLibrary(args[0], static_cast<float>(w), command == "blend"));
+  }
+  if (command == "reset" && need(0)) {
+    e.resetExpression();
+    return fap::Ok{};
+  }
+  if (command == "move-point" && need(4)) {
+    const auto p = fap::featurePointByName(args[0]);
+    if (!p) return fail("no feature point '" + args[0] + "'", 0);
+    glm::vec3 off;
+    for (int k = 0; k < 3; ++k) {
+      const auto v = number_at(static_cast<size_t>(k + 1));
+      if (!v) return fail("expected an offset in metres", static_cast<size_t>(k + 1));
+      off[k] = static_cast<float>(*v);
+    }
+    e.checkpoint();
+    view.tab = 1;
+    view.point = *fap::featurePointIndex(*p);
+    return wrap(e.movePoint(*p, off));
+  }
+  if (command == "key" && need(1)) {
+    const auto v = number_at(0);
+    if (!v || *v < 0 || *v > 1) return fail("expected a fractional time 0..1", 0);
+    view.tab = 2;
+    e.addKey(*v);
+    return fap::Ok{};
+  }
+  if (command == "move-key" && need(2)) {
+    const auto k = number_at(0), v = number_at(1);
+    if (!k || *k < 0 || *k >= static_cast<double>(e.animation().keys.size()))
+      return fail("no such key", 0);
+    if (!v) return fail("expected a fractional time", 1);
+    e.checkpoint();
+    e.moveKey(static_cast<size_t>(*k), *v);
+    return fap::Ok{};
+  }
+  if (command == "delete-key" && need(1)) {
+    const auto k = number_at(0);
+    if (!k || *k < 0 || *k >= static_cast<double>(e.animation().keys.size()))
+      return fail("no such key", 0);
+    e.deleteKey(static_cast<size_t>(*k));
+    return fap::Ok{};
+  }
+  if (command == "duration" && need(1)) {
+    const auto v = number_at(0);
+    if (!v || *v <= 0) return fail("expected seconds above 0", 0);
+    e.setDuration(*v);
+    return fap::Ok{};
+  }
+  if (command == "interpolation" && need(1)) {
+    if (args[0] != "linear" && args[0] != "smooth") return fail("expected linear or smooth", 0);
+    e.setInterpolation(args[0] == "linear" ? anim::Interpolation::linear
+                                           : anim::Interpolation::smooth);
+    return fap::Ok{};
+  }
+  if (command == "time" && need(1)) {
+    const auto v = number_at(0);
+    if (!v || *v < 0 || *v > 1) return fail("expected a fractional time 0..1", 0);
+    view.time = *v;
+    view.tab = 2;
+    return fap::Ok{};
+  }
+  if (command == "tab" && need(1)) {
+    const std::string& n = args[0];
+    view.tab = n == "fap" ? 0 : n == "face" ? 1 : n == "animation" ? 2 : -1;
+    if (view.tab < 0) return fail("expected fap, face or animation", 0);
+    return fap::Ok{};
+  }
+  if (command == "save-expression" && (need(1) || need(2))) {
+    return wrap(e.saveExpression(args[0], args.size() == 2 ? args[1] : ""));
+  }
+  if (command == "load-expression" && need(1)) return wrap(e.loadExpression(args[0]));
+  if (command == "save-animation" && need(1)) return wrap(e.saveAnimation(args[0]));
+  if (command == "load-animation" && need(1)) return wrap(e.loadAnimation(args[0]));
+  if (command == "save-face" && need(1)) return wrap(e.saveFace(args[0]));
+  if (command == "undo" && need(0)) {
+    if (!e.undo()) return fail("nothing to undo");
+    return fap::Ok{};
+  }
+  if (command == "redo" && need(0)) {
+    if (!e.redo()) return fail("nothing to redo");
+    return fap::Ok{};
+  }
+  if (command == "screenshot" && need(1)) {
+    screenshot(args[0]);
+    return fap::Ok{};
+  }
+  if (command == "quit" && need(0)) {
+    const std::vector<std::string> left = e.unsaved();
+    if (!left.empty()) {
+      std::string list;
+      for (const std::string& s : left)
+        list += (list.empty() ? "" : ", ") + s;
+      return fail("unsaved changes (" + list + "): save them, or end with quit!");
+    }
+    quit = true;
+    return fap::Ok{};
+  }
+  if (command == "quit!" && need(0)) {
+    quit = true;
+    return fap::Ok{};
+  }
+  return fail("unknown command or wrong arguments: '" + line + "' (docs/editor.md lists them)");
+}
+
+}  // namespace toon::app
