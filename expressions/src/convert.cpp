@@ -76,6 +76,8 @@ fap::Result<Conversion> convertTemplates(const std::string& folder, const face::
   auto retargeter = Retargeter::create(neutral.value(), c.target.target, options);
   if (!retargeter) return retargeter.error();
   c.matches = retargeter.value().matches();
+  for (const Patch& p : neutral.value().patches)
+    c.patch_regions.push_back(p.region);
   std::map<std::string, std::vector<glm::dvec3>> moved;
   for (const auto& [target, pose] : index) {
     ConvertedExpression e;

@@ -22,11 +22,6 @@ namespace {
 
 using fap::FeaturePointId;
 
-double smoothstep(double x) {
-  x = std::clamp(x, 0.0, 1.0);
-  return x * x * (3 - 2 * x);
-}
-
 // The grid points of some patches, for a kd-tree.
 struct Cloud {
   std::vector<glm::dvec3> points;
@@ -224,7 +219,7 @@ fap::Result<Retargeter> Retargeter::create(const CurveSet& neutral, const Retarg
     double dist = 0;
     nearest(r.aligned_[i], target.groups[i], true, m, dist);
     if (m.patch < 0) continue;
-    m.weight = 1.0 - smoothstep(dist / reach);
+    m.weight = 1.0 - glm::smoothstep(0.0, 1.0, dist / reach);
     const std::string& region = neutral.patches[static_cast<size_t>(m.patch)].region;
     if (region.rfind("eye", 0) == 0 && m.u > 0.5) {
       // Toward the eye region's outer loop, blend into the surrounding patch.
@@ -235,7 +230,7 @@ fap::Result<Retargeter> Retargeter::create(const CurveSet& neutral, const Retarg
         m.blend_patch = around.patch;
         m.blend_u = around.u;
         m.blend_v = around.v;
-        m.blend = smoothstep((m.u - 0.5) / 0.5);
+        m.blend = glm::smoothstep(0.0, 1.0, (m.u - 0.5) / 0.5);
       }
     }
     r.matches_[i] = m;

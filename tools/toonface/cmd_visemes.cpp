@@ -7,9 +7,9 @@
 
 #include "command.h"
 #include "data_dir.h"
+#include "scene_arg.h"
 #include "toon/expr/convert.h"
 #include "toon/face/deform.h"
-#include "toon/face/gltf_io.h"
 #include "toon/fap/expression_lines.h"
 #include "toon/fap/file_io.h"
 #include "toon/render/image.h"
@@ -35,22 +35,20 @@ struct Fit {
 };
 
 // How far the FAP-driven face is from the retargeted one over the mouth region, in MW0.
-Fit fit(const face::Rig& rig, const expr::Conversion& c, const expr::ConvertedExpression& e,
-        const face::Face& face) {
+Fit fit(const face::Rig& rig, const expr::Conversion& c, const expr::ConvertedExpression& e) {
   face::Pose pose = face::restPose(rig);
   face::deform(rig, e.line, pose, false);
   Fit f;
   const double mw0 = rig.units.mw0;
   for (size_t o = 0; o < rig.objects.size(); ++o) {
     const face::ObjectRig& obj = rig.objects[o];
-    (void)face;
     for (size_t v = 0; v < obj.rest.size(); ++v) {
       const size_t at = c.target.object_offset[o] + v;
       const expr::Match& m = c.matches[at];
+      // the mouth region: vertices matched well inside the lips' patches
       if (m.patch < 0 || m.weight < 0.5) continue;
-      const int p = m.patch;
-      (void)p;
-      if (c.target.target.groups[at] == expr::RegionGroup::none) continue;
+      const std::string& region = c.patch_regions[static_cast<size_t>(m.patch)];
+      if (region != "mouth_top" && region != "mouth_bottom") continue;
       const glm::dvec3 want = glm::dvec3(obj.rest[v]) + e.displacements[at];
       const double err = glm::length(glm::dvec3(pose.positions[o][v]) - want) / mw0;
       f.mean += err;
@@ -72,17 +70,11 @@ int convert(Args& args) {
   if (!args.finish()) return 2;
   if (!face_path) return usageError(args, "needs --face F (see --help)");
   if (!out) return usageError(args, "needs -o DIR (see --help)");
-  auto face = face::loadFace(*face_path);
-  if (!face) {
-    std::fprintf(stderr, "%s\n", face.error().text().c_str());
-    return 1;
-  }
-  auto rig = face::buildRig(face.value());
-  if (!rig) {
-    std::fprintf(stderr, "%s\n", rig.error().text().c_str());
-    return 1;
-  }
-  auto c = expr::convertTemplates(templates, face.value(), rig.value());
+  // The face's current sets (or the generic ones) come along unused: convert makes new ones.
+  std::optional<app::Scene> scene =
+      loadSceneOrSay({*face_path, bundledSetsPath(*face_path), {}, {}});
+  if (!scene) return 1;
+  auto c = expr::convertTemplates(templates, scene->face, scene->rig);
   if (!c) {
     std::fprintf(stderr, "%s\n", c.error().text().c_str());
     return 1;
@@ -98,7 +90,7 @@ int convert(Args& args) {
   double worst_mean = 0, worst_max = 0;
   for (const expr::ConvertedExpression& e : c.value().expressions) {
     (fap::visemeByName(e.target) ? visemes : emotions).push_back({e.line, e.target});
-    const Fit f = fit(rig.value(), c.value(), e, face.value());
+    const Fit f = fit(scene->rig, c.value(), e);
     char row[160];
     std::snprintf(row, sizeof row, "%-9s %-9s %.4f %.4f\n", e.target.c_str(), e.pose.c_str(),
                   f.mean, f.max);
@@ -132,7 +124,7 @@ int convert(Args& args) {
   }
   render::RenderOptions options;
   options.width = options.height = 200;
-  auto renderer = render::Renderer::create(face.value(), rig.value(), options);
+  auto renderer = render::Renderer::create(scene->face, scene->rig, options);
   if (!renderer) {
     std::fprintf(stderr, "%s\n", renderer.error().text().c_str());
     return 1;
@@ -146,9 +138,9 @@ int convert(Args& args) {
     return im;
   };
   for (const expr::ConvertedExpression& e : c.value().expressions) {
-    face::Pose morph = face::restPose(rig.value());
-    for (size_t o = 0; o < rig.value().objects.size(); ++o) {
-      const face::ObjectRig& obj = rig.value().objects[o];
+    face::Pose morph = face::restPose(scene->rig);
+    for (size_t o = 0; o < scene->rig.objects.size(); ++o) {
+      const face::ObjectRig& obj = scene->rig.objects[o];
       for (size_t v = 0; v < obj.rest.size(); ++v)
         morph.positions[o][v] =
             obj.rest[v] + glm::vec3(e.displacements[c.value().target.object_offset[o] + v]);
@@ -156,8 +148,8 @@ int convert(Args& args) {
     }
     cells.push_back(shoot(morph));
     labels.push_back(e.target + " pde");
-    face::Pose driven = face::restPose(rig.value());
-    face::deform(rig.value(), e.line, driven);
+    face::Pose driven = face::restPose(scene->rig);
+    face::deform(scene->rig, e.line, driven);
     cells.push_back(shoot(driven));
     labels.push_back(e.target + " fap");
   }

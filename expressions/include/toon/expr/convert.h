@@ -22,6 +22,7 @@ struct ConvertedExpression {
 struct Conversion {
   FaceTarget target;
   std::vector<Match> matches;
+  std::vector<std::string> patch_regions;        // the template's region of each patch
   std::vector<ConvertedExpression> expressions;  // index.txt's order: the 15 visemes, then the 7
   double surfaces_ms = 0;                        // solving every template surface
   double retarget_ms = 0;                        // alignment, matching and displacements
