@@ -243,7 +243,7 @@ int editInWindow(Editor& e, const std::string& script_path) {
   face::Pose pose;
   auto last = std::chrono::steady_clock::now();
   int status = 0;
-  bool quit = false, quit_after_frame = false;
+  bool quit = false, quit_after_frame = false, dragging = false;
   while (!quit) {
     win.poll();
     if (!win.isOpen()) {
@@ -275,8 +275,26 @@ int editInWindow(Editor& e, const std::string& script_path) {
                                  : e.expression();
     face::deform(e.scene().rig, frame, pose);
     renderer->draw(pose);
-    // Picking a feature point: a click on the face in the face editor.
+    // Picking a feature point: a click on the face in the face editor; dragging then moves it in
+    // the picture's plane.
     const ImGuiIO& io = ImGui::GetIO();
+    if (dragging && (!ImGui::IsMouseDown(ImGuiMouseButton_Left) || view.tab != 1)) dragging = false;
+    if (dragging && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) && view.point >= 0) {
+      const fap::FeaturePointId id = fap::featurePointAt(view.point);
+      const auto& q = e.scene().face.points.position[static_cast<size_t>(view.point)];
+      const glm::vec3 p(q[0], q[1], q[2]);
+      // How a millimetre along x and along y moves the point on screen, inverted.
+      const glm::vec2 at = renderer->project(p);
+      const glm::vec2 ex = renderer->project(p + glm::vec3(0.001f, 0, 0)) - at;
+      const glm::vec2 ey = renderer->project(p + glm::vec3(0, 0.001f, 0)) - at;
+      const float det = ex.x * ey.y - ex.y * ey.x;
+      if (std::abs(det) > 1e-6f) {
+        const glm::vec2 d(io.MouseDelta.x, io.MouseDelta.y);
+        const float mx = (d.x * ey.y - d.y * ey.x) / det, my = (ex.x * d.y - ex.y * d.x) / det;
+        const glm::vec3 offset = e.pointOffset(id) + glm::vec3(mx, my, 0.0f) * 0.001f;
+        ui.say(e.movePoint(id, offset), "moved " + fap::featurePointName(id));
+      }
+    }
     if (view.tab == 1 && !io.WantCaptureMouse && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
       const glm::vec2 click(io.MousePos.x - kPanel, io.MousePos.y);
       float best = 14.0f;
@@ -288,8 +306,10 @@ int editInWindow(Editor& e, const std::string& script_path) {
         if (visible && glm::length(at - click) < best) {
           best = glm::length(at - click);
           view.point = i;
+          dragging = true;
         }
       }
+      if (dragging) e.checkpoint();  // the whole drag is one undo step
     }
     win.blockMouse(io.WantCaptureMouse || view.tab == 1);
     win.show(
