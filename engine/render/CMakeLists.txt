@@ -13,6 +13,7 @@ toon_require("stb_image_write" "libstb-dev" TOON_STB_WRITE)
 toon_module(render SOURCES
   src/offscreen.cpp
   src/overlay.cpp
+  src/decode_image.cpp
   src/image.cpp
   src/png.cpp
   src/renderer.cpp

@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 
 #include "toon/anim/animation.h"
@@ -207,4 +210,57 @@ TEST_CASE("render: the eyes carry a white highlight") {
     if (px[i] == 255 && px[i + 1] == 255 && px[i + 2] == 255) ++white;
   }
   CHECK(white > 4);
+}
+
+TEST_CASE("render: a material's texture colours its mesh; an undecodable image is named") {
+  context();
+  auto f = face::loadFace(std::string(TOON_SOURCE_DIR) + "/faces/models/pip.glb");
+  REQUIRE(f.ok());
+  face::Face tf = f.value();
+  const auto skin = face::findObject(tf, face::ObjectKind::skin);
+  REQUIRE(skin);
+  face::Object& obj = tf.objects[static_cast<size_t>(*skin)];
+  // A 2 × 1 texture, red on the left (u < 0.5), green on the right; the face's left (+x, the
+  // picture's right) samples the green texel.
+  const std::vector<uint8_t> texels = {255, 0, 0, 0, 255, 0};
+  const std::string path = std::filesystem::temp_directory_path() / "toon_texture.png";
+  REQUIRE(render::writePng(path, 2, 1, texels).ok());
+  std::ifstream in(path, std::ios::binary);
+  const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
+                                         std::istreambuf_iterator<char>());
+  tf.images.push_back({"split", "image/png", bytes});
+  face::Material white{"textured", glm::vec4(1.0f), static_cast<int>(tf.images.size()) - 1};
+  tf.materials.push_back(white);
+  for (face::Submesh& s : obj.submeshes)
+    s.material = static_cast<int>(tf.materials.size()) - 1;
+  obj.uvs.resize(obj.positions.size());
+  for (size_t i = 0; i < obj.positions.size(); ++i)
+    obj.uvs[i] = glm::vec2(obj.positions[i].x > 0 ? 0.75f : 0.25f, 0.5f);
+  auto rig = face::buildRig(tf);
+  REQUIRE(rig.ok());
+  render::RenderOptions o;
+  o.width = 160;
+  o.height = 120;
+  auto r = render::Renderer::create(tf, rig.value(), o);
+  REQUIRE_MESSAGE(r.ok(), (r.ok() ? "" : r.error().text()));
+  face::Pose pose = face::restPose(rig.value());
+  r.value()->draw(pose);
+  const std::vector<uint8_t> px = r.value()->pixels();
+  size_t red_left = 0, green_right = 0;
+  for (int y = 0; y < o.height; ++y)
+    for (int x = 0; x < o.width; ++x) {
+      const size_t i = 3 * static_cast<size_t>(y * o.width + x);
+      const bool red = px[i] > 120 && px[i + 1] < 40 && px[i + 2] < 40;
+      const bool green = px[i + 1] > 120 && px[i] < 40 && px[i + 2] < 40;
+      if (x < o.width / 2 && red) ++red_left;
+      if (x > o.width / 2 && green) ++green_right;
+    }
+  CHECK(red_left > 500);
+  CHECK(green_right > 500);
+  // junk where the image should be
+  tf.images.back().bytes = {1, 2, 3, 4};
+  auto broken = render::Renderer::create(tf, rig.value(), o);
+  REQUIRE_FALSE(broken.ok());
+  CHECK(broken.error().message.find("'split'") != std::string::npos);
+  std::filesystem::remove(path);
 }

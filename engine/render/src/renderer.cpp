@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "toon/render/renderer.h"
 
+#include "decode_image.h"
+
 #include <epoxy/gl.h>
 
 #include <algorithm>
@@ -14,13 +16,16 @@ namespace {
 constexpr const char* kVertex = R"(#version 330 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
+layout(location = 2) in vec2 uv;
 uniform mat4 view_proj;
 uniform float outline;
 out vec3 v_normal;
 out vec3 v_position;
+out vec2 v_uv;
 void main() {
   v_normal = normal;
   v_position = position;
+  v_uv = uv;
   gl_Position = view_proj * vec4(position + normal * outline, 1.0);
 }
 )";
@@ -31,7 +36,10 @@ void main() {
 constexpr const char* kFragment = R"(#version 330 core
 in vec3 v_normal;
 in vec3 v_position;
+in vec2 v_uv;
 uniform vec3 color;
+uniform sampler2D tex;
+uniform int textured;
 uniform vec3 light;
 uniform vec3 camera;
 uniform float bands;
@@ -47,7 +55,8 @@ void main() {
   }
   float d = max(dot(n, light), 0.0);
   float q = min(floor(d * bands + 0.35) / bands, 1.0);
-  frag = vec4(color * mix(0.72, 1.0, q), 1.0);
+  vec3 base = textured == 1 ? color * texture(tex, v_uv).rgb : color;
+  frag = vec4(base * mix(0.72, 1.0, q), 1.0);
 }
 )";
 
@@ -89,9 +98,10 @@ struct Renderer::Gl {
   struct Part {
     uint32_t first, count;
     glm::vec3 color;
+    GLuint texture = 0;  // 0: the colour alone
   };
   struct Mesh {
-    GLuint vao = 0, positions = 0, normals = 0, indices = 0;
+    GLuint vao = 0, positions = 0, normals = 0, uvs = 0, indices = 0;
     size_t vertices = 0;
     std::vector<Part> parts;
     bool outline = true;
@@ -99,8 +109,9 @@ struct Renderer::Gl {
   };
   GLuint program = 0, fbo = 0, color = 0, depth = 0;
   GLint u_view_proj = -1, u_outline = -1, u_color = -1, u_light = -1, u_bands = -1, u_flat = -1,
-        u_camera = -1, u_gloss = -1;
+        u_camera = -1, u_gloss = -1, u_tex = -1, u_textured = -1;
   std::vector<Mesh> meshes;
+  std::vector<GLuint> textures;  // per face image, 0 where no material uses it
   glm::mat4 view_proj{1.0f};
   glm::vec3 camera{0, 0, 1};
   glm::vec3 light{0, 0, 1};
@@ -141,6 +152,30 @@ fap::Result<std::unique_ptr<Renderer>> Renderer::create(const face::Face& face,
   g.u_flat = glGetUniformLocation(g.program, "flat_color");
   g.u_camera = glGetUniformLocation(g.program, "camera");
   g.u_gloss = glGetUniformLocation(g.program, "gloss");
+  g.u_tex = glGetUniformLocation(g.program, "tex");
+  g.u_textured = glGetUniformLocation(g.program, "textured");
+
+  // The images the materials use, decoded once (stb_image: PNG, JPEG).
+  g.textures.assign(face.images.size(), 0);
+  for (const face::Material& mat : face.materials) {
+    if (mat.image < 0 || g.textures[static_cast<size_t>(mat.image)] != 0) continue;
+    const face::Image& img = face.images[static_cast<size_t>(mat.image)];
+    auto decoded = decodeImage(img.bytes);
+    if (!decoded) {
+      return fap::Error{"", 0, 0,
+                        "image '" + img.name + "' of material '" + mat.name +
+                            "' cannot be decoded: " + decoded.error().message};
+    }
+    GLuint t = 0;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, decoded.value().width, decoded.value().height, 0,
+                 GL_RGBA, GL_UNSIGNED_BYTE, decoded.value().rgba.data());
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    g.textures[static_cast<size_t>(mat.image)] = t;
+  }
 
   // The framebuffer: colour and depth.
   glGenFramebuffers(1, &g.fbo);
@@ -174,6 +209,18 @@ fap::Result<std::unique_ptr<Renderer>> Renderer::create(const face::Face& face,
     glBindVertexArray(m.vao);
     m.positions = vec3Attribute(0, o.rest);
     m.normals = vec3Attribute(1, o.rest_normals);
+    // Texture coordinates in rig order (zeros where the mesh has none).
+    std::vector<glm::vec2> uvs(o.rest.size(), glm::vec2(0.0f));
+    if (!obj.uvs.empty()) {
+      for (size_t i = 0; i < uvs.size(); ++i)
+        uvs[i] = obj.uvs[o.source[i]];
+    }
+    glGenBuffers(1, &m.uvs);
+    glBindBuffer(GL_ARRAY_BUFFER, m.uvs);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(uvs.size() * sizeof(glm::vec2)),
+                 uvs.data(), GL_STATIC_DRAW);
+    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glEnableVertexAttribArray(2);
     glGenBuffers(1, &m.indices);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.indices);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER,
@@ -181,9 +228,14 @@ fap::Result<std::unique_ptr<Renderer>> Renderer::create(const face::Face& face,
                  GL_STATIC_DRAW);
     for (const face::Submesh& s : obj.submeshes) {
       glm::vec3 color(0.8f);
-      if (s.material >= 0)
-        color = glm::vec3(face.materials[static_cast<size_t>(s.material)].base_color);
-      m.parts.push_back({s.first_index, s.index_count, color});
+      GLuint texture = 0;
+      if (s.material >= 0) {
+        const face::Material& mat = face.materials[static_cast<size_t>(s.material)];
+        color = glm::vec3(mat.base_color);
+        if (mat.image >= 0 && !obj.uvs.empty())
+          texture = g.textures[static_cast<size_t>(mat.image)];
+      }
+      m.parts.push_back({s.first_index, s.index_count, color, texture});
     }
     g.meshes.push_back(m);
   }
@@ -224,9 +276,12 @@ Renderer::~Renderer() {
   for (Gl::Mesh& m : gl_->meshes) {
     glDeleteBuffers(1, &m.positions);
     glDeleteBuffers(1, &m.normals);
+    glDeleteBuffers(1, &m.uvs);
     glDeleteBuffers(1, &m.indices);
     glDeleteVertexArrays(1, &m.vao);
   }
+  for (GLuint t : gl_->textures)
+    if (t != 0) glDeleteTextures(1, &t);
   glDeleteRenderbuffers(1, &gl_->color);
   glDeleteRenderbuffers(1, &gl_->depth);
   glDeleteFramebuffers(1, &gl_->fbo);
@@ -246,12 +301,19 @@ void Renderer::draw(const face::Pose& pose) {
   glUniform3fv(g.u_light, 1, glm::value_ptr(g.light));
   glUniform3fv(g.u_camera, 1, glm::value_ptr(g.camera));
   glUniform1i(g.u_gloss, 0);
+  glUniform1i(g.u_tex, 0);
+  glUniform1i(g.u_textured, 0);
+  glActiveTexture(GL_TEXTURE0);
   glUniform1f(g.u_bands, static_cast<float>(std::max(1, options_.bands)));
   // Each part of a mesh in its material's colour, or all in the colour already set.
   auto drawParts = [&](const Gl::Mesh& m, bool coloured) {
     glBindVertexArray(m.vao);
     for (const Gl::Part& p : m.parts) {
-      if (coloured) glUniform3fv(g.u_color, 1, glm::value_ptr(p.color));
+      if (coloured) {
+        glUniform3fv(g.u_color, 1, glm::value_ptr(p.color));
+        glUniform1i(g.u_textured, p.texture != 0 ? 1 : 0);
+        if (p.texture != 0) glBindTexture(GL_TEXTURE_2D, p.texture);
+      }
       glDrawElements(
           GL_TRIANGLES, static_cast<GLsizei>(p.count), GL_UNSIGNED_INT,
           reinterpret_cast<const void*>(static_cast<uintptr_t>(p.first) * sizeof(uint32_t)));
@@ -274,6 +336,7 @@ void Renderer::draw(const face::Pose& pose) {
   }
   glCullFace(GL_BACK);
   glUniform1i(g.u_flat, 0);
+  glUniform1i(g.u_textured, 0);
   glUniform1f(g.u_outline, 0.0f);
   for (const Gl::Mesh& m : g.meshes) {
     if (m.gloss) glUniform1i(g.u_gloss, 1);

@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "decode_image.h"
+
+#include <cstring>
+#include <string>
+
+#define STB_IMAGE_IMPLEMENTATION
+#define STB_IMAGE_STATIC
+#define STBI_ONLY_PNG
+#define STBI_ONLY_JPEG
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wold-style-cast"
+#pragma GCC diagnostic ignored "-Wcast-align"
+#pragma GCC diagnostic ignored "-Wdouble-promotion"
+#pragma GCC diagnostic ignored "-Wimplicit-fallthrough"
+#pragma GCC diagnostic ignored "-Wshadow"
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#include <stb/stb_image.h>
+#pragma GCC diagnostic pop
+
+namespace toon::render {
+
+fap::Result<DecodedImage> decodeImage(const std::vector<unsigned char>& bytes) {
+  if (bytes.empty() || bytes.size() > (1u << 30)) return fap::Error{"", 0, 0, "no image data"};
+  int w = 0, h = 0, channels = 0;
+  stbi_uc* data =
+      stbi_load_from_memory(bytes.data(), static_cast<int>(bytes.size()), &w, &h, &channels, 4);
+  if (data == nullptr) return fap::Error{"", 0, 0, stbi_failure_reason()};
+  DecodedImage out;
+  out.width = w;
+  out.height = h;
+  out.rgba.assign(data, data + static_cast<size_t>(w) * static_cast<size_t>(h) * 4);
+  stbi_image_free(data);
+  // GL's first row is the bottom one; glTF's texture coordinates have v = 0 at the top, so the
+  // rows go up as they are (no flip).
+  return out;
+}
+
+}  // namespace toon::render
