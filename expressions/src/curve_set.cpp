@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "toon/expr/curve_set.h"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <set>
@@ -15,6 +16,7 @@ namespace text = fap::text;
 
 constexpr int kMaxSamples = 4096;
 constexpr int kMaxCurves = 1024;
+constexpr double kMaxCoordinate = 1000.0;  // metres: a face is not a kilometre wide
 
 struct Reader {
   text::LineSource lines;
@@ -76,10 +78,16 @@ fap::Result<CurveSet> parseCurveSet(std::string_view input, std::string_view fil
         return r.error(word_column, "curve " + std::to_string(current->id) + " has more than " +
                                         std::to_string(set.samples) + " points");
       }
+      if (std::abs(*x) > kMaxCoordinate) {
+        return r.error(word_column, "a coordinate beyond ±1000 m: " + text::quoted(word));
+      }
       glm::dvec3 p{*x, 0, 0};
       for (int k = 1; k < 3; ++k) {
         const std::string_view tok = t.next();
         const std::optional<double> v = text::parseNumber(tok);
+        if (v && std::abs(*v) > kMaxCoordinate) {
+          return r.error(t.column(), "a coordinate beyond ±1000 m: " + text::quoted(tok));
+        }
         if (!v) {
           return r.error(t.column(), "expected a coordinate, found " +
                                          (tok.empty() ? "the end of the line" : text::quoted(tok)));
@@ -224,8 +232,10 @@ std::string curveSetText(const CurveSet& set) {
     if (!c.name.empty()) out += " " + c.name;
     out += "\n";
     for (const glm::dvec3& p : c.points) {
-      std::snprintf(buf, sizeof buf, "  %.9f %.9f %.9f\n", p.x, p.y, p.z);
-      out += buf;
+      // Fixed notation, which the reader takes; a double's widest is 309 digits and the decimals.
+      char point[3 * 330 + 8];
+      std::snprintf(point, sizeof point, "  %.9f %.9f %.9f\n", p.x, p.y, p.z);
+      out += point;
     }
   }
   for (const Patch& p : set.patches) {

@@ -181,6 +181,8 @@ TEST_CASE(
   expect("toonface-curves 1\nsamples 4\ncurve 0 open\n1 2 3\ncurve 1 open\n", 5, "has 1 points");
   expect("toonface-curves 1\nsamples 4\ncurve 0 wavy\n", 3, "'open' or 'closed'");
   expect("toonface-curves 1\nsamples 4\n1 2 3\n", 3, "outside any curve");
+  expect("toonface-curves 1\nsamples 4\ncurve 0 open\n1 2e0 3\n", 4, "coordinate");
+  expect("toonface-curves 1\nsamples 4\ncurve 0 open\n1 -22222222 3\n", 4, "beyond");
   expect("toonface-curves 1\nsamples 2\n", 2, "samples per curve");
   expect(
       "toonface-curves 1\nsamples 4\ncurve 0 open\n0 0 0\n0 0 0\n0 0 0\n0 0 0\npatch p curves 0 0 "
