@@ -60,7 +60,7 @@ fap::Status chatInWindow(Conversation& c) {
     }
     for (const std::string& note : turn.value().notices)
       std::fprintf(stderr, "toonface chat: %s\n", note.c_str());
-    // The reply plays after anything still queued; the mouth follows it on the audio's clock.
+    // A new reply cuts off what is left of the last one; the mouth follows it on the audio clock.
     output->clear();
     const int64_t start_frame = output->enqueue(turn.value().spoken.utterance.pcm);
     // (the clock is frames consumed less the latency: sample F is heard when it reads F)

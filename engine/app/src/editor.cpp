@@ -75,6 +75,7 @@ bool Editor::redo() {
 void Editor::restore(const EditorSnapshot& s) {
   const bool face_changed = s.moves != doc_.moves;
   doc_ = s;
+  // A face that was built once builds again; nothing to report.
   if (face_changed) (void)rebuildFace();
 }
 
