@@ -574,6 +574,39 @@ fap::Status saveFace(const std::string& path, const Face& face) {
                                TINYGLTF_TARGET_ARRAY_BUFFER);
         ua = addAccessor(m, uv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, obj.uvs.size());
       }
+      // Morph targets: POSITION displacements in the node's frame, shared by the primitives.
+      std::vector<int> morph_accessors;
+      tinygltf::Value::Array names;
+      for (const MorphTarget& t : obj.morphs) {
+        if (t.deltas.size() != obj.positions.size()) continue;
+        std::vector<glm::vec3> d(t.deltas);
+        if (!identity) {
+          const glm::mat3 linear(to_local);
+          for (glm::vec3& v : d)
+            v = linear * v;
+        }
+        glm::vec3 dlo(1e30f), dhi(-1e30f);
+        for (const glm::vec3& v : d) {
+          dlo = glm::min(dlo, v);
+          dhi = glm::max(dhi, v);
+        }
+        const int tv =
+            addView(m, d.data(), d.size() * sizeof(glm::vec3), TINYGLTF_TARGET_ARRAY_BUFFER);
+        const int ta =
+            addAccessor(m, tv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, d.size());
+        if (!d.empty()) {
+          m.accessors[static_cast<size_t>(ta)].minValues = doubles({dlo.x, dlo.y, dlo.z});
+          m.accessors[static_cast<size_t>(ta)].maxValues = doubles({dhi.x, dhi.y, dhi.z});
+        }
+        morph_accessors.push_back(ta);
+        names.emplace_back(t.name);
+      }
+      if (!morph_accessors.empty()) {
+        mesh.weights.assign(morph_accessors.size(), 0.0);
+        tinygltf::Value::Object extras;
+        extras["targetNames"] = tinygltf::Value(names);
+        mesh.extras = tinygltf::Value(extras);
+      }
       // The indices of all primitives share one view; each primitive reads its own range.
       const int iv = addView(m, obj.indices.data(), obj.indices.size() * sizeof(uint32_t),
                              TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
@@ -583,6 +616,8 @@ fap::Status saveFace(const std::string& path, const Face& face) {
         prim.attributes["POSITION"] = pa;
         prim.attributes["NORMAL"] = na;
         if (ua >= 0) prim.attributes["TEXCOORD_0"] = ua;
+        for (int ta : morph_accessors)
+          prim.targets.push_back({{"POSITION", ta}});
         prim.indices = addAccessor(m, iv, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
                                    TINYGLTF_TYPE_SCALAR, s.index_count);
         m.accessors[static_cast<size_t>(prim.indices)].byteOffset =

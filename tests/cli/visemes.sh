@@ -29,6 +29,24 @@ PY
   done
 done
 
+# The retargeted shapes as glTF morph targets: named, on the skin and the lips, the face still loads.
+"$toonface" visemes convert --face "$src/faces/models/pip.glb" -o "$work/m" --morphs "$work/m/pip.glb" >/dev/null
+"$toonface" face check "$work/m/pip.glb" | grep >/dev/null 'ok, can be animated' || fail "the face with morph targets does not check"
+python3 - "$work/m/pip.glb" <<'PY' || fail "the morph targets are not in the glTF"
+import json, struct, sys
+b = open(sys.argv[1], 'rb').read()
+j = json.loads(b[20:20 + struct.unpack('<I', b[12:16])[0]])
+meshes = {m['name']: m for m in j['meshes']}
+for name in ('skin', 'lip.upper', 'lip.lower'):
+    m = meshes[name]
+    names = m['extras']['targetNames']
+    assert 'aa' in names and 'joy' in names, names
+    assert len(m['primitives'][0]['targets']) == len(names) == len(m['weights'])
+    for t in m['primitives'][0]['targets']:
+        acc = j['accessors'][t['POSITION']]
+        assert 'min' in acc and 'max' in acc
+PY
+
 # Broken templates and missing faces are named.
 cp -r "$src/expressions/templates/generic" "$work/bad"
 sed -i '40s/.*/  0.1 zero 0.2/' "$work/bad/A.curves"

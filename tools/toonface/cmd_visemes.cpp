@@ -10,6 +10,7 @@
 #include "scene_arg.h"
 #include "toon/expr/convert.h"
 #include "toon/face/deform.h"
+#include "toon/face/gltf_io.h"
 #include "toon/fap/expression_lines.h"
 #include "toon/fap/file_io.h"
 #include "toon/render/image.h"
@@ -22,6 +23,7 @@ namespace {
 constexpr std::string_view kHelp =
     "usage:\n"
     "  toonface visemes convert [--templates DIR] --face F -o DIR [--sheet SHEET.png]\n"
+    "                           [--morphs FACE.glb]\n"
     "      builds the PDE surfaces of the template expressions in DIR (the bundled\n"
     "      expressions/templates/generic), retargets them onto face F and writes into -o DIR one\n"
     "      68-value FAP line per viseme (visemes.expr) and per expression (emotions.expr), and\n"
@@ -67,6 +69,7 @@ int convert(Args& args) {
   std::optional<std::string> out = args.option("-o");
   if (!out) out = args.option("--out");
   const std::optional<std::string> sheet = args.option("--sheet");
+  const std::optional<std::string> morphs = args.option("--morphs");
   if (!args.finish()) return 2;
   if (!face_path) return usageError(args, "needs --face F (see --help)");
   if (!out) return usageError(args, "needs -o DIR (see --help)");
@@ -115,6 +118,31 @@ int convert(Args& args) {
       "max %.4f MW0\n",
       out->c_str(), visemes.size(), emotions.size(), templates.c_str(), c.value().surfaces_ms,
       c.value().retarget_ms, worst_mean, worst_max);
+  if (morphs) {
+    // The retargeted shapes as the face's glTF morph targets, one per viseme and expression.
+    face::Face with = scene->face;
+    for (const expr::ConvertedExpression& e : c.value().expressions) {
+      if (e.pose == "neutral") continue;
+      for (size_t o = 0; o < scene->rig.objects.size(); ++o) {
+        const face::ObjectRig& obj = scene->rig.objects[o];
+        face::Object& target = with.objects[static_cast<size_t>(obj.object)];
+        face::MorphTarget t{e.target,
+                            std::vector<glm::vec3>(target.positions.size(), glm::vec3(0.0f))};
+        bool moves = false;
+        for (size_t v = 0; v < obj.rest.size(); ++v) {
+          const glm::vec3 d(e.displacements[c.value().target.object_offset[o] + v]);
+          t.deltas[obj.source[v]] = d;
+          moves = moves || d != glm::vec3(0.0f);
+        }
+        if (moves) target.morphs.push_back(std::move(t));
+      }
+    }
+    if (fap::Status s = face::saveFace(*morphs, with); !s) {
+      std::fprintf(stderr, "%s\n", s.error().text().c_str());
+      return 1;
+    }
+    std::printf("%s: the face with its retargeted shapes as morph targets\n", morphs->c_str());
+  }
   if (!sheet) return 0;
   // The sheet: each expression retargeted (left) and FAP-driven (right).
   auto context = render::OffscreenContext::create();

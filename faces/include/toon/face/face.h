@@ -57,6 +57,15 @@ struct Submesh {
   int material = -1;  // into Face::materials, -1 = default
 };
 
+// A morph target (blend shape) of an object: one displacement per vertex, face space, metres.
+// saveFace writes them as glTF morph targets named in the mesh's extras.targetNames, for other
+// engines; loadFace does not read them (toonface moves faces by FAPs).
+struct MorphTarget {
+  std::string name;
+  std::vector<glm::vec3> deltas;  // #V
+  friend bool operator==(const MorphTarget&, const MorphTarget&) = default;
+};
+
 // One facial object: a mesh in face space (node transforms applied), in metres.
 struct Object {
   std::string name;  // its node's name
@@ -67,6 +76,7 @@ struct Object {
   std::vector<glm::vec2> uvs;        // #V texture coordinates, or empty
   std::vector<uint32_t> indices;     // 3 × #T triangle corners
   std::vector<Submesh> submeshes;    // ranges of indices by material
+  std::vector<MorphTarget> morphs;   // written as glTF morph targets; not read back
 };
 
 // A glTF node, kept so that a face saves back with its hierarchy.
