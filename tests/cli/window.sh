@@ -19,3 +19,15 @@ wait $pid || fail "play in a window failed: $(cat "$work/out")"
 levels=$(od -An -v -tu1 -w1 "$work/screen.gray" | sort -u | wc -l)
 [ "$levels" -gt 20 ] || fail "the window shows $levels grey levels; expected the face"
 echo "window: ok ($levels grey levels)"
+
+# say in a window: the speech plays into the null sink, the mouth moves on its clock, the window
+# closes by itself after the speech.
+"$toonface" say "Hello there, how are you?" --null-audio >"$work/say" 2>&1 &
+pid=$!
+sleep 1.2
+ffmpeg -v error -f x11grab -video_size 640x480 -i "$DISPLAY" -frames:v 1 -f rawvideo -pix_fmt gray "$work/say.gray"
+wait $pid || fail "say in a window failed: $(cat "$work/say")"
+grep >/dev/null 'null sink' "$work/say" || fail "say does not say where the sound goes: $(cat "$work/say")"
+levels=$(od -An -v -tu1 -w1 "$work/say.gray" | sort -u | wc -l)
+[ "$levels" -gt 20 ] || fail "the say window shows $levels grey levels; expected the face"
+echo "say window: ok"
