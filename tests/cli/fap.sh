@@ -9,6 +9,11 @@ trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 "$toonface" --help | grep >/dev/null '^  fap ' || fail "--help lists fap"
+# every benchmark is in bench --help (they were added without it once)
+"$toonface" bench --help >"$work/bench_help"
+for verb in fap deform dialog render speech chat; do
+  grep >/dev/null "toonface bench $verb" "$work/bench_help" || fail "bench --help lacks $verb"
+done
 "$toonface" fap --help | grep >/dev/null 'fap info FILE' || fail "fap --help"
 "$toonface" fap info --help | grep >/dev/null 'fap convert' || fail "fap info --help"
 

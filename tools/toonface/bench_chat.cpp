@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <thread>
 
 #include "bench.h"
 #include "data_dir.h"
@@ -42,6 +43,7 @@ double percentile(std::vector<double> v, double p) {
 int benchChat(Args& args) {
   const SceneArgs scene_args = takeSceneArgs(args);
   const std::optional<std::string> rounds_text = args.option("--rounds");
+  const bool device = args.flag("--device");
   if (!args.finish()) return 2;
   const int rounds = rounds_text ? std::atoi(rounds_text->c_str()) : 3;
   if (rounds < 1) return usageError(args, "--rounds must be at least 1");
@@ -56,9 +58,20 @@ int benchChat(Args& args) {
     std::fprintf(stderr, "%s\n", c.error().text().c_str());
     return 1;
   }
-  // The live path's audio: one stream for the conversation (the null sink: no device here needed).
+  // The live path's audio: one stream for the conversation (the null sink, or with --device the
+  // sound device, whose buffer then counts).
   std::string notice;
-  std::unique_ptr<audio::Output> out = audio::Output::open(22050, notice, true);
+  std::unique_ptr<audio::Output> out = audio::Output::open(22050, notice, !device);
+  if (device && out->isNull()) {
+    std::fprintf(stderr, "%s: --device, but %s\n", args.program().c_str(), notice.c_str());
+    return 1;
+  }
+  if (device) {
+    // Let the stream get going (PulseAudio takes a second or two), as a live session has.
+    const int64_t start = out->framesConsumed();
+    for (int i = 0; i < 400 && out->framesConsumed() < start + 22050 / 2; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
   (void)c.value()->respond("warm up");  // espeak loads its voice once
   std::vector<double> bot, espeak, ready, audio_due, mouth, overhead;
   using Clock = std::chrono::steady_clock;
@@ -91,7 +104,7 @@ int benchChat(Args& args) {
       overhead.push_back(due - turn.value().first_audio_ms);
     }
   }
-  std::printf("bench chat: %d turns of a scripted conversation with %s, null-sink audio (%s)\n",
+  std::printf("bench chat: %d turns of a scripted conversation with %s (%s)\n",
               static_cast<int>(bot.size()), c.value()->botName().c_str(), notice.c_str());
   std::printf("  %-44s %9s %9s %9s\n", "ms from Enter", "median", "p90", "max");
   auto row = [](const char* what, const std::vector<double>& v) {

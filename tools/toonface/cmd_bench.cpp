@@ -16,7 +16,17 @@ constexpr std::string_view kHelp =
     "      beside a dense 66-target blendshape product (Eigen) and a copy of the same bytes\n"
     "  toonface bench dialog [--rosie DIR] [--alice DIR]\n"
     "      load time, categories per second and memory for the bundled bot, Rosie and ALICE\n"
-    "      (from ../shared/corpora/aiml), and median / p99 reply times over mixed inputs\n";
+    "      (from ../shared/corpora/aiml), and median / p99 reply times over mixed inputs\n"
+    "  toonface bench render [--face F] [--frames N]\n"
+    "      frames per second offscreen at 640x480 and 1280x720 (deformation + draw + readback),\n"
+    "      the share of each step, and the GL floor (clear + readback of an empty frame)\n"
+    "  toonface bench speech [--voice V] [--face F]\n"
+    "      espeak-ng's speed (x real time), latency from text to the first audio sample and to\n"
+    "      the first mouth frame, and viseme onsets against the phoneme events (ms)\n"
+    "  toonface bench chat [--rounds N] [--face F] [--device]\n"
+    "      a scripted conversation (16 lines, N rounds: 3): ms from Enter to the bot's reply, the\n"
+    "      first audio sample and the first mouth motion, beside espeak-ng's own first audio\n"
+    "      (into the null sink; --device: the sound device, its buffer included)\n";
 
 int run(Args& args) {
   return runVerb(args,

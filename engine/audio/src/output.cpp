@@ -117,9 +117,13 @@ class RtOutput final : public Ring {
       RtAudio::StreamParameters p;
       p.deviceId = dac_.getDefaultOutputDevice();
       p.nChannels = 1;
-      unsigned frames = 512;
+      unsigned frames = 256;
+      // A small device buffer: the latency from a reply to its first sound is mostly the buffer.
+      RtAudio::StreamOptions options;
+      options.flags = RTAUDIO_MINIMIZE_LATENCY;
+      options.numberOfBuffers = 2;
       dac_.openStream(&p, nullptr, RTAUDIO_SINT16, static_cast<unsigned>(rate), &frames,
-                      &RtOutput::callback, this);
+                      &RtOutput::callback, this, &options);
       margin_ = frames;
       sample_rate_ = static_cast<int>(dac_.getStreamSampleRate());
       null_ = false;
