@@ -25,6 +25,7 @@ duration 2.5
 interpolation smooth
 move-key 1 0.8
 save-animation talk.anim
+render-video talk.mp4
 # a new face: the chin 3 mm lower
 move-point 2.1 0 -0.003 0
 save-face chin.glb
@@ -45,6 +46,9 @@ grep >/dev/null '^duration 2.5$' talk.anim && grep >/dev/null '^interpolation sm
 grep >/dev/null "^key 0 = 0 0 420 0 150 0 " talk.anim || fail "talk.anim key 0: $(grep '^key 0' talk.anim | cut -c1-60)"
 grep >/dev/null "^key 0.8 = 0 0 0 0 0 " talk.anim || fail "talk.anim key 0.8: $(grep '^key' talk.anim | cut -c1-60)"
 "$toonface" play talk.anim --size 32x32 --out anim.mp4 >/dev/null || fail "the saved animation does not play"
+# the editor's own render of it: 2.5 s at 25 fps, and the window went on (the screenshot below)
+frames=$(ffprobe -v error -select_streams v:0 -count_frames -show_entries stream=nb_read_frames -of csv=p=0 talk.mp4)
+[ "$frames" = 62 ] || [ "$frames" = 63 ] || fail "the editor's video has $frames frames, not 2.5 s × 25"
 "$toonface" face check chin.glb | grep >/dev/null 'ok, can be animated' || fail "chin.glb does not check"
 
 # The screenshot: the panel on the left, the face (skin tones) on the right.

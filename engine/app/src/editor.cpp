@@ -377,6 +377,11 @@ fap::Status EditorScript::step(Editor& e, EditorView& view, bool& quit,
     if (!e.redo()) return fail("nothing to redo");
     return fap::Ok{};
   }
+  if (command == "render-video" && need(1)) {
+    if (e.animation().keys.empty()) return fail("the animation has no keys");
+    view.render_video = args[0];
+    return fap::Ok{};
+  }
   if (command == "screenshot" && need(1)) {
     screenshot(args[0]);
     return fap::Ok{};

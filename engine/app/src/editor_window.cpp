@@ -36,7 +36,6 @@ struct Ui {
   std::string library = "aa";
   float weight = 1.0f;
   bool ask_quit = false;
-  bool render_video = false;
 
   void say(const fap::Status& s, const std::string& done) { status = s ? done : s.error().text(); }
 
@@ -149,7 +148,7 @@ struct Ui {
     if (ImGui::Button("Load .anim"))
       say(e.loadAnimation(animation_path), "loaded " + animation_path);
     ImGui::InputText("video", &video_path);
-    if (ImGui::Button("Render video")) render_video = true;
+    if (ImGui::Button("Render video")) view.render_video = video_path;
   }
 
   // The whole panel; returns true when the user confirmed quitting with unsaved work.
@@ -320,17 +319,22 @@ int editInWindow(Editor& e, const std::string& script_path) {
           overlay.value()->endFrame();
         },
         kPanel);
-    if (ui.render_video) {
-      ui.render_video = false;
+    if (!view.render_video.empty()) {
       OfflineJob job;
       job.duration = e.animation().duration;
-      job.out = ui.video_path;
+      job.out = view.render_video;
+      view.render_video.clear();
       job.label = "editor";
+      job.current_context = true;
       const anim::Animation a = e.animation();
       auto r = renderOffline(
           e.scene(), [&a](double at) { return anim::sample(a, at); }, job);
-      win.makeCurrent();
       ui.status = r ? "rendered " + r.value().path : r.error().text();
+      if (!r && script) {
+        std::fprintf(stderr, "%s\n", r.error().text().c_str());
+        status = 1;
+        break;
+      }
     }
     if (script && !script->done()) {
       const int tab_before = view.tab;

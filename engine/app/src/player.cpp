@@ -24,8 +24,14 @@ fap::Result<OfflineResult> renderOffline(const Scene& scene, const Sampler& samp
   if (!(job.fps > 0) || !(job.duration >= 0) || !std::isfinite(job.duration)) {
     return fap::Error{job.out, 0, 0, "needs a finite duration and a positive frame rate"};
   }
-  auto context = render::OffscreenContext::create();
-  if (!context) return context.error();
+  // (a thread cannot have a GLX and an EGL context current at once under libglvnd, so a window's
+  // own context serves when there is one)
+  std::unique_ptr<render::OffscreenContext> offscreen;
+  if (!job.current_context) {
+    auto context = render::OffscreenContext::create();
+    if (!context) return context.error();
+    offscreen = std::move(context.value());
+  }
   auto renderer = render::Renderer::create(scene.face, scene.rig, job.render);
   if (!renderer) return renderer.error();
   render::VideoFormat format{job.render.width, job.render.height, job.fps, job.audio_wav};

@@ -110,10 +110,6 @@ void Window::poll(double wait_s) {
   }
 }
 
-void Window::makeCurrent() {
-  glfwMakeContextCurrent(static_cast<GLFWwindow*>(window_));
-}
-
 int Window::width() const {
   int w = 0, h = 0;
   glfwGetFramebufferSize(static_cast<GLFWwindow*>(window_), &w, &h);

@@ -101,6 +101,7 @@ struct EditorView {
   int point = -1;     // the face editor's selected feature point (dense index)
   double time = 0.0;  // the animation editor's playhead, fractional 0..1
   bool playing = false;
+  std::string render_video;  // a path: the window renders the animation there (then clears it)
 };
 
 // Runs an editor script (docs/editor.md): one command per call of step(), so a window can draw

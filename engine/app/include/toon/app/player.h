@@ -28,6 +28,8 @@ struct OfflineJob {
   std::string audio_wav;         // muxed into the video, or copied beside the frames
   render::RenderOptions render;  // size, background
   std::string label = "render";  // the progress bar's
+  bool current_context = false;  // draw in the GL context current on this thread (a window's)
+                                 // instead of making an offscreen EGL one
 };
 
 struct OfflineResult {

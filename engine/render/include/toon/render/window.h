@@ -41,9 +41,6 @@ class Window {
   // rest.
   void show(Renderer& renderer, const std::function<void()>& overlay = {}, int left = 0);
 
-  // Makes this window's context current on the calling thread again (after offscreen work).
-  void makeCurrent();
-
   // The next show() also saves what the window shows (face and overlay) as PNG at `path`; the
   // result of the last such save.
   void requestScreenshot(std::string path) { screenshot_path_ = std::move(path); }
