@@ -28,11 +28,6 @@ constexpr std::string_view kHelp =
     "      stream's, else --fps, 25). --mood joy|sadness|anger|fear|disgust|surprise lays an\n"
     "      expression over it; --idle adds blinks, glances and head motion.\n";
 
-bool endsWith(const std::string& s, std::string_view suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 int run(Args& args) {
   if (args.wantsHelp()) {
     std::fwrite(kHelp.data(), 1, kHelp.size(), stdout);
@@ -57,7 +52,7 @@ int run(Args& args) {
   anim::Animator animator;
   animator.idle_on = idle;
   double fps = *fps_option;
-  if (endsWith(*file, ".anim")) {
+  if (file->ends_with(".anim")) {
     auto a = anim::readAnimation(*file);
     if (!a) {
       std::fprintf(stderr, "%s\n", a.error().text().c_str());

@@ -32,11 +32,6 @@ constexpr std::string_view kVoicesHelp =
     "  toonface voices\n"
     "      lists espeak-ng's installed voices: the language --voice takes, the name, the file\n";
 
-bool endsWith(const std::string& s, std::string_view suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 int say(Args& args) {
   if (args.wantsHelp()) {
     std::fwrite(kSayHelp.data(), 1, kSayHelp.size(), stdout);
@@ -76,7 +71,7 @@ int say(Args& args) {
   }
   const speech::Utterance& u = spoken.value().utterance;
   if (!u.notice.empty()) std::fprintf(stderr, "%s: %s\n", args.program().c_str(), u.notice.c_str());
-  if (out && endsWith(*out, ".wav")) {
+  if (out && out->ends_with(".wav")) {
     if (fap::Status s = audio::writeWav(*out, app::pcm(u)); !s) {
       std::fprintf(stderr, "%s\n", s.error().text().c_str());
       return 1;
@@ -92,7 +87,7 @@ int say(Args& args) {
   app::setMood(animator, *scene, mood, 0.8f, 0.0, u.seconds());
   const app::Sampler sampler = [&animator](double t) { return anim::frameAt(animator, t); };
 
-  if (out && endsWith(*out, ".fap")) {
+  if (out && out->ends_with(".fap")) {
     const fap::Stream stream = app::sampledStream(sampler, u.seconds(), *fps);
     const auto frames = static_cast<int64_t>(stream.frames.size());
     if (fap::Status s = fap::writeFap(*out, stream); !s) {

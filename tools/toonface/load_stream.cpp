@@ -7,18 +7,14 @@
 namespace toon::cli {
 
 namespace {
-bool endsWith(const std::string& s, std::string_view suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 fap::Error unknownFormat(const std::string& path) {
   return fap::Error{path, 0, 0, "unknown format: expected a .fap or .expr file"};
 }
 }  // namespace
 
 StreamFormat streamFormat(const std::string& path) {
-  if (endsWith(path, ".fap")) return StreamFormat::fap;
-  if (endsWith(path, fap::kExpressionLinesExtension)) return StreamFormat::expression_lines;
+  if (path.ends_with(".fap")) return StreamFormat::fap;
+  if (path.ends_with(fap::kExpressionLinesExtension)) return StreamFormat::expression_lines;
   return StreamFormat::unknown;
 }
 
