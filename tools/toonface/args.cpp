@@ -100,4 +100,10 @@ int runVerb(Args& args, std::initializer_list<Verb> verbs, std::string_view help
   return usageError(args, "unknown; expected one of " + names + " (see --help)");
 }
 
+std::optional<std::string> outOption(Args& args) {
+  std::optional<std::string> out = args.option("-o");
+  if (!out) out = args.option("--out");
+  return out;
+}
+
 }  // namespace toon::cli

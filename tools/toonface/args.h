@@ -40,6 +40,9 @@ class Args {
   std::vector<std::string> errors_;
 };
 
+// Takes the output path, given as -o PATH or --out PATH.
+std::optional<std::string> outOption(Args& args);
+
 // Prints "PROGRAM: message" to stderr and returns 2, the exit status for bad usage.
 int usageError(const Args& args, std::string_view message);
 

@@ -108,8 +108,7 @@ int edit(Args& args) {
     }
     moves.push_back({*id, offset});
   }
-  std::optional<std::string> out = args.option("-o");
-  if (!out) out = args.option("--out");
+  std::optional<std::string> out = outOption(args);
   std::optional<std::string> in = args.shift();
   if (!args.finish()) return 2;
   if (!in || !out) return usageError(args, "needs IN and -o OUT (see --help)");

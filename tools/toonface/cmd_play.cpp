@@ -34,8 +34,7 @@ int run(Args& args) {
     return 0;
   }
   const SceneArgs scene_args = takeSceneArgs(args);
-  std::optional<std::string> out = args.option("--out");
-  if (!out) out = args.option("-o");
+  std::optional<std::string> out = outOption(args);
   const std::optional<double> fps_option = fpsOption(args);
   const std::optional<std::string> mood = args.option("--mood");
   const std::optional<std::string> hold = args.option("--hold");

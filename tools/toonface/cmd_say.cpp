@@ -44,8 +44,7 @@ int say(Args& args) {
   const std::optional<std::string> pitch = args.option("--pitch");
   const std::optional<std::string> volume = args.option("--volume");
   const std::optional<std::string> mood_name = args.option("--mood");
-  std::optional<std::string> out = args.option("--out");
-  if (!out) out = args.option("-o");
+  std::optional<std::string> out = outOption(args);
   const std::optional<double> fps = fpsOption(args);
   const bool null_audio = args.flag("--null-audio");
   const std::optional<std::string> text = args.shift();

@@ -30,13 +30,6 @@ constexpr std::string_view kSheetHelp =
     "      face (pip), from the viseme and emotion sets in DIR (the bundled generic ones); each\n"
     "      cell WxH (240x240)\n";
 
-// The -o / --out path, or a usage error.
-std::optional<std::string> outPath(Args& args) {
-  std::optional<std::string> out = args.option("-o");
-  if (!out) out = args.option("--out");
-  return out;
-}
-
 // Pictures of one scene, offscreen.
 struct Camera {
   std::unique_ptr<render::OffscreenContext> context;
@@ -86,7 +79,7 @@ int shot(Args& args) {
   const SceneArgs scene_args = takeSceneArgs(args);
   const std::optional<std::string> expr = args.option("--expr");
   const std::optional<std::string> yaw = args.option("--yaw");
-  const std::optional<std::string> out = outPath(args);
+  const std::optional<std::string> out = outOption(args);
   if (!args.finish()) return 2;
   if (!out) return usageError(args, "needs -o OUT.png (see --help)");
   render::RenderOptions options;
@@ -121,7 +114,7 @@ int sheet(Args& args) {
     return 0;
   }
   const SceneArgs scene_args = takeSceneArgs(args);
-  const std::optional<std::string> out = outPath(args);
+  const std::optional<std::string> out = outOption(args);
   if (!args.finish()) return 2;
   if (!out) return usageError(args, "needs -o SHEET.png (see --help)");
   render::RenderOptions options;

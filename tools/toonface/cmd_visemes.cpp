@@ -66,8 +66,7 @@ int convert(Args& args) {
   const std::string templates =
       args.option("--templates").value_or(dataDir() + "/expressions/templates/generic");
   const std::optional<std::string> face_path = args.option("--face");
-  std::optional<std::string> out = args.option("-o");
-  if (!out) out = args.option("--out");
+  std::optional<std::string> out = outOption(args);
   const std::optional<std::string> sheet = args.option("--sheet");
   const std::optional<std::string> morphs = args.option("--morphs");
   if (!args.finish()) return 2;
