@@ -2,8 +2,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <functional>
+#include <vector>
 
 #include "args.h"
 
@@ -19,6 +21,13 @@ inline double bestSeconds(int runs, const std::function<void()>& work) {
     best = std::min(best, took.count());
   }
   return best;
+}
+
+// The p-quantile (0..1) of some figures: the value at rank p × (n − 1) once sorted; 0 for none.
+inline double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<size_t>(p * static_cast<double>(v.size() - 1))];
 }
 
 // Keeps the compiler from dropping a computed value.

@@ -33,11 +33,6 @@ constexpr const char* kScript[] = {"hello",
                                    "thank you",
                                    "goodbye"};
 
-double percentile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[static_cast<size_t>(p * static_cast<double>(v.size() - 1))];
-}
-
 }  // namespace
 
 int benchChat(Args& args) {

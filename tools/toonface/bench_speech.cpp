@@ -46,12 +46,6 @@ double onset(const anim::VisemeTrack& track, fap::Viseme v, double event) {
   return best;
 }
 
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<size_t>(p * static_cast<double>(v.size() - 1))];
-}
-
 }  // namespace
 
 int benchSpeech(Args& args) {

@@ -136,9 +136,7 @@ int say(Args& args) {
   const double start = static_cast<double>(output->enqueue(u.pcm)) / u.sample_rate;
   animator.speech = app::shifted(spoken.value().track, start);
   app::setMood(animator, *scene, mood, 0.8f, start, start + u.seconds());
-  const audio::Output* o = output.get();
-  anim::AudioClock clock([o] { return o->framesConsumed(); }, [o] { return o->latencyFrames(); },
-                         u.sample_rate);
+  const anim::AudioClock clock = app::audioClock(*output);
   app::WindowJob job;
   job.title = "toonface say";
   job.duration = start + u.seconds() + 0.6;

@@ -28,9 +28,7 @@ fap::Status chatInWindow(Conversation& c) {
   std::unique_ptr<audio::Output> output =
       audio::Output::open(22050, notice, c.options().null_audio);
   std::fprintf(stderr, "toonface chat: %s\n", notice.c_str());
-  const audio::Output* o = output.get();
-  anim::AudioClock clock([o] { return o->framesConsumed(); }, [o] { return o->latencyFrames(); },
-                         output->sampleRate());
+  const anim::AudioClock clock = audioClock(*output);
 
   anim::Animator animator = animatorFor(c.scene());
   face::Pose pose = face::restPose(c.scene().rig);

@@ -34,6 +34,12 @@ audio::Pcm pcm(const speech::Utterance& u) {
   return audio::Pcm{u.sample_rate, 1, u.pcm};
 }
 
+anim::AudioClock audioClock(const audio::Output& output) {
+  const audio::Output* o = &output;
+  return anim::AudioClock([o] { return o->framesConsumed(); }, [o] { return o->latencyFrames(); },
+                          output.sampleRate());
+}
+
 anim::Animator animatorFor(const Scene& scene) {
   anim::Animator a;
   a.visemes = scene.sets.visemes;

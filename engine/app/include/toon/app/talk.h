@@ -8,7 +8,9 @@
 #include <string_view>
 
 #include "toon/anim/animator.h"
+#include "toon/anim/clock.h"
 #include "toon/app/scene.h"
+#include "toon/audio/output.h"
 #include "toon/audio/wav.h"
 #include "toon/expr/coarticulation.h"
 #include "toon/speech/synthesizer.h"
@@ -33,6 +35,10 @@ anim::VisemeTrack shifted(anim::VisemeTrack track, double seconds);
 
 // The utterance as a WAV's PCM.
 audio::Pcm pcm(const speech::Utterance& utterance);
+
+// The clock of a sound output: the frames it consumed less its latency, in seconds. The output
+// must outlive the clock.
+anim::AudioClock audioClock(const audio::Output& output);
 
 // An animator for a scene: its viseme sets, idle on, no speech yet.
 anim::Animator animatorFor(const Scene& scene);
