@@ -67,7 +67,8 @@ face = [at(x, y) for x in range(420, w - 5, 7) for y in range(5, h - 5, 7)]
 distinct_panel = len(set(panel))
 skin = sum(1 for r, g, b in face if r > g > b and r > 150)
 print(f"  panel: {distinct_panel} colours sampled; face side: {skin} skin-toned samples of {len(face)}")
-sys.exit(0 if distinct_panel > 4 and skin > len(face) // 10 else 1)
+# (27 % here; a mesh drawn with stale indices after a face edit fell to 14 %)
+sys.exit(0 if distinct_panel > 4 and skin > len(face) // 5 else 1)
 PY
 
 # Unsaved work: a plain quit refuses and names what is unsaved; a bad command names its line.

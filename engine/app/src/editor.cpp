@@ -13,14 +13,10 @@ namespace toon::app {
 
 fap::Result<Editor> Editor::open(const std::string& face_path, const std::string& sets_folder) {
   Editor e;
-  e.face_path_ = face_path;
-  e.sets_path_ = sets_folder;
-  auto face = face::loadFace(face_path);
-  if (!face) return face.error();
-  e.original_ = face.value();
   auto scene = loadScene(face_path, sets_folder);
   if (!scene) return scene.error();
   e.scene_ = std::move(scene.value());
+  e.original_ = e.scene_.face;
   // Objects with at least one FAP's feature point.
   for (size_t o = 0; o < e.scene_.face.objects.size(); ++o) {
     if (!e.slidersOf(static_cast<int>(o)).empty())

@@ -84,7 +84,6 @@ class Editor {
   void restore(const EditorSnapshot& s);
   fap::Status rebuildFace();
 
-  std::string face_path_, sets_path_;
   face::Face original_;
   Scene scene_;
   EditorSnapshot doc_;
