@@ -64,12 +64,12 @@ fap::Result<Conversion> convertTemplates(const std::string& folder, const face::
     }
     poses.emplace(pose, std::move(set.value()));
   }
-  {
-    PdeSolver solver;  // the surfaces alone, timed
-    solver.solve(neutral.value());
-    for (const auto& [name, set] : poses)
-      solver.solve(set);
-  }
+  // The poses' surfaces, each solved once (the neutral's, on a finer grid for the kd-trees, is the
+  // retargeter's own).
+  PdeSolver solver;
+  std::map<std::string, Surface> surfaces;
+  for (const auto& [name, set] : poses)
+    surfaces.emplace(name, solver.solve(set, 1));
   c.surfaces_ms = msSince(start);
   start = Clock::now();
   c.target = faceTarget(face, rig);
@@ -85,9 +85,7 @@ fap::Result<Conversion> convertTemplates(const std::string& folder, const face::
     e.pose = pose;
     auto it = moved.find(pose);
     if (it == moved.end()) {
-      auto d = retargeter.value().displacements(poses.at(pose));
-      if (!d) return d.error();
-      it = moved.emplace(pose, std::move(d.value())).first;
+      it = moved.emplace(pose, retargeter.value().displacements(surfaces.at(pose))).first;
     }
     e.displacements = it->second;
     std::vector<bool> known;

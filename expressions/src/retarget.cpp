@@ -243,7 +243,10 @@ fap::Result<std::vector<glm::dvec3>> Retargeter::displacements(const CurveSet& e
     return fap::Error{expression.expression, 0, 0,
                       "not an expression of this template: its curves or patches differ"};
   }
-  const Surface s = solver_.solve(expression, 1);
+  return displacements(solver_.solve(expression, 1));
+}
+
+std::vector<glm::dvec3> Retargeter::displacements(const Surface& s) const {
   std::vector<glm::dvec3> out(matches_.size(), glm::dvec3(0.0));
   const glm::dmat3 back = glm::transpose(rotation_) / scale_;
   for (size_t i = 0; i < matches_.size(); ++i) {

@@ -112,7 +112,7 @@ int convert(Args& args) {
     return 1;
   }
   std::printf(
-      "%s: %zu visemes and %zu expressions from %s; surfaces %.1f ms, retargeting %.1f ms;\n"
+      "%s: %zu visemes and %zu expressions from %s; pose surfaces %.1f ms, retargeting %.1f ms;\n"
       "  FAP lines vs retargeted shapes over the mouth region: mean error up to %.4f MW0, "
       "max %.4f MW0\n",
       out->c_str(), visemes.size(), emotions.size(), templates.c_str(), c.value().surfaces_ms,

@@ -24,9 +24,9 @@ struct Conversion {
   std::vector<Match> matches;
   std::vector<std::string> patch_regions;        // the template's region of each patch
   std::vector<ConvertedExpression> expressions;  // index.txt's order: the 15 visemes, then the 7
-  double surfaces_ms = 0;                        // solving every template surface
-  double retarget_ms = 0;                        // alignment, matching and displacements
-  ExpressionSets sets() const;                   // the FAP lines as viseme and emotion sets
+  double surfaces_ms = 0;  // reading the templates and solving the poses' surfaces
+  double retarget_ms = 0;  // the neutral's surface, alignment, matching, displacements, FAP lines
+  ExpressionSets sets() const;  // the FAP lines as viseme and emotion sets
 };
 
 // Reads the templates in `folder` and retargets them onto the face.

@@ -57,6 +57,9 @@ class Retargeter {
   // Per target point, the displacement that expression's motion gives it (face space, metres).
   // The expression must have the neutral's layout.
   fap::Result<std::vector<glm::dvec3>> displacements(const CurveSet& expression);
+  // The same from the expression's surface, already solved (its set must have the neutral's
+  // layout).
+  std::vector<glm::dvec3> displacements(const Surface& expression) const;
 
   const std::vector<Match>& matches() const { return matches_; }
   double scale() const { return scale_; }  // template units per face unit
