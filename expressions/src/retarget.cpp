@@ -211,13 +211,12 @@ fap::Result<Retargeter> Retargeter::create(const CurveSet& neutral, const Retarg
         evaluate(r.neutral_surface_.patches[static_cast<size_t>(m.patch)], m.u, m.v) - p);
   };
   r.matches_.resize(target.points.size());
-  r.aligned_.resize(target.points.size());
   for (size_t i = 0; i < target.points.size(); ++i) {
-    r.aligned_[i] = align(target.points[i]);
+    const glm::dvec3 aligned = align(target.points[i]);
     if (target.groups[i] == RegionGroup::none) continue;
     Match m;
     double dist = 0;
-    nearest(r.aligned_[i], target.groups[i], true, m, dist);
+    nearest(aligned, target.groups[i], true, m, dist);
     if (m.patch < 0) continue;
     m.weight = 1.0 - glm::smoothstep(0.0, 1.0, dist / reach);
     const std::string& region = neutral.patches[static_cast<size_t>(m.patch)].region;
@@ -225,7 +224,7 @@ fap::Result<Retargeter> Retargeter::create(const CurveSet& neutral, const Retarg
       // Toward the eye region's outer loop, blend into the surrounding patch.
       Match around;
       double d2 = 0;
-      nearest(r.aligned_[i], target.groups[i], false, around, d2);
+      nearest(aligned, target.groups[i], false, around, d2);
       if (around.patch >= 0) {
         m.blend_patch = around.patch;
         m.blend_u = around.u;

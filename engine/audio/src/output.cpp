@@ -47,7 +47,6 @@ class Ring : public Output {
     return start;
   }
   int64_t framesConsumed() const override { return consumed_.load(std::memory_order_acquire); }
-  int64_t framesQueued() const override { return written_.load(std::memory_order_acquire); }
   int64_t latencyFrames() const override { return latency_.load(std::memory_order_relaxed); }
   void clear() override {
     written_.store(consumed_.load(std::memory_order_acquire) + margin_, std::memory_order_release);

@@ -128,7 +128,6 @@ class FfmpegSink final : public FrameSink {
       p += n;
       left -= static_cast<size_t>(n);
     }
-    ++frames_;
     return fap::Ok{};
   }
 
@@ -192,6 +191,7 @@ class PngFolderSink final : public FrameSink {
  private:
   PngFolderSink() = default;
   std::string dir_;
+  int64_t frames_ = 0;  // the next frame's number
   VideoFormat format_;
 };
 

@@ -63,15 +63,12 @@ class Retargeter {
 
   const std::vector<Match>& matches() const { return matches_; }
   double scale() const { return scale_; }  // template units per face unit
-  // The aligned (and warped) target points in the template's frame.
-  const std::vector<glm::dvec3>& alignedPoints() const { return aligned_; }
 
  private:
   CurveSet neutral_;
   Surface neutral_surface_;
   PdeSolver solver_;
   std::vector<Match> matches_;
-  std::vector<glm::dvec3> aligned_;
   glm::dmat3 rotation_{1.0};
   double scale_ = 1.0;
 };

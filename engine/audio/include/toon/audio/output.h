@@ -24,8 +24,6 @@ class Output {
 
   // Frames the device has consumed since the stream started (silence included).
   virtual int64_t framesConsumed() const = 0;
-  // The frame after the last queued sample.
-  virtual int64_t framesQueued() const = 0;
   // The device's reported output latency in frames (0 where it reports none).
   virtual int64_t latencyFrames() const = 0;
   // Drops what is queued and not yet played.

@@ -67,7 +67,6 @@ class Renderer {
   void resize(int width, int height);
 
   const RenderOptions& options() const { return options_; }
-  const View& view() const { return view_; }
 
   struct Gl;
 

@@ -37,10 +37,6 @@ class FrameSink {
   virtual fap::Status write(const std::vector<uint8_t>& rgb) = 0;
   // Completes the output (an MP4 appears at its path only now, whole); the path written.
   virtual fap::Result<std::string> finish() = 0;
-  int64_t frames() const { return frames_; }
-
- protected:
-  int64_t frames_ = 0;
 };
 
 // Whether a path names a video file rather than a folder of frames.
