@@ -105,22 +105,15 @@ int say(Args& args) {
                  out->c_str());
   }
   if (out) {
-    // The audio goes in beside the frames: a WAV next to the output while the video is made.
-    const std::string wav = *out + ".audio.wav";
-    if (fap::Status s = audio::writeWav(wav, app::pcm(u)); !s) {
-      std::fprintf(stderr, "%s\n", s.error().text().c_str());
-      return 1;
-    }
+    const audio::Pcm sound = app::pcm(u);
     app::OfflineJob job;
     job.duration = u.seconds();
     job.fps = *fps;
     job.out = *out;
-    job.audio_wav = wav;
+    job.sound = &sound;
     job.render = options;
     job.label = "say";
     auto r = app::renderOffline(*scene, sampler, job);
-    std::error_code ec;
-    std::filesystem::remove(wav, ec);
     if (!r) {
       std::fprintf(stderr, "%s\n", r.error().text().c_str());
       return 1;

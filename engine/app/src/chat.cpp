@@ -215,14 +215,9 @@ int chatHeadless(Conversation& c, std::istream& in, std::FILE* out) {
     job.fps = c.options().fps;
     job.render = c.options().render;
     job.label = "turn";
-    job.audio_wav = job.out + ".wav";
-    if (fap::Status s = audio::writeWav(job.audio_wav, sound); !s) {
-      std::fprintf(stderr, "toonface chat: %s\n", s.error().text().c_str());
-      continue;
-    }
+    job.sound = &sound;
     auto r = renderOffline(
         c.scene(), [&animator](double at) { return anim::frameAt(animator, at); }, job);
-    std::filesystem::remove(job.audio_wav, ec);
     if (!r) {
       std::fprintf(stderr, "toonface chat: %s\n", r.error().text().c_str());
       continue;

@@ -2,6 +2,7 @@
 #include "toon/app/player.h"
 
 #include <cmath>
+#include <filesystem>
 
 #include "toon/face/deform.h"
 #include "toon/render/offscreen.h"
@@ -34,7 +35,19 @@ fap::Result<OfflineResult> renderOffline(const Scene& scene, const Sampler& samp
   }
   auto renderer = render::Renderer::create(scene.face, scene.rig, job.render);
   if (!renderer) return renderer.error();
-  render::VideoFormat format{job.render.width, job.render.height, job.fps, job.audio_wav};
+  // The sound goes to the sink as a WAV beside the output while it is made.
+  const std::string wav = job.sound != nullptr ? job.out + ".audio.wav" : "";
+  struct RemoveAfter {
+    const std::string& path;
+    ~RemoveAfter() {
+      std::error_code ec;
+      if (!path.empty()) std::filesystem::remove(path, ec);
+    }
+  } remove_wav{wav};
+  if (job.sound != nullptr) {
+    if (fap::Status s = audio::writeWav(wav, *job.sound); !s) return s.error();
+  }
+  render::VideoFormat format{job.render.width, job.render.height, job.fps, wav};
   auto sink = render::FrameSink::open(job.out, format);
   if (!sink) return sink.error();
   const auto frames = static_cast<int64_t>(std::llround(job.duration * job.fps));

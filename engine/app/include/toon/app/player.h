@@ -9,6 +9,7 @@
 
 #include "toon/anim/clock.h"
 #include "toon/app/scene.h"
+#include "toon/audio/wav.h"
 #include "toon/fap/frame.h"
 #include "toon/fap/result.h"
 #include "toon/fap/stream.h"
@@ -22,14 +23,14 @@ using Sampler = std::function<fap::Frame(double seconds)>;
 fap::Stream sampledStream(const Sampler& sample, double duration, double fps);
 
 struct OfflineJob {
-  double duration = 1.0;         // seconds
-  double fps = 25.0;             // frames per second: round(duration × fps) frames, k at k / fps
-  std::string out;               // x.mp4 (ffmpeg) or a folder of PNG frames
-  std::string audio_wav;         // muxed into the video, or copied beside the frames
-  render::RenderOptions render;  // size, background
-  std::string label = "render";  // the progress bar's
-  bool current_context = false;  // draw in the GL context current on this thread (a window's)
-                                 // instead of making an offscreen EGL one
+  double duration = 1.0;  // seconds
+  double fps = 25.0;      // frames per second: round(duration × fps) frames, k at k / fps
+  std::string out;        // x.mp4 (ffmpeg) or a folder of PNG frames
+  const audio::Pcm* sound = nullptr;  // muxed into the video, or written beside the frames
+  render::RenderOptions render;       // size, background
+  std::string label = "render";       // the progress bar's
+  bool current_context = false;       // draw in the GL context current on this thread (a window's)
+                                      // instead of making an offscreen EGL one
 };
 
 struct OfflineResult {
