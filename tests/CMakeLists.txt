@@ -76,5 +76,8 @@ set_tests_properties(audio.device PROPERTIES ENVIRONMENT
   "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 add_test(NAME cli.bot COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bot.sh $<TARGET_FILE:toonface>)
 
+# tools/run and tools/test on a machine missing packages (fake dpkg-query, apt-get, sudo, cmake).
+add_test(NAME tools.install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/install.sh ${PROJECT_SOURCE_DIR})
+
 # The sources as .clang-format lays them out.
 add_test(NAME format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format.sh ${PROJECT_SOURCE_DIR})

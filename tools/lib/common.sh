@@ -1,54 +1,155 @@
 # Shared by tools/run and tools/test: install what is missing, configure once, build incrementally.
+# Every way out of here but success prints one line saying what failed and what to do.
 # SPDX-License-Identifier: GPL-3.0-or-later
-set -euo pipefail
+set -eEuo pipefail
+shopt -s inherit_errexit
 
 toon_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+toon_me=tools/$(basename "$0")
 
-toon_say() { printf '%s: %s\n' "$(basename "$0")" "$*" >&2; }
+toon_said=
+toon_say() { printf '%s: %s\n' "$toon_me" "$*" >&2; }
+toon_fail() {
+  toon_say "$*"
+  toon_said=1
+  exit 1
+}
+# A command that fails where no check of ours expected it still says so, with the place: the ERR
+# trap notes the last failing command (functions included, by set -E), the EXIT trap reports it
+# when the script ends non-zero without having said why. (exec replaces the shell, so toonface's
+# own exit codes pass through untouched.)
+toon_failed_at=
+trap 'toon_failed_at="\"$BASH_COMMAND\" at ${BASH_SOURCE[0]##*/}:$LINENO"' ERR
+trap 'toon_rc=$?; if [ "$toon_rc" -ne 0 ] && [ -z "$toon_said" ]; then
+  toon_say "stopped with exit $toon_rc${toon_failed_at:+ after $toon_failed_at failed}; please report it"; fi' EXIT
 
-# Installs the packages of tools/packages.txt that dpkg does not list as installed; does nothing,
-# quickly, when all are there.
-toon_install_missing() {
-  local wanted missing
-  wanted=$(sed -e 's/#.*//' -e '/^[[:space:]]*$/d' "$toon_root/tools/packages.txt")
-  # shellcheck disable=SC2086
-  missing=$(dpkg-query -W -f='${Package} ${db:Status-Abbrev}\n' $wanted 2>/dev/null |
-    awk '$2 != "ii" {print $1}')
-  # Packages dpkg has never heard of are missing too.
+# The packages of tools/packages.txt, one a line.
+toon_wanted_packages() {
+  sed -e 's/#.*//' -e 's/[[:space:]]//g' -e '/^$/d' "$toon_root/tools/packages.txt"
+}
+
+# The wanted packages dpkg does not list as installed ("ii"), one a line. dpkg-query exits 1 for
+# a package it has never heard of: that package is missing, not an error.
+toon_missing_packages() {
+  local p status wanted
+  wanted=$(toon_wanted_packages)
   for p in $wanted; do
-    dpkg-query -W -f='${db:Status-Abbrev}' "$p" >/dev/null 2>&1 || missing="$missing $p"
+    status=$(dpkg-query -W -f='${db:Status-Abbrev}' "$p" 2>/dev/null) || status=
+    [ "${status:0:2}" = ii ] || echo "$p"
   done
-  missing=$(echo $missing | tr ' ' '\n' | sort -u | tr '\n' ' ')
-  [ -z "${missing// /}" ] && return 0
-  toon_say "installing Debian packages: $missing"
-  local sudo=()
-  if [ "$(id -u)" != 0 ]; then
-    command -v sudo >/dev/null || { toon_say "need root or sudo to install: $missing"; exit 1; }
-    sudo=(sudo)
-  fi
-  export DEBIAN_FRONTEND=noninteractive
-  # shellcheck disable=SC2086
-  if ! "${sudo[@]}" apt-get install -y --no-install-recommends $missing >&2; then
-    "${sudo[@]}" apt-get update >&2
-    # shellcheck disable=SC2086
-    "${sudo[@]}" apt-get install -y --no-install-recommends $missing >&2
+}
+
+# toon_apt ARGS...: apt-get as root (through sudo when not root), never interactive and never
+# reading the standard input that the chat reads afterwards.
+toon_apt() {
+  if [ "$(id -u)" = 0 ]; then
+    DEBIAN_FRONTEND=noninteractive apt-get "$@" </dev/null
+  else
+    sudo env DEBIAN_FRONTEND=noninteractive apt-get "$@" </dev/null
   fi
 }
 
-# toon_build PRESET: configures the preset's build folder the first time, then builds what changed.
+# toon_apt_plan PACKAGES...: prints apt's own summary of installing them ("N newly installed",
+# "Need to get", "additional disk space") without installing; fails, with apt's error on stderr,
+# when apt cannot plan it (a package it does not know, empty package lists).
+toon_apt_plan() {
+  local out status=0
+  out=$(toon_apt install --no-install-recommends --assume-no "$@" 2>&1) || status=$?
+  # --assume-no answers the prompt with "no": apt prints the summary, "Abort." and exits 1.
+  if [ "$status" -eq 0 ] || { [ "$status" -eq 1 ] && grep -q '^Abort\.$' <<<"$out"; }; then
+    echo "$out"
+    return 0
+  fi
+  { grep '^E: ' <<<"$out" || echo "$out"; } | head -1 >&2
+  return 1
+}
+
+# toon_install_missing: installs the wanted packages that are missing; does nothing, quickly,
+# when all are there. Says first how many and how big.
+toon_install_missing() {
+  local missing count plan summary
+  missing=$(toon_missing_packages | tr '\n' ' ')
+  missing=${missing% }
+  [ -n "$missing" ] || return 0
+  count=$(wc -w <<<"$missing")
+  if [ "$(id -u)" != 0 ] && ! command -v sudo >/dev/null 2>&1; then
+    toon_fail "$count Debian packages are missing and installing them needs root; run as root, or install sudo, or as root: apt-get install $missing"
+  fi
+  if [ "$(id -u)" != 0 ]; then
+    toon_say "installing $count Debian packages needs root: sudo may ask for your password"
+  fi
+  # Fresh machines (and containers) often have empty or stale package lists: update once when
+  # apt cannot plan the install.
+  if ! plan=$(toon_apt_plan $missing 2>/dev/null); then
+    toon_say "updating the package lists (apt-get update)"
+    toon_apt update -q >/dev/null 2>"$toon_apt_log" ||
+      toon_fail "apt-get update failed: $(toon_last_error "$toon_apt_log"); check the network and /etc/apt/sources.list, then run $toon_me again"
+    plan=$(toon_apt_plan $missing 2>"$toon_apt_log") ||
+      toon_fail "apt cannot install the packages: $(toon_last_error "$toon_apt_log"); tools/packages.txt names Debian 12 (bookworm) packages"
+  fi
+  summary=$(toon_plan_summary "$plan")
+  toon_say "installing $count Debian packages from tools/packages.txt${summary:+ ($summary)}: $missing"
+  toon_apt install -y -q --no-install-recommends $missing >"$toon_apt_log" 2>&1 ||
+    toon_fail "apt-get install failed: $(toon_last_error "$toon_apt_log"); the whole log is $toon_apt_log"
+  toon_say "installed $count packages"
+}
+toon_apt_log=${TMPDIR:-/tmp}/toonface-apt.log
+
+# toon_last_error LOG: the last line of apt's log that says what went wrong.
+toon_last_error() {
+  local line
+  line=$(grep '^E: \|^W: \|[Ee]rror' "$1" 2>/dev/null | tail -1) || true
+  [ -n "$line" ] || line=$(grep -v '^[[:space:]]*$' "$1" 2>/dev/null | tail -1) || true
+  echo "${line:-no output}"
+}
+
+# toon_plan_summary APT_OUTPUT: "with 215 more they need; about 310 MB to download, 1,2 GB of disk".
+toon_plan_summary() {
+  local newly download disk
+  newly=$(sed -n 's/^.* \([0-9]\+\) newly installed.*$/\1/p' <<<"$1" | head -1)
+  download=$(sed -n 's/^Need to get \([^ ]* [kMG]\?B\).*$/\1/p' <<<"$1" | sed 's#/.*##' | head -1)
+  disk=$(sed -n 's/^After this operation, \([^ ]* [kMG]\?B\) of additional.*$/\1/p' <<<"$1" | head -1)
+  local parts=()
+  [ -n "$newly" ] && parts+=("$newly with what they need")
+  [ -n "$download" ] && parts+=("about $download to download")
+  [ -n "$disk" ] && parts+=("$disk of disk")
+  local IFS=,
+  echo "${parts[*]}" | sed 's/,/, /g'
+}
+
+# toon_build PRESET [TARGET]: configures the preset's build folder the first time, then builds
+# what changed (everything, or TARGET and what it needs). The caller's working directory is kept.
 toon_build() {
-  local preset=$1 dir
+  local preset=$1 target=${2:-} dir here=$PWD status=0
   case "$preset" in
     release) dir=build ;;
     *) dir=build-$preset ;;
   esac
   cd "$toon_root"
   if [ ! -f "$dir/build.ninja" ]; then
-    cmake --preset "$preset" >&2
+    toon_say "first build of '$preset' in $dir/${target:+ (only $target)}: about $(toon_build_minutes "$preset" "$target") minutes on $(nproc) cores; later runs rebuild only what changed"
+    mkdir -p "$dir"
+    cmake --preset "$preset" >"$dir/configure.log" 2>&1 ||
+      toon_fail "cmake could not configure the build: $(grep -m1 -A3 'CMake Error' "$dir/configure.log" | tail -n +2 | tr -s ' \n' ' ')(the whole log: $dir/configure.log)"
   fi
-  # Quiet when there is nothing to do, so tools/run's output is the program's own.
-  local status=0
-  cmake --build --preset "$preset" -- -j"$(nproc)" 2>&1 |
-    { grep -v '^ninja: no work to do\.$' || true; } >&2 || status=$?
-  [ "$status" -eq 0 ] || { toon_say "the build failed"; exit 1; }
+  # ninja's progress goes through line by line as it comes, also into a pipe; "no work to do" is
+  # dropped so that a run with nothing to build prints only the program's own output.
+  cmake --build --preset "$preset" ${target:+--target "$target"} -- -j"$(nproc)" 2>&1 |
+    { grep --line-buffered -v '^ninja: no work to do\.$' || true; } >&2 || status=$?
+  [ "$status" -eq 0 ] ||
+    toon_fail "the build failed (the compiler's message is above); after a change of compiler or packages, remove $dir/ and run $toon_me again"
+  cd "$here"
+}
+
+# Measured on a 2-core machine of the kind CI uses (README, "First run"): toonface alone about 2.5
+# minutes, the whole release build with the tests about 4, the sanitizer build about 7.
+toon_build_minutes() {
+  local minutes
+  case "$1:${2:+t}" in
+    release:t) minutes=3 ;;
+    asan:*) minutes=7 ;;
+    *) minutes=4 ;;
+  esac
+  # Scaled for the cores there are (the numbers above are for 2).
+  echo $(((minutes * 2 + $(nproc) - 1) / $(nproc)))
 }
