@@ -11,5 +11,6 @@ toon_module(fap SOURCES
   src/file_io.cpp
   src/frame.cpp
   src/result.cpp
+  src/stream_stats.cpp
   src/text_reader.cpp
   src/viseme.cpp)

@@ -74,6 +74,18 @@ add_test(NAME audio.device COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/audio.sh
   $<TARGET_FILE:toon_tests>)
 set_tests_properties(audio.device PROPERTIES ENVIRONMENT
   "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+# Every command's --help names what it takes; the conventions of the command line.
+add_test(NAME cli.help COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/help.sh $<TARGET_FILE:toonface>
+  ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.conventions COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/conventions.sh
+  $<TARGET_FILE:toonface> ${PROJECT_SOURCE_DIR}/../shared)
+set_tests_properties(cli.help cli.conventions PROPERTIES ENVIRONMENT
+  "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+# Every line of the README's tour.
+add_test(NAME cli.readme COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme.sh $<TARGET_FILE:toonface>
+  ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.readme PROPERTIES TIMEOUT 1200 ENVIRONMENT
+  "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 add_test(NAME cli.bot COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bot.sh $<TARGET_FILE:toonface>)
 
 # tools/run and tools/test on a machine missing packages (fake dpkg-query, apt-get, sudo, cmake).

@@ -10,6 +10,7 @@ toon_module(app SOURCES
   src/editor_window.cpp
   src/player.cpp
   src/scene.cpp
+  src/take.cpp
   src/talk.cpp
   PUBLIC_DEPS toon::anim toon::expr toon::face toon::render toon::speech toon::audio
   toon::dialog

@@ -27,7 +27,7 @@ key 0 = 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 
 key 0.5 open.expr
 key 1 = 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0
 ANIM
-"$toonface" play "$work/a.anim" --fps 10 --size 64x64 --mood joy --idle --out "$work/frames" >/dev/null
+"$toonface" play "$work/a.anim" --fps 10 --size 64x64 --mood joy --idle --out "$work/frames/" >/dev/null
 [ "$(ls "$work/frames" | grep -c '^frame_.*\.png$')" = 12 ] || fail "a.anim gave $(ls "$work/frames" | wc -l) frames, not 12"
 cmp -s "$work/frames/frame_00000.png" "$work/frames/frame_00006.png" && fail "the animation does not move"
 

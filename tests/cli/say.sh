@@ -34,7 +34,7 @@ ls "$work" | grep >/dev/null 'audio.wav\|\.part' && fail "temporary files were l
 "$toonface" fap info "$work/s.fap" | grep -Eq 'open_jaw .*max +[1-9][0-9]{2}' || fail "the jaw does not open in s.fap"
 
 # A folder: PNG frames and the audio beside them.
-"$toonface" say "Hi." --size 64x64 --out "$work/dir" >/dev/null
+"$toonface" say "Hi." --size 64x64 --out "$work/dir/" >/dev/null
 [ -s "$work/dir/audio.wav" ] && [ -s "$work/dir/frame_00000.png" ] || fail "say into a folder"
 
 # A voice that is not there falls back and says so.

@@ -1,27 +1,41 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "args.h"
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace toon::cli {
 
 Args::Args(std::string program, std::vector<std::string> words)
     : program_(std::move(program)), words_(std::move(words)) {}
 
+size_t Args::optionEnd() const {
+  for (size_t i = 0; i < words_.size(); ++i) {
+    if (words_[i] == "--") return i;
+  }
+  return words_.size();
+}
+
 std::optional<std::string> Args::shift() {
-  for (auto it = words_.begin(); it != words_.end(); ++it) {
-    if (it->size() > 1 && (*it)[0] == '-' && *it != "--") continue;
-    std::string word = std::move(*it);
-    words_.erase(it);
+  const size_t end = optionEnd();
+  for (size_t i = 0; i < words_.size(); ++i) {
+    if (i == end) continue;  // the `--` itself
+    const std::string& w = words_[i];
+    if (i < end && w.size() > 1 && w[0] == '-') continue;
+    std::string word = std::move(words_[i]);
+    words_.erase(words_.begin() + static_cast<std::ptrdiff_t>(i));
     return word;
   }
   return std::nullopt;
 }
 
 bool Args::flag(std::string_view name) {
-  for (auto it = words_.begin(); it != words_.end(); ++it) {
-    if (*it == name) {
-      words_.erase(it);
+  const size_t end = optionEnd();
+  for (size_t i = 0; i < end; ++i) {
+    if (words_[i] == name) {
+      words_.erase(words_.begin() + static_cast<std::ptrdiff_t>(i));
       return true;
     }
   }
@@ -29,25 +43,68 @@ bool Args::flag(std::string_view name) {
 }
 
 std::optional<std::string> Args::option(std::string_view name) {
-  for (auto it = words_.begin(); it != words_.end(); ++it) {
-    if (*it == name) {
-      if (it + 1 == words_.end()) {
+  const size_t end = optionEnd();
+  for (size_t i = 0; i < end; ++i) {
+    const std::string& w = words_[i];
+    const auto at = words_.begin() + static_cast<std::ptrdiff_t>(i);
+    if (w == name) {
+      if (i + 1 >= end) {
         errors_.push_back(std::string(name) + " needs a value");
-        words_.erase(it);
+        words_.erase(at);
         return std::nullopt;
       }
-      std::string value = std::move(*(it + 1));
-      words_.erase(it, it + 2);
+      std::string value = std::move(words_[i + 1]);
+      words_.erase(at, at + 2);
       return value;
     }
-    if (it->size() > name.size() && it->compare(0, name.size(), name) == 0 &&
-        (*it)[name.size()] == '=') {
-      std::string value = it->substr(name.size() + 1);
-      words_.erase(it);
+    if (w.size() > name.size() && w.compare(0, name.size(), name) == 0 && w[name.size()] == '=') {
+      std::string value = w.substr(name.size() + 1);
+      words_.erase(at);
       return value;
     }
   }
   return std::nullopt;
+}
+
+namespace {
+
+std::string rangeText(double lo, double hi) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g..%g", lo, hi);
+  return buf;
+}
+
+}  // namespace
+
+std::optional<double> Args::number(std::string_view name, double lo, double hi, double fallback) {
+  const std::optional<std::string> text = option(name);
+  if (!text) return fallback;
+  char* end = nullptr;
+  const double v = std::strtod(text->c_str(), &end);
+  if (text->empty() || end != text->c_str() + text->size() || !std::isfinite(v) || v < lo ||
+      v > hi) {
+    errors_.push_back(std::string(name) + " must be a number in " + rangeText(lo, hi) + " (not '" +
+                      *text + "')");
+    return std::nullopt;
+  }
+  return v;
+}
+
+std::optional<int64_t> Args::integer(std::string_view name, int64_t lo, int64_t hi,
+                                     int64_t fallback) {
+  const std::optional<std::string> text = option(name);
+  if (!text) return fallback;
+  int64_t v = 0;
+  const char* first = text->data();
+  const char* last = first + text->size();
+  const auto [ptr, ec] = std::from_chars(first, last, v);
+  if (text->empty() || ec != std::errc{} || ptr != last || v < lo || v > hi) {
+    errors_.push_back(std::string(name) + " must be a whole number in " +
+                      rangeText(static_cast<double>(lo), static_cast<double>(hi)) + " (not '" +
+                      *text + "')");
+    return std::nullopt;
+  }
+  return v;
 }
 
 std::vector<std::string> Args::rest() {
@@ -58,19 +115,31 @@ std::vector<std::string> Args::rest() {
 }
 
 bool Args::wantsHelp() const {
-  for (const std::string& w : words_) {
-    if (w == "-h" || w == "--help") return true;
+  const size_t end = optionEnd();
+  for (size_t i = 0; i < end; ++i) {
+    if (words_[i] == "-h" || words_[i] == "--help") return true;
   }
   return false;
 }
 
 bool Args::finish() {
-  for (const std::string& w : words_) {
-    if (w.size() > 1 && w[0] == '-') errors_.push_back("unknown option " + w + " (see --help)");
+  const size_t end = optionEnd();
+  for (size_t i = 0; i < words_.size(); ++i) {
+    const std::string& w = words_[i];
+    if (i == end) continue;
+    if (i < end && w.size() > 1 && w[0] == '-') {
+      errors_.push_back("unknown option " + w + " (see --help)");
+    } else {
+      errors_.push_back("unexpected word '" + w +
+                        "' (a text with spaces goes in quotes: \"like this\"; see --help)");
+    }
   }
+  words_.clear();
   for (const std::string& e : errors_)
     std::fprintf(stderr, "%s: %s\n", program_.c_str(), e.c_str());
-  return errors_.empty();
+  const bool ok = errors_.empty();
+  errors_.clear();
+  return ok;
 }
 
 int usageError(const Args& args, std::string_view message) {
@@ -79,9 +148,16 @@ int usageError(const Args& args, std::string_view message) {
   return 2;
 }
 
-}  // namespace toon::cli
+GlobalOptions& globalOptions() {
+  static GlobalOptions options;
+  return options;
+}
 
-namespace toon::cli {
+void notice(const Args& args, std::string_view message) {
+  if (globalOptions().quiet) return;
+  std::fprintf(stderr, "%s: %.*s\n", args.program().c_str(), static_cast<int>(message.size()),
+               message.data());
+}
 
 int runVerb(Args& args, std::initializer_list<Verb> verbs, std::string_view help) {
   std::string names;

@@ -37,10 +37,10 @@ constexpr const char* kScript[] = {"hello",
 
 int benchChat(Args& args) {
   const SceneArgs scene_args = takeSceneArgs(args);
-  const std::optional<std::string> rounds_text = args.option("--rounds");
+  const std::optional<int64_t> rounds_opt = args.integer("--rounds", 1, 1000, 3);
   const bool device = args.flag("--device");
   if (!args.finish()) return 2;
-  const int rounds = rounds_text ? std::atoi(rounds_text->c_str()) : 3;
+  const int rounds = static_cast<int>(*rounds_opt);
   if (rounds < 1) return usageError(args, "--rounds must be at least 1");
   app::ChatOptions o;
   o.face = scene_args.face;

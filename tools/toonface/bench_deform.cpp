@@ -14,12 +14,12 @@
 namespace toon::cli {
 
 int benchDeform(Args& args) {
-  const std::optional<std::string> frames_text = args.option("--frames");
+  const std::optional<int64_t> frames_opt = args.integer("--frames", 1, 1000000, 300);
   std::vector<std::string> faces;
   while (std::optional<std::string> f = args.option("--face"))
     faces.push_back(*f);
   if (!args.finish()) return 2;
-  const int frames = frames_text ? std::atoi(frames_text->c_str()) : 300;
+  const int frames = static_cast<int>(*frames_opt);
   if (frames < 1) return usageError(args, "--frames must be at least 1");
   if (faces.empty()) faces = bundledFacePaths();
 

@@ -48,11 +48,11 @@ std::string generatedText(size_t bytes) {
 }  // namespace
 
 int benchFap(Args& args) {
-  const std::optional<std::string> mb_text = args.option("--mb");
-  const std::optional<std::string> runs_text = args.option("--runs");
+  const std::optional<double> mb_opt = args.number("--mb", 0.01, 4096, 100.0);
+  const std::optional<int64_t> runs_opt = args.integer("--runs", 1, 1000, 3);
   if (!args.finish()) return 2;
-  const double mb = mb_text ? std::atof(mb_text->c_str()) : 100.0;
-  const int runs = runs_text ? std::atoi(runs_text->c_str()) : 3;
+  const double mb = *mb_opt;
+  const int runs = static_cast<int>(*runs_opt);
   if (!(mb > 0.0) || mb > 4096.0 || runs < 1) {
     return usageError(args, "--mb must be 0..4096 and --runs at least 1");
   }

@@ -15,9 +15,9 @@ namespace toon::cli {
 
 int benchRender(Args& args) {
   const SceneArgs scene_args = takeSceneArgs(args);
-  const std::optional<std::string> frames_text = args.option("--frames");
+  const std::optional<int64_t> frames_opt = args.integer("--frames", 1, 100000, 60);
   if (!args.finish()) return 2;
-  const int frames = frames_text ? std::atoi(frames_text->c_str()) : 60;
+  const int frames = static_cast<int>(*frames_opt);
   if (frames < 1) return usageError(args, "--frames must be at least 1");
   std::optional<app::Scene> scene = loadSceneOrSay(scene_args);
   if (!scene) return 1;

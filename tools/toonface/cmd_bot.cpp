@@ -6,6 +6,7 @@
 
 #include "command.h"
 #include "data_dir.h"
+#include "json.h"
 #include "toon/dialog/bot.h"
 
 namespace toon::cli {
@@ -17,24 +18,51 @@ constexpr std::string_view kHelp =
     "                                        the mood, when a reply has one, as [mood: joy 0.8]\n"
     "                                        on stderr (the bundled bot when no --bot)\n"
     "  toonface bot --check DIR|FILE...       load bots and report files, categories, duplicate\n"
-    "                                        paths and errors (file:line); exit 1 on errors\n";
+    "                                        paths, errors and warnings (file:line); exit 1 on\n"
+    "                                        errors (a file lost), 0 on warnings alone (a\n"
+    "                                        category skipped); --duplicates lists the paths\n";
 
 int check(const std::vector<std::string>& paths, bool verbose) {
   int failed = 0;
-  for (const std::string& path : paths) {
+  const bool json = globalOptions().json;
+  if (json) std::printf("[");
+  for (size_t i = 0; i < paths.size(); ++i) {
+    const std::string& path = paths[i];
     dialog::Bot bot;
     const dialog::LoadReport r = bot.load(path);
-    std::printf(
-        "%s: %zu files, %zu categories (%zu in the graph), %zu duplicate paths, %zu problems\n",
-        path.c_str(), r.files, r.categories, bot.categoryCount(), r.duplicates, r.problems.size());
+    size_t errors = 0;
     for (const dialog::LoadProblem& p : r.problems)
-      std::printf("  %s\n", p.text().c_str());
+      errors += p.warning ? 0 : 1;
+    failed += errors > 0 ? 1 : 0;
+    if (json) {
+      std::printf(
+          "%s\n {\"bot\": %s, \"files\": %zu, \"categories\": %zu, \"in_graph\": %zu, "
+          "\"duplicates\": %zu, \"errors\": %zu, \"warnings\": %zu, \"problems\": [",
+          i == 0 ? "" : ",", jsonString(path).c_str(), r.files, r.categories, bot.categoryCount(),
+          r.duplicates, errors, r.problems.size() - errors);
+      const char* sep = "";
+      for (const dialog::LoadProblem& p : r.problems) {
+        std::printf("%s\n  {\"file\": %s, \"line\": %d, \"warning\": %s, \"message\": %s}", sep,
+                    jsonString(p.file).c_str(), p.line, p.warning ? "true" : "false",
+                    jsonString(p.message).c_str());
+        sep = ",";
+      }
+      std::printf("]}");
+      continue;
+    }
+    std::printf(
+        "%s: %zu files, %zu categories (%zu in the graph), %zu duplicate paths, %zu errors, %zu "
+        "warnings\n",
+        path.c_str(), r.files, r.categories, bot.categoryCount(), r.duplicates, errors,
+        r.problems.size() - errors);
+    for (const dialog::LoadProblem& p : r.problems)
+      std::printf("  %s%s\n", p.warning ? "warning: " : "", p.text().c_str());
     if (verbose) {
       for (const std::string& d : r.duplicate_paths)
         std::printf("  duplicate: %s\n", d.c_str());
     }
-    failed += r.problems.empty() ? 0 : 1;
   }
+  if (json) std::printf("\n]\n");
   return failed > 0 ? 1 : 0;
 }
 
@@ -46,9 +74,9 @@ int run(Args& args) {
   const bool checking = args.flag("--check");
   const bool verbose = args.flag("--duplicates");
   const std::optional<std::string> dir = args.option("--bot");
-  const std::optional<std::string> seed = args.option("--seed");
+  const std::optional<int64_t> seed = args.integer("--seed", 0, UINT32_MAX, 0);
   std::vector<std::string> rest = args.rest();
-  if (!args.finish()) return 2;
+  if (!args.finish() || !seed) return 2;
   if (checking) {
     if (dir) rest.push_back(*dir);
     if (rest.empty()) rest.push_back(bundledBotPath());
@@ -56,7 +84,7 @@ int run(Args& args) {
   }
   if (!rest.empty()) return usageError(args, "unexpected " + rest[0] + " (see --help)");
   dialog::Options options;
-  if (seed) options.seed = static_cast<uint32_t>(std::strtoul(seed->c_str(), nullptr, 10));
+  options.seed = static_cast<uint32_t>(*seed);
   dialog::Bot bot(options);
   const std::string path = dir.value_or(bundledBotPath());
   const dialog::LoadReport r = bot.load(path);

@@ -37,15 +37,15 @@ int run(Args& args) {
   o.voice.voice = args.option("--voice").value_or("en-us");
   o.log = args.option("--log").value_or("");
   o.out_dir = args.option("--out").value_or("toonface-out");
-  const std::optional<std::string> seed = args.option("--seed");
+  const std::optional<int64_t> seed = args.integer("--seed", 0, UINT32_MAX, 0);
   const std::optional<double> fps = fpsOption(args);
   const bool headless_flag = args.flag("--headless");
   o.null_audio = args.flag("--null-audio");
   if (!args.finish()) return 2;
-  if (!args.rest().empty()) return usageError(args, "unexpected " + args.rest()[0]);
   if (!fps) return usageError(args, "--fps must be a number above 0 and at most 1000");
   o.fps = *fps;
-  if (seed) o.seed = static_cast<uint32_t>(std::strtoul(seed->c_str(), nullptr, 10));
+  if (!seed) return 2;
+  o.seed = static_cast<uint32_t>(*seed);
   o.render.width = 480;
   o.render.height = 360;
   if (!applySize(args, scene_args, o.render)) return 2;

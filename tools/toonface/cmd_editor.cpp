@@ -5,6 +5,7 @@
 #include "command.h"
 #include "scene_arg.h"
 #include "toon/app/editor_window.h"
+#include "toon/render/window.h"
 
 namespace toon::cli {
 namespace {
@@ -28,6 +29,18 @@ int run(Args& args) {
   const SceneArgs scene_args = takeSceneArgs(args);
   const std::string script = args.option("--script").value_or("");
   if (!args.finish()) return 2;
+  if (scene_args.size || scene_args.background) {
+    return usageError(args,
+                      "the window sets the size and colours; --size and --background are "
+                      "for pictures and videos");
+  }
+  if (!render::displayAvailable()) {
+    std::fprintf(stderr,
+                 "%s: needs a display, and there is none (DISPLAY is not set); on a virtual one: "
+                 "xvfb-run -a tools/run editor\n",
+                 args.program().c_str());
+    return 1;
+  }
   auto editor = app::Editor::open(scene_args.face, scene_args.sets);
   if (!editor) {
     std::fprintf(stderr, "%s\n(the bundled faces: toonface face list)\n",

@@ -5,6 +5,7 @@
 
 #include "command.h"
 #include "data_dir.h"
+#include "json.h"
 #include "toon/face/face_check.h"
 #include "toon/face/face_edit.h"
 #include "toon/face/gltf_io.h"
@@ -46,19 +47,67 @@ const char* motionName(face::ObjectMotion m) {
   return "?";
 }
 
+// face check's report of one face as a JSON object.
+void printReportJson(const std::string& path, const face::FaceReport& r) {
+  std::printf("{\"face\": %s, \"animatable\": %s, \"feature_points\": %zu, \"missing\": [",
+              jsonString(path).c_str(), r.animatable() ? "true" : "false", r.present.size());
+  const char* sep = "";
+  for (auto id : r.missing) {
+    std::printf("%s%s", sep, jsonString(fap::featurePointName(id)).c_str());
+    sep = ", ";
+  }
+  std::printf(
+      "],\n  \"fapu\": {\"IRISD0\": %.6g, \"ES0\": %.6g, \"ENS0\": %.6g, \"MNS0\": %.6g, "
+      "\"MW0\": %.6g},\n  \"objects\": [",
+      r.units.irisd0, r.units.es0, r.units.ens0, r.units.mns0, r.units.mw0);
+  sep = "";
+  for (const face::ObjectReport& o : r.objects) {
+    const std::string_view kind =
+        o.kind == face::ObjectKind::extra ? "extra" : face::objectKindName(o.kind);
+    std::printf(
+        "%s\n   {\"name\": %s, \"kind\": %s, \"motion\": \"%s\", \"vertices\": %zu, "
+        "\"triangles\": %zu, \"inside\": %zu, \"faded\": %zu, \"still\": %zu}",
+        sep, jsonString(o.name).c_str(), jsonString(kind).c_str(), motionName(o.motion), o.vertices,
+        o.triangles, o.inside, o.faded, o.still);
+    sep = ",";
+  }
+  std::printf("],\n  \"problems\": [");
+  sep = "";
+  for (const std::string& p : r.problems) {
+    std::printf("%s%s", sep, jsonString(p).c_str());
+    sep = ", ";
+  }
+  std::printf("]}");
+}
+
 int check(Args& args) {
   std::vector<std::string> paths = args.rest();
   if (!args.finish()) return 2;
   if (paths.empty()) paths = bundledFacePaths();
   int failed = 0;
-  for (const std::string& path : paths) {
+  const bool json = globalOptions().json;
+  if (json) std::printf("[");
+  for (size_t i = 0; i < paths.size(); ++i) {
+    const std::string& path = paths[i];
+    if (json) std::printf("%s\n ", i == 0 ? "" : ",");
     auto face = face::loadFace(path);
     if (!face) {
-      std::printf("%s\n", face.error().text().c_str());
+      if (json) {
+        const fap::Error& e = face.error();
+        std::printf("{\"face\": %s, \"animatable\": false, \"error\": %s}",
+                    jsonString(path).c_str(), jsonString(e.text()).c_str());
+      } else {
+        std::printf("%s\n", face.error().text().c_str());
+      }
       ++failed;
       continue;
     }
     const face::FaceReport r = face::checkFace(face.value());
+    if (json) {
+      printReportJson(path, r);
+      failed += r.animatable() ? 0 : 1;
+      continue;
+    }
     std::printf("%s: %zu objects, %zu of 84 feature points\n", path.c_str(), r.objects.size(),
                 r.present.size());
     std::printf("  %-16s %-13s %-10s %8s %9s %7s %7s %7s\n", "object", "kind", "motion", "vertices",
@@ -90,6 +139,7 @@ int check(Args& args) {
       ++failed;
     }
   }
+  if (json) std::printf("\n]\n");
   return failed > 0 ? 1 : 0;
 }
 

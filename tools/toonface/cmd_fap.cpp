@@ -1,15 +1,14 @@
 // toonface fap: info, check, convert and table.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include <algorithm>
 #include <array>
 #include <cstdio>
-#include <limits>
-#include <map>
 
 #include "command.h"
+#include "json.h"
 #include "load_stream.h"
 #include "scene_arg.h"
 #include "toon/fap/fap_table.h"
+#include "toon/fap/stream_stats.h"
 
 namespace toon::cli {
 namespace {
@@ -19,34 +18,30 @@ constexpr std::string_view kHelp =
     "  toonface fap info FILE              frame rate, frames, duration, the FAPs used with their\n"
     "                                      range, and the visemes and expressions shown\n"
     "  toonface fap check FILE...          'FILE: ok' or the error for each; exit 1 if any failed\n"
-    "  toonface fap convert IN OUT [--fps N] [--name NAME]\n"
+    "  toonface fap convert IN OUT [--fps N] [--name NAME] [--to fap|expr]\n"
     "                                      convert between .fap and .expr (one line per frame);\n"
-    "                                      --fps sets the rate of frames read from .expr (25)\n"
+    "                                      --fps sets the rate of frames read from .expr (25);\n"
+    "                                      - for IN reads standard input (its format from its\n"
+    "                                      content), - for OUT writes standard output (the other\n"
+    "                                      format, or --to)\n"
     "  toonface fap table                  the 68 FAPs: number, name, unit, U/B, direction, "
     "group,\n"
     "                                      feature point\n"
     "\n"
     "Formats: .fap is the MPEG-4 ASCII FAP format (Xface and Greta dialects accepted); .expr "
     "holds\n"
-    "expression lines, 68 integers per line. See docs/formats.md.\n";
+    "expression lines, 68 integers per line. See docs/formats.md. FILE may be - (standard input);\n"
+    "--json prints info and check as JSON.\n";
 
 void printError(const fap::Error& e) {
   std::fprintf(stderr, "%s\n", e.text().c_str());
 }
 
-int info(Args& args) {
-  std::optional<std::string> path = args.shift();
-  if (!args.finish()) return 2;
-  if (!path) return usageError(args, "needs a FILE (see --help)");
-  auto loaded = loadStream(*path);
-  if (!loaded) {
-    printError(loaded.error());
-    return 1;
-  }
-  const fap::Stream& s = loaded.value();
-  const bool is_fap = streamFormat(*path) == StreamFormat::fap;
-  std::printf("file:      %s\n", path->c_str());
-  if (is_fap) {
+// fap info as text.
+void printInfo(const std::string& path, const LoadedStream& loaded, const fap::StreamStats& st) {
+  const fap::Stream& s = loaded.stream;
+  std::printf("file:      %s\n", path.c_str());
+  if (loaded.format == StreamFormat::fap) {
     std::printf("format:    MPEG-4 ASCII FAP, version %s, name %s\n", s.version.c_str(),
                 s.name.c_str());
     std::printf("fps:       %g\n", s.fps);
@@ -55,61 +50,95 @@ int info(Args& args) {
   }
   std::printf("frames:    %zu\n", s.frames.size());
   std::printf("duration:  %.3f s\n", fap::duration(s));
-
-  // A FAP is used where some frame sends it.
-  struct Range {
-    int32_t min = std::numeric_limits<int32_t>::max();
-    int32_t max = std::numeric_limits<int32_t>::min();
-    size_t frames = 0;
-  };
-  std::array<Range, fap::kFapCount> range{};
-  std::array<size_t, fap::kVisemeCount> viseme_frames{};
-  std::array<size_t, fap::kExpressionCount> expression_frames{};
-  for (const fap::Frame& f : s.frames) {
-    for (size_t i = 2; i < fap::kFapCount; ++i) {
-      if (!f.mask[i]) continue;
-      range[i].min = std::min(range[i].min, f.values[i]);
-      range[i].max = std::max(range[i].max, f.values[i]);
-      ++range[i].frames;
-    }
-    // Visemes and expressions count where they show with some weight.
-    if (f.viseme.blend > 0) ++viseme_frames[f.viseme.select1];
-    if (f.viseme.blend < fap::kBlendMax) ++viseme_frames[f.viseme.select2];
-    if (f.expression.intensity1 > 0) ++expression_frames[f.expression.select1];
-    if (f.expression.intensity2 > 0) ++expression_frames[f.expression.select2];
-  }
-  int used = 0;
-  for (size_t i = 2; i < fap::kFapCount; ++i)
-    used += range[i].frames > 0;
-  std::printf("FAPs used: %d low-level\n", used);
+  std::printf("FAPs used: %d low-level\n", st.low_level_used);
   const auto table = fap::fapTable();
   for (size_t i = 2; i < fap::kFapCount; ++i) {
-    if (range[i].frames == 0) continue;
+    if (st.faps[i].frames == 0) continue;
     const fap::FapInfo& row = table[i];
     std::printf("  %2zu %-22.*s %-5.*s min %7d  max %7d  (sent in %zu frames)\n", i + 1,
                 static_cast<int>(row.name.size()), row.name.data(),
                 static_cast<int>(fap::fapuName(row.unit).size()), fap::fapuName(row.unit).data(),
-                range[i].min, range[i].max, range[i].frames);
+                st.faps[i].min, st.faps[i].max, st.faps[i].frames);
   }
   std::printf("visemes:  ");
   bool any = false;
   for (size_t v = 1; v < fap::kVisemeCount; ++v) {
-    if (viseme_frames[v] == 0) continue;
+    if (st.viseme_frames[v] == 0) continue;
     const auto name = fap::visemeTable()[v].name;
-    std::printf(" %.*s (%zu frames)", static_cast<int>(name.size()), name.data(), viseme_frames[v]);
+    std::printf(" %.*s (%zu frames)", static_cast<int>(name.size()), name.data(),
+                st.viseme_frames[v]);
     any = true;
   }
   std::printf("%s\n", any ? "" : " none");
   std::printf("expressions:");
   any = false;
   for (size_t e = 1; e < fap::kExpressionCount; ++e) {
-    if (expression_frames[e] == 0) continue;
+    if (st.expression_frames[e] == 0) continue;
     const auto name = fap::expressionTable()[e].name;
     std::printf(" %.*s (%zu frames)", static_cast<int>(name.size()), name.data(),
-                expression_frames[e]);
+                st.expression_frames[e]);
     any = true;
   }
   std::printf("%s\n", any ? "" : " none");
+}
+
+// fap info as one JSON object.
+void printInfoJson(const std::string& path, const LoadedStream& loaded,
+                   const fap::StreamStats& st) {
+  const fap::Stream& s = loaded.stream;
+  const bool is_fap = loaded.format == StreamFormat::fap;
+  std::printf(
+      "{\"file\": %s, \"format\": \"%s\", \"version\": %s, \"name\": %s, \"fps\": %g, "
+      "\"frames\": %zu, \"duration\": %.3f,\n \"faps\": [",
+      jsonString(path).c_str(), is_fap ? "fap" : "expr",
+      jsonString(is_fap ? s.version : "").c_str(), jsonString(is_fap ? s.name : "").c_str(), s.fps,
+      s.frames.size(), fap::duration(s));
+  const auto table = fap::fapTable();
+  const char* sep = "";
+  for (size_t i = 2; i < fap::kFapCount; ++i) {
+    if (st.faps[i].frames == 0) continue;
+    std::printf(
+        "%s\n  {\"fap\": %zu, \"name\": %s, \"unit\": %s, \"min\": %d, \"max\": %d, "
+        "\"frames\": %zu}",
+        sep, i + 1, jsonString(table[i].name).c_str(),
+        jsonString(fap::fapuName(table[i].unit)).c_str(), st.faps[i].min, st.faps[i].max,
+        st.faps[i].frames);
+    sep = ",";
+  }
+  std::printf("],\n \"visemes\": {");
+  sep = "";
+  for (size_t v = 1; v < fap::kVisemeCount; ++v) {
+    if (st.viseme_frames[v] == 0) continue;
+    std::printf("%s%s: %zu", sep, jsonString(fap::visemeTable()[v].name).c_str(),
+                st.viseme_frames[v]);
+    sep = ", ";
+  }
+  std::printf("},\n \"expressions\": {");
+  sep = "";
+  for (size_t e = 1; e < fap::kExpressionCount; ++e) {
+    if (st.expression_frames[e] == 0) continue;
+    std::printf("%s%s: %zu", sep, jsonString(fap::expressionTable()[e].name).c_str(),
+                st.expression_frames[e]);
+    sep = ", ";
+  }
+  std::printf("}}\n");
+}
+
+int info(Args& args) {
+  std::optional<std::string> path = args.shift();
+  if (!args.finish()) return 2;
+  if (!path) return usageError(args, "needs a FILE, or - for standard input (see --help)");
+  auto loaded = loadStream(*path);
+  if (!loaded) {
+    printError(loaded.error());
+    return 1;
+  }
+  const fap::StreamStats stats = fap::streamStats(loaded.value().stream);
+  if (globalOptions().json) {
+    printInfoJson(*path, loaded.value(), stats);
+  } else {
+    printInfo(*path, loaded.value(), stats);
+  }
   return 0;
 }
 
@@ -118,44 +147,68 @@ int check(Args& args) {
   if (!args.finish()) return 2;
   if (paths.empty()) return usageError(args, "needs at least one FILE (see --help)");
   int failed = 0;
-  for (const std::string& path : paths) {
+  const bool json = globalOptions().json;
+  if (json) std::printf("[");
+  for (size_t i = 0; i < paths.size(); ++i) {
+    const std::string& path = paths[i];
     auto loaded = loadStream(path);
-    if (loaded) {
-      std::printf("%s: ok (%zu frames)\n", path.c_str(), loaded.value().frames.size());
+    if (json) {
+      std::printf("%s\n {\"file\": %s, \"ok\": %s", i == 0 ? "" : ",", jsonString(path).c_str(),
+                  loaded ? "true" : "false");
+      if (loaded) {
+        std::printf(", \"frames\": %zu}", loaded.value().stream.frames.size());
+      } else {
+        const fap::Error& e = loaded.error();
+        std::printf(", \"line\": %d, \"column\": %d, \"error\": %s}", e.line, e.column,
+                    jsonString(e.message).c_str());
+      }
+    } else if (loaded) {
+      std::printf("%s: ok (%zu frames)\n", path.c_str(), loaded.value().stream.frames.size());
     } else {
       std::printf("%s\n", loaded.error().text().c_str());
-      ++failed;
     }
+    failed += loaded ? 0 : 1;
   }
+  if (json) std::printf("\n]\n");
   return failed > 0 ? 1 : 0;
 }
 
 int convert(Args& args) {
   const std::optional<double> fps = fpsOption(args);
   std::optional<std::string> name = args.option("--name");
+  std::optional<std::string> to = args.option("--to");
   std::optional<std::string> in = args.shift();
   std::optional<std::string> out = args.shift();
   if (!args.finish()) return 2;
   if (!fps) return usageError(args, "--fps must be a number above 0 and at most 1000");
   if (!in || !out) return usageError(args, "needs IN and OUT (see --help)");
-  if (std::optional<std::string> extra = args.shift()) {
-    return usageError(args, "takes one IN and one OUT; unexpected " + *extra);
+  StreamFormat out_format = streamFormat(*out);
+  if (to) {
+    out_format = *to == "fap"    ? StreamFormat::fap
+                 : *to == "expr" ? StreamFormat::expression_lines
+                                 : StreamFormat::unknown;
+    if (out_format == StreamFormat::unknown) return usageError(args, "--to must be fap or expr");
   }
-  if (streamFormat(*out) == StreamFormat::unknown) {
-    return usageError(args, *out + ": unknown format: expected a .fap or .expr file");
+  if (*out != "-" && out_format == StreamFormat::unknown) {
+    return usageError(args, *out + ": unknown format: expected a .fap or .expr file, or -");
   }
   auto loaded = loadStream(*in, *fps);
   if (!loaded) {
     printError(loaded.error());
     return 1;
   }
-  fap::Stream& s = loaded.value();
+  // Standard output without --to takes the other format: a conversion changes it.
+  if (out_format == StreamFormat::unknown) {
+    out_format = loaded.value().format == StreamFormat::fap ? StreamFormat::expression_lines
+                                                            : StreamFormat::fap;
+  }
+  fap::Stream& s = loaded.value().stream;
   if (name) s.name = *name;
-  if (fap::Status saved = saveStream(*out, s); !saved) {
+  if (fap::Status saved = saveStream(*out, out_format, s); !saved) {
     printError(saved.error());
     return 1;
   }
-  std::printf("%s: %zu frames written\n", out->c_str(), s.frames.size());
+  if (*out != "-") std::printf("%s: %zu frames written\n", out->c_str(), s.frames.size());
   return 0;
 }
 

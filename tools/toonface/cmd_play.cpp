@@ -9,6 +9,7 @@
 #include "scene_arg.h"
 #include "toon/anim/animator.h"
 #include "toon/app/player.h"
+#include "toon/app/take.h"
 #include "toon/app/talk.h"
 #include "toon/fap/expression_lines.h"
 #include "toon/render/video.h"
@@ -19,12 +20,15 @@ namespace {
 
 constexpr std::string_view kHelp =
     "usage:\n"
-    "  toonface play FILE [--face F] [--out OUT.mp4|DIR] [--fps N] [--size WxH] [--mood M]\n"
+    "  toonface play FILE [--face F] [--out OUT.mp4|OUT.fap|DIR/] [--fps N] [--size WxH] [--mood "
+    "M]\n"
     "                [--background RRGGBB] [--idle] [--hold SECONDS]\n"
     "      plays FILE on the face (pip): a .fap stream at its own frame rate, a .anim animation,\n"
     "      or an .expr file (one line is held for --hold seconds, 2; several play at --fps)\n"
     "      In a window where there is a display; otherwise, or with --out, rendered offline to\n"
-    "      OUT.mp4 (H.264 via ffmpeg) or DIR/frame_00000.png…, duration × fps frames (fps: the\n"
+    "      OUT.mp4 (H.264 via ffmpeg; .mkv, .mov), OUT.fap (the FAP stream) or "
+    "DIR/frame_00000.png…\n"
+    "      (a name ending in /, or an existing folder), duration × fps frames (fps: the\n"
     "      stream's, else --fps, 25). --mood joy|sadness|anger|fear|disgust|surprise lays an\n"
     "      expression over it; --idle adds blinks, glances and head motion.\n";
 
@@ -37,16 +41,20 @@ int run(Args& args) {
   std::optional<std::string> out = outOption(args);
   const std::optional<double> fps_option = fpsOption(args);
   const std::optional<std::string> mood = args.option("--mood");
-  const std::optional<std::string> hold = args.option("--hold");
+  const std::optional<double> hold = args.number("--hold", 0.001, 3600, 2.0);
   const bool idle = args.flag("--idle");
   const std::optional<std::string> file = args.shift();
   if (!args.finish()) return 2;
+  if (!hold) return 2;
+  if (out) {
+    if (auto format = app::takeFormat(*out); !format)
+      return usageError(args, format.error().text());
+  }
   if (!file) return usageError(args, "needs a FILE to play (see --help)");
   if (!fps_option) return usageError(args, "--fps must be a number above 0 and at most 1000");
   render::RenderOptions options;
   if (!applySize(args, scene_args, options)) return 2;
-  const double hold_s = hold ? std::atof(hold->c_str()) : 2.0;
-  if (!(hold_s > 0) || hold_s > 3600) return usageError(args, "--hold must be 0..3600 seconds");
+  const double hold_s = *hold;
 
   anim::Animator animator;
   animator.idle_on = idle;
@@ -64,13 +72,13 @@ int run(Args& args) {
       std::fprintf(stderr, "%s\n", stream.error().text().c_str());
       return 1;
     }
-    if (streamFormat(*file) == StreamFormat::fap) fps = stream.value().fps;
-    if (streamFormat(*file) == StreamFormat::expression_lines &&
-        stream.value().frames.size() == 1) {
+    const StreamFormat format = stream.value().format;
+    if (format == StreamFormat::fap) fps = stream.value().stream.fps;
+    if (format == StreamFormat::expression_lines && stream.value().stream.frames.size() == 1) {
       // One expression: hold it.
-      animator.base = stream.value().frames[0];
+      animator.base = stream.value().stream.frames[0];
     } else {
-      animator.base = std::move(stream.value());
+      animator.base = std::move(stream.value().stream);
     }
   }
   double duration = anim::duration(animator.base);
@@ -88,27 +96,25 @@ int run(Args& args) {
 
   if (!out && !render::displayAvailable()) {
     const std::string stem = std::filesystem::path(*file).stem().string();
-    out = "toonface-out/" + stem + ".mp4";
-    if (!render::ffmpegAvailable()) out = "toonface-out/" + stem;
+    out = "toonface-out/" + stem + (render::ffmpegAvailable() ? ".mp4" : "/");
     std::error_code ec;
     std::filesystem::create_directories("toonface-out", ec);
-    std::fprintf(stderr, "%s: no display; rendering to %s instead\n", args.program().c_str(),
-                 out->c_str());
+    notice(args, "no display; rendering to " + *out + " instead");
   }
   if (out) {
-    app::OfflineJob job;
-    job.duration = duration;
-    job.fps = fps;
-    job.out = *out;
-    job.render = options;
-    job.label = "play";
-    auto r = app::renderOffline(*scene, sampler, job);
+    app::Take take;
+    take.scene = &*scene;
+    take.sample = sampler;
+    take.duration = duration;
+    take.fps = fps;
+    take.render = options;
+    take.label = "play";
+    auto r = app::writeTake(take, *out);
     if (!r) {
       std::fprintf(stderr, "%s\n", r.error().text().c_str());
       return 1;
     }
-    std::printf("%s: %lld frames at %g fps (%.2f s)\n", r.value().path.c_str(),
-                static_cast<long long>(r.value().frames), fps, duration);
+    std::printf("%s\n", app::takeSummary(take, r.value()).c_str());
     return 0;
   }
   anim::WallClock clock;

@@ -7,6 +7,7 @@
 #include "command.h"
 #include "scene_arg.h"
 #include "toon/app/player.h"
+#include "toon/app/take.h"
 #include "toon/app/talk.h"
 #include "toon/audio/output.h"
 #include "toon/fap/fap_file.h"
@@ -20,17 +21,20 @@ constexpr std::string_view kSayHelp =
     "usage:\n"
     "  toonface say \"TEXT\" [--voice V] [--rate WPM] [--mood M] [--face F] [--fps N] [--size "
     "WxH]\n"
-    "               [--out x.mp4|x.wav|x.fap|DIR] [--null-audio]\n"
+    "               [--pitch 0..100] [--volume 0..200] [--out x.mp4|x.wav|x.fap|DIR/]\n"
+    "               [--null-audio]\n"
     "      speaks TEXT with lip-sync: in a window with sound where there is a display (the null\n"
     "      sink where there is no sound card), otherwise, or with --out, written as a video with\n"
     "      sound (H.264 + AAC), the audio alone (.wav), the FAP stream (.fap, at --fps, 25) or a\n"
-    "      folder of PNG frames and audio.wav. --voice: a language or voice (en-us; toonface\n"
+    "      folder of PNG frames and audio.wav (a name ending in /, or an existing folder; any\n"
+    "      other name is refused). --voice: a language or voice (en-us; toonface\n"
     "      voices lists them); --mood joy|sadness|anger|fear|disgust|surprise.\n";
 
 constexpr std::string_view kVoicesHelp =
     "usage:\n"
     "  toonface voices\n"
-    "      lists espeak-ng's installed voices: the language --voice takes, the name, the file\n";
+    "      lists espeak-ng's installed voices: the language (what say's voice option takes), the\n"
+    "      name, the file\n";
 
 int say(Args& args) {
   if (args.wantsHelp()) {
@@ -40,9 +44,9 @@ int say(Args& args) {
   const SceneArgs scene_args = takeSceneArgs(args);
   speech::VoiceOptions voice;
   voice.voice = args.option("--voice").value_or("en-us");
-  const std::optional<std::string> rate = args.option("--rate");
-  const std::optional<std::string> pitch = args.option("--pitch");
-  const std::optional<std::string> volume = args.option("--volume");
+  const std::optional<int64_t> rate = args.integer("--rate", 80, 450, voice.rate);
+  const std::optional<int64_t> pitch = args.integer("--pitch", 0, 100, voice.pitch);
+  const std::optional<int64_t> volume = args.integer("--volume", 0, 200, voice.volume);
   const std::optional<std::string> mood_name = args.option("--mood");
   std::optional<std::string> out = outOption(args);
   const std::optional<double> fps = fpsOption(args);
@@ -51,14 +55,20 @@ int say(Args& args) {
   if (!args.finish()) return 2;
   if (!text) return usageError(args, "needs the TEXT to say (see --help)");
   if (!fps) return usageError(args, "--fps must be a number above 0 and at most 1000");
-  if (rate) voice.rate = std::atoi(rate->c_str());
-  if (voice.rate < 80 || voice.rate > 450)
-    return usageError(args, "--rate must be 80..450 words per minute");
+  if (!rate || !pitch || !volume) return 2;
+  voice.rate = static_cast<int>(*rate);
+  voice.pitch = static_cast<int>(*pitch);
+  voice.volume = static_cast<int>(*volume);
   std::optional<fap::Expression> mood;
   if (mood_name) {
     mood = fap::expressionByName(*mood_name);
     if (!mood)
       return usageError(args, "--mood must be one of joy sadness anger fear disgust surprise");
+  }
+  if (out) {
+    if (auto format = app::takeFormat(*out); !format) {
+      return usageError(args, format.error().text());
+    }
   }
   render::RenderOptions options;
   if (!applySize(args, scene_args, options)) return 2;
@@ -69,63 +79,50 @@ int say(Args& args) {
     return 1;
   }
   const speech::Utterance& u = spoken.value().utterance;
-  if (!u.notice.empty()) std::fprintf(stderr, "%s: %s\n", args.program().c_str(), u.notice.c_str());
-  if (out && out->ends_with(".wav")) {
-    if (fap::Status s = audio::writeWav(*out, app::pcm(u)); !s) {
-      std::fprintf(stderr, "%s\n", s.error().text().c_str());
-      return 1;
-    }
-    std::printf("%s: %.2f s at %d Hz, %zu phonemes\n", out->c_str(), u.seconds(), u.sample_rate,
-                u.phonemes.size());
-    return 0;
+  if (!u.notice.empty()) notice(args, u.notice);
+  const audio::Pcm sound = app::pcm(u);
+  app::Take take;
+  take.duration = u.seconds();
+  take.fps = *fps;
+  take.sound = &sound;
+  take.render = options;
+  take.label = "say";
+  // The sound alone needs no face.
+  std::optional<app::Scene> scene;
+  anim::Animator animator;
+  if (!out || app::takeFormat(*out).value() != app::TakeFormat::wav) {
+    scene = loadSceneOrSay(scene_args);
+    if (!scene) return 1;
+    animator = app::animatorFor(*scene);
+    animator.speech = spoken.value().track;
+    app::setMood(animator, *scene, mood, 0.8f, 0.0, u.seconds());
+    take.scene = &*scene;
   }
-  std::optional<app::Scene> scene = loadSceneOrSay(scene_args);
-  if (!scene) return 1;
-  anim::Animator animator = app::animatorFor(*scene);
-  animator.speech = spoken.value().track;
-  app::setMood(animator, *scene, mood, 0.8f, 0.0, u.seconds());
-  const app::Sampler sampler = [&animator](double t) { return anim::frameAt(animator, t); };
-
-  if (out && out->ends_with(".fap")) {
-    const fap::Stream stream = app::sampledStream(sampler, u.seconds(), *fps);
-    const auto frames = static_cast<int64_t>(stream.frames.size());
-    if (fap::Status s = fap::writeFap(*out, stream); !s) {
-      std::fprintf(stderr, "%s\n", s.error().text().c_str());
-      return 1;
-    }
-    std::printf("%s: %lld frames at %g fps (%.2f s)\n", out->c_str(),
-                static_cast<long long>(frames), *fps, u.seconds());
-    return 0;
-  }
+  take.sample = [&animator](double t) { return anim::frameAt(animator, t); };
   if (!out && !render::displayAvailable()) {
-    out = render::ffmpegAvailable() ? "toonface-out/say.mp4" : "toonface-out/say";
+    out = render::ffmpegAvailable() ? "toonface-out/say.mp4" : "toonface-out/say/";
     std::error_code ec;
     std::filesystem::create_directories("toonface-out", ec);
-    std::fprintf(stderr, "%s: no display; writing %s instead\n", args.program().c_str(),
-                 out->c_str());
+    notice(args, "no display; writing " + *out + " instead");
   }
   if (out) {
-    const audio::Pcm sound = app::pcm(u);
-    app::OfflineJob job;
-    job.duration = u.seconds();
-    job.fps = *fps;
-    job.out = *out;
-    job.sound = &sound;
-    job.render = options;
-    job.label = "say";
-    auto r = app::renderOffline(*scene, sampler, job);
+    auto r = app::writeTake(take, *out);
     if (!r) {
       std::fprintf(stderr, "%s\n", r.error().text().c_str());
       return 1;
     }
-    std::printf("%s: %lld frames at %g fps (%.2f s), with sound\n", r.value().path.c_str(),
-                static_cast<long long>(r.value().frames), *fps, u.seconds());
+    std::printf("%s%s\n", app::takeSummary(take, r.value()).c_str(),
+                r.value().format == app::TakeFormat::wav
+                    ? (", " + std::to_string(u.phonemes.size()) + " phonemes").c_str()
+                    : "");
     return 0;
   }
+  const app::Sampler& sampler = take.sample;
   // Live: the audio device's position is the clock.
-  std::string notice;
-  std::unique_ptr<audio::Output> output = audio::Output::open(u.sample_rate, notice, null_audio);
-  std::fprintf(stderr, "%s: %s\n", args.program().c_str(), notice.c_str());
+  std::string audio_notice;
+  std::unique_ptr<audio::Output> output =
+      audio::Output::open(u.sample_rate, audio_notice, null_audio);
+  notice(args, audio_notice);
   const double start = static_cast<double>(output->enqueue(u.pcm)) / u.sample_rate;
   animator.speech = app::shifted(spoken.value().track, start);
   app::setMood(animator, *scene, mood, 0.8f, start, start + u.seconds());

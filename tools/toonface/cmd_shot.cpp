@@ -18,14 +18,16 @@ namespace {
 constexpr std::string_view kShotHelp =
     "usage:\n"
     "  toonface shot [--face F] [--expr FILE[#LABEL]] [--size WxH] [--yaw DEGREES]\n"
-    "                [--background RRGGBB] -o OUT.png\n"
+    "                [--background RRGGBB] -o OUT.png|OUT.jpg|-\n"
     "      renders one frame offscreen (EGL; no display needed): the face (pip) neutral, or "
     "showing\n"
-    "      the first expression line of FILE (or the one labelled LABEL)\n";
+    "      the first expression line of FILE (or the one labelled LABEL), turned --yaw degrees\n"
+    "      (-180..180); written as PNG or JPEG by the name, or as PNG to standard output (-)\n";
 
 constexpr std::string_view kSheetHelp =
     "usage:\n"
-    "  toonface sheet [--face F] [--sets DIR] [--size WxH] [--background RRGGBB] -o SHEET.png\n"
+    "  toonface sheet [--face F] [--sets DIR] [--size WxH] [--background RRGGBB]\n"
+    "                 -o SHEET.png|SHEET.jpg|-\n"
     "      a labelled contact sheet: neutral, the 15 MPEG-4 visemes and the 6 expressions on the\n"
     "      face (pip), from the viseme and emotion sets in DIR (the bundled generic ones); each\n"
     "      cell WxH (240x240)\n";
@@ -63,12 +65,24 @@ struct Camera {
 };
 
 bool save(const std::string& path, const render::Image& image) {
-  if (fap::Status s = render::writePng(path, image.width, image.height, image.rgb); !s) {
+  if (fap::Status s = render::writeImage(path, image); !s) {
     std::fprintf(stderr, "%s\n", s.error().text().c_str());
     return false;
   }
-  std::printf("%s: %dx%d\n", path.c_str(), image.width, image.height);
+  // Standard output holds the picture itself.
+  if (path != "-") std::printf("%s: %dx%d\n", path.c_str(), image.width, image.height);
   return true;
+}
+
+// A usage error where -o is missing or names no picture format; 0 where it is fine.
+int checkOut(const Args& args, const std::optional<std::string>& out) {
+  if (!out) return usageError(args, "needs -o OUT.png, OUT.jpg or - (see --help)");
+  if (render::imageFormat(*out) == render::ImageFormat::unknown) {
+    return usageError(args, *out +
+                                ": unknown picture format: give a .png or .jpg name, or - for "
+                                "PNG on standard output");
+  }
+  return 0;
 }
 
 int shot(Args& args) {
@@ -78,13 +92,13 @@ int shot(Args& args) {
   }
   const SceneArgs scene_args = takeSceneArgs(args);
   const std::optional<std::string> expr = args.option("--expr");
-  const std::optional<std::string> yaw = args.option("--yaw");
+  const std::optional<double> yaw = args.number("--yaw", -180, 180, 0);
   const std::optional<std::string> out = outOption(args);
   if (!args.finish()) return 2;
-  if (!out) return usageError(args, "needs -o OUT.png (see --help)");
+  if (const int bad = checkOut(args, out); bad != 0) return bad;
   render::RenderOptions options;
   if (!applySize(args, scene_args, options)) return 2;
-  if (yaw) options.yaw = static_cast<float>(std::atof(yaw->c_str()) * 3.14159265358979 / 180.0);
+  options.yaw = static_cast<float>(*yaw * 3.14159265358979 / 180.0);
   std::optional<app::Scene> scene = loadSceneOrSay(scene_args);
   if (!scene) return 1;
   fap::Frame frame;
@@ -116,7 +130,7 @@ int sheet(Args& args) {
   const SceneArgs scene_args = takeSceneArgs(args);
   const std::optional<std::string> out = outOption(args);
   if (!args.finish()) return 2;
-  if (!out) return usageError(args, "needs -o SHEET.png (see --help)");
+  if (const int bad = checkOut(args, out); bad != 0) return bad;
   render::RenderOptions options;
   options.width = options.height = 240;
   if (!applySize(args, scene_args, options)) return 2;

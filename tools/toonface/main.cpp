@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -32,15 +33,68 @@ void printUsage() {
   }
 }
 
+constexpr std::string_view kGlobalHelp =
+    "\n"
+    "options every command takes:\n"
+    "  --quiet                 no notices and no progress bar: only results and errors\n"
+    "  --progress auto|always|never   the progress bar of long renders (auto: on a terminal)\n"
+    "  --json                  info, check and bench print one JSON document instead of text\n"
+    "  --                      ends the options: every word after it is an argument\n"
+    "  -                       standard input or output where a command reads or writes a file\n"
+    "  -V, --version           the version\n";
+
+// Takes the options every command shares out of the words (before `--`); false, with a message,
+// on a bad value.
+bool takeGlobalOptions(std::vector<std::string>& words) {
+  toon::cli::GlobalOptions& g = toon::cli::globalOptions();
+  std::string progress = "auto";
+  for (size_t i = 0; i < words.size() && words[i] != "--";) {
+    const std::string& w = words[i];
+    const auto at = words.begin() + static_cast<std::ptrdiff_t>(i);
+    if (w == "--quiet") {
+      g.quiet = true;
+    } else if (w == "--json") {
+      g.json = true;
+    } else if (w == "--progress" || w.starts_with("--progress=")) {
+      if (w == "--progress") {
+        if (i + 1 >= words.size()) {
+          std::fputs("toonface: --progress needs auto, always or never\n", stderr);
+          return false;
+        }
+        progress = words[i + 1];
+        words.erase(at + 1);
+      } else {
+        progress = w.substr(11);
+      }
+      if (progress != "auto" && progress != "always" && progress != "never") {
+        std::fprintf(stderr, "toonface: --progress must be auto, always or never (not '%s')\n",
+                     progress.c_str());
+        return false;
+      }
+    } else {
+      ++i;
+      continue;
+    }
+    words.erase(words.begin() + static_cast<std::ptrdiff_t>(i));
+  }
+  if (g.quiet && progress == "auto") progress = "never";
+  // The progress bar (engine/render) reads it from the environment.
+  if (progress == "always") ::setenv("TOON_PROGRESS", "1", 1);
+  if (progress == "never") ::setenv("TOON_PROGRESS", "0", 1);
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<std::string> words(argv + 1, argv + argc);
+  if (!takeGlobalOptions(words)) return 2;
   if (words.empty() || words[0] == "--help" || words[0] == "-h" || words[0] == "help") {
     printUsage();
+    std::fwrite(kGlobalHelp.data(), 1, kGlobalHelp.size(), stdout);
     return 0;
   }
-  if (words[0] == "--version") {
+  if (words[0] == "--version" || words[0] == "-V") {
     std::puts("toonface 0.1.0");
     return 0;
   }

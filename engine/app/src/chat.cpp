@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "toon/app/player.h"
+#include "toon/app/take.h"
 #include "toon/fap/fap_file.h"
 #include "toon/render/video.h"
 
@@ -209,28 +210,25 @@ int chatHeadless(Conversation& c, std::istream& in, std::FILE* out) {
     sound.samples.insert(sound.samples.end(), silence(kTail), int16_t{0});
     char number[16];
     std::snprintf(number, sizeof number, "%02d", t.number);
-    OfflineJob job;
-    job.out = prefix + number + (video ? ".mp4" : "");
-    job.duration = sound.seconds();
-    job.fps = c.options().fps;
-    job.render = c.options().render;
-    job.label = "turn";
-    job.sound = &sound;
-    auto r = renderOffline(
-        c.scene(), [&animator](double at) { return anim::frameAt(animator, at); }, job);
+    Take take;
+    take.scene = &c.scene();
+    take.sample = [&animator](double at) { return anim::frameAt(animator, at); };
+    take.duration = sound.seconds();
+    take.fps = c.options().fps;
+    take.render = c.options().render;
+    take.label = "turn";
+    take.sound = &sound;
+    auto r = writeTake(take, prefix + number + (video ? ".mp4" : "/"));
     if (!r) {
       std::fprintf(stderr, "toonface chat: %s\n", r.error().text().c_str());
       continue;
     }
     // The FAP stream beside it, for other MPEG-4 players.
-    const fap::Stream stream = sampledStream(
-        [&animator](double at) { return anim::frameAt(animator, at); }, job.duration, job.fps);
-    const std::string fap_path = prefix + number + ".fap";
-    if (fap::Status s = fap::writeFap(fap_path, stream); !s) {
-      std::fprintf(stderr, "toonface chat: %s\n", s.error().text().c_str());
+    if (auto f = writeTake(take, prefix + number + ".fap"); !f) {
+      std::fprintf(stderr, "toonface chat: %s\n", f.error().text().c_str());
     }
     std::fprintf(out, "  video: %s (%.2f s of speech from %.2f s; %.2f s, %lld frames)\n",
-                 r.value().path.c_str(), t.spoken.utterance.seconds(), kLeadIn, job.duration,
+                 r.value().path.c_str(), t.spoken.utterance.seconds(), kLeadIn, take.duration,
                  static_cast<long long>(r.value().frames));
     std::fflush(out);
   }

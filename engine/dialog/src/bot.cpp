@@ -276,7 +276,7 @@ void Bot::Impl::loadAimlText(const std::string& data, const std::string& path, L
     const int line = lines.at(cat.offset_debug());
     if (!has_pattern || !tmpl) {
       report.problems.push_back(
-          {path, line, "a <category> without <pattern> or <template>; skipped"});
+          {path, line, "a <category> without <pattern> or <template>; skipped", true});
       return;
     }
     const int replaced = addCategory(pattern, that, topic, templateTree(tmpl), path, line);

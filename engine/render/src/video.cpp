@@ -223,12 +223,24 @@ fap::Result<std::unique_ptr<FrameSink>> FrameSink::open(const std::string& path,
   return FfmpegSink::open(path, format);
 }
 
+namespace {
+
+// TOON_PROGRESS=1 always, =0 never, otherwise where stderr is a terminal.
+bool progressWanted() {
+  const char* env = std::getenv("TOON_PROGRESS");
+  const std::string mode = env != nullptr ? env : "";
+  if (mode == "1") return true;
+  if (mode == "0") return false;
+  return ::isatty(2) != 0;
+}
+
+}  // namespace
+
 Progress::Progress(std::string label, int64_t total)
     : label_(std::move(label)),
       total_(total),
       start_(std::chrono::steady_clock::now()),
-      enabled_(::isatty(2) != 0 || (std::getenv("TOON_PROGRESS") != nullptr &&
-                                    std::string(std::getenv("TOON_PROGRESS")) == "1")) {}
+      enabled_(progressWanted()) {}
 
 Progress::~Progress() {
   finish();

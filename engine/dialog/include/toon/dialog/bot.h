@@ -42,6 +42,8 @@ struct LoadProblem {
   std::string file;
   int line = 0;
   std::string message;
+  // A warning: one category skipped, all else loaded (bot --check exits 0 on warnings alone).
+  bool warning = false;
   std::string text() const;  // "file:line: message"
 };
 

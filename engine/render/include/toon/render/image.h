@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "toon/fap/result.h"
+
 namespace toon::render {
 
 struct Image {
@@ -14,6 +16,19 @@ struct Image {
   int height = 0;
   std::vector<uint8_t> rgb;  // width × height × 3, top row first
 };
+
+enum class ImageFormat {
+  png,      // .png, and "-" (standard output)
+  jpeg,     // .jpg or .jpeg
+  unknown,  // any other name
+};
+
+// The format a picture written to `path` gets, by its extension (case-insensitive).
+ImageFormat imageFormat(const std::string& path);
+
+// Writes the picture as PNG or JPEG by the extension of `path` (atomically), or as PNG to standard
+// output where `path` is "-"; any other extension is an error naming the supported ones.
+fap::Status writeImage(const std::string& path, const Image& image);
 
 // Draws ASCII text with its top-left corner at (x, y), each font pixel `scale` pixels wide, clipped
 // to the image.

@@ -43,7 +43,8 @@ class FrameSink {
 bool isVideoPath(const std::string& path);
 
 // A one-line progress bar on stderr, drawn only once the work has taken a second and only when
-// stderr is a terminal or TOON_PROGRESS=1.
+// stderr is a terminal or TOON_PROGRESS=1, never with TOON_PROGRESS=0 (toonface --progress sets
+// it).
 class Progress {
  public:
   Progress(std::string label, int64_t total);

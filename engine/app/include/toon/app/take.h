@@ -1,0 +1,52 @@
+// Writing a take — the face's animation over a stretch of time, with or without its sound — to a
+// file whose kind is chosen by the name, in this one place (say, play and the chat's turns all
+// write through it).
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "toon/app/player.h"
+#include "toon/app/scene.h"
+#include "toon/audio/wav.h"
+#include "toon/fap/result.h"
+#include "toon/render/renderer.h"
+
+namespace toon::app {
+
+enum class TakeFormat {
+  video,   // .mp4, .mkv, .mov: H.264 (+ AAC where there is sound) through ffmpeg
+  frames,  // a folder (a name ending in '/', or an existing folder): frame_00000.png… + audio.wav
+  wav,     // .wav: the sound alone
+  fap,     // .fap: the FAP stream at the take's frame rate (MPEG-4 ASCII FAP)
+};
+
+// The format of a take written to `path`; any other name is an error listing the formats (a
+// folder is never made from a name that merely lacks a known extension).
+fap::Result<TakeFormat> takeFormat(const std::string& path);
+
+struct Take {
+  const Scene* scene = nullptr;       // the face; needed for video and frames
+  Sampler sample;                     // the frame at a time; needed for all but wav
+  double duration = 0.0;              // seconds: round(duration × fps) frames
+  double fps = 25.0;                  // frames per second
+  const audio::Pcm* sound = nullptr;  // needed for wav; muxed into a video, beside frames
+  render::RenderOptions render;       // size, background
+  std::string label = "take";         // the progress bar's
+  bool current_context = false;       // draw in the GL context current on this thread
+};
+
+struct TakeResult {
+  std::string path;  // what was written
+  TakeFormat format = TakeFormat::video;
+  int64_t frames = 0;  // 0 for wav
+};
+
+// Writes the take to `path` in the format its name asks for.
+fap::Result<TakeResult> writeTake(const Take& take, const std::string& path);
+
+// One line saying what was written: "x.mp4: 52 frames at 25 fps (2.08 s), with sound".
+std::string takeSummary(const Take& take, const TakeResult& result);
+
+}  // namespace toon::app
