@@ -96,4 +96,6 @@ expect 0 "$T" face check --json
 python3 -c 'import json; d=json.load(open("out")); assert all(f["animatable"] for f in d) and len(d) >= 2' || fail "face check --json"
 expect 0 "$T" bot --check --json
 python3 -c 'import json; d=json.load(open("out")); assert d[0]["categories"] > 100 and d[0]["errors"] == 0' || fail "bot --check --json"
+expect 0 "$T" --json bench fap --mb 1 --runs 1
+python3 -c 'import json; d=json.load(open("out")); assert d["bench"] == "fap" and d["figures"]["readfap_mb_per_s"] > 0' || fail "bench --json: $(cat out)"
 echo "cli conventions: all passed"

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <chrono>
 #include <functional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "args.h"
@@ -35,6 +37,30 @@ template <class T>
 inline void keep(const T& value) {
   asm volatile("" : : "g"(&value) : "memory");
 }
+
+// What a benchmark reports: text lines for people, and under --json one object of its named
+// figures instead ({"bench": "fap", "figures": {"readfap_mb_per_s": 512.3, ...}}), printed when
+// the report ends.
+class BenchReport {
+ public:
+  explicit BenchReport(std::string bench);
+  ~BenchReport();
+  BenchReport(const BenchReport&) = delete;
+  BenchReport& operator=(const BenchReport&) = delete;
+
+  // A line of the text report, printf-style; nothing under --json.
+  [[gnu::format(printf, 2, 3)]] void line(const char* format, ...);
+  // A figure under its key (lower case, its unit in the name: "pip_deform_ns_per_vertex").
+  void figure(const std::string& key, double value);
+
+ private:
+  std::string bench_;
+  std::vector<std::pair<std::string, double>> figures_;
+};
+
+// A key made of words: lower case, every run of other characters one '_' ("ALICE load ms" →
+// "alice_load_ms").
+std::string figureKey(const std::string& words);
 
 int benchFap(Args& args);
 int benchDeform(Args& args);

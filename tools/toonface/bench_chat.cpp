@@ -99,11 +99,14 @@ int benchChat(Args& args) {
       overhead.push_back(due - turn.value().first_audio_ms);
     }
   }
-  std::printf("bench chat: %d turns of a scripted conversation with %s (%s)\n",
+  BenchReport report("chat");
+  report.line("bench chat: %d turns of a scripted conversation with %s (%s)\n",
               static_cast<int>(bot.size()), c.value()->botName().c_str(), notice.c_str());
-  std::printf("  %-44s %9s %9s %9s\n", "ms from Enter", "median", "p90", "max");
-  auto row = [](const char* what, const std::vector<double>& v) {
-    std::printf("  %-44s %9.2f %9.2f %9.2f\n", what, percentile(v, 0.5), percentile(v, 0.9),
+  report.line("  %-44s %9s %9s %9s\n", "ms from Enter", "median", "p90", "max");
+  auto row = [&report](const char* what, const std::vector<double>& v) {
+    report.figure(figureKey(std::string(what) + " median ms"), percentile(v, 0.5));
+    report.figure(figureKey(std::string(what) + " p90 ms"), percentile(v, 0.9));
+    report.line("  %-44s %9.2f %9.2f %9.2f\n", what, percentile(v, 0.5), percentile(v, 0.9),
                 percentile(v, 1.0));
   };
   row("bot reply (AIML)", bot);
@@ -112,7 +115,7 @@ int benchChat(Args& args) {
   row("first audio sample due at the device", audio_due);
   row("first mouth motion", mouth);
   row("beyond espeak's first audio (target < 50)", overhead);
-  std::printf(
+  report.line(
       "  (a sound card adds its buffer; PulseAudio adds ~160 ms of pre-fill, measured and\n"
       "   subtracted by the clock, and 1-2 s once when the stream opens)\n");
   return 0;

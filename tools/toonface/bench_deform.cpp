@@ -23,10 +23,11 @@ int benchDeform(Args& args) {
   if (frames < 1) return usageError(args, "--frames must be at least 1");
   if (faces.empty()) faces = bundledFacePaths();
 
-  std::printf(
+  BenchReport report("deform");
+  report.line(
       "bench deform: %d frames of random FAP values, best of 5 runs, ns per vertex per frame\n",
       frames);
-  std::printf("  %-8s %8s %10s %10s %10s %10s %9s %9s\n", "face", "vertices", "deform", "+normals",
+  report.line("  %-8s %8s %10s %10s %10s %10s %9s %9s\n", "face", "vertices", "deform", "+normals",
               "blendshape", "copy", "vs blend", "vs copy");
   for (const std::string& path : faces) {
     auto face = face::loadFace(path);
@@ -116,12 +117,19 @@ int benchDeform(Args& args) {
       return s * 1e9 / static_cast<double>(frames) / static_cast<double>(vertices);
     };
     const size_t slash = path.find_last_of('/');
-    std::printf("  %-8s %8zu %10.3f %10.3f %10.3f %10.3f %8.1fx %8.2fx\n",
-                path.substr(slash == std::string::npos ? 0 : slash + 1).c_str(), vertices,
+    const std::string name = path.substr(slash == std::string::npos ? 0 : slash + 1);
+    report.figure(figureKey(name + " vertices"), static_cast<double>(vertices));
+    report.figure(figureKey(name + " deform ns per vertex"), ns(positions));
+    report.figure(figureKey(name + " with normals ns per vertex"), ns(with_normals));
+    report.figure(figureKey(name + " blendshape ns per vertex"), ns(blend));
+    report.figure(figureKey(name + " copy ns per vertex"), ns(copy));
+    report.figure(figureKey(name + " vs blend"), blend / positions);
+    report.figure(figureKey(name + " vs copy"), positions / copy);
+    report.line("  %-8s %8zu %10.3f %10.3f %10.3f %10.3f %8.1fx %8.2fx\n", name.c_str(), vertices,
                 ns(positions), ns(with_normals), ns(blend), ns(copy), blend / positions,
                 positions / copy);
   }
-  std::printf(
+  report.line(
       "  vs blend: dense blendshapes' time / deform's (goal >= 10); vs copy: deform's time / the "
       "copy's"
       " (goal <= 3)\n");

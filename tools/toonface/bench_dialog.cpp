@@ -83,12 +83,13 @@ int benchDialog(Args& args) {
   std::vector<Set> sets = {{"toon (bundled)", bundledBotPath()},
                            {"Rosie", rosie_opt.value_or(shared + "/rosie")},
                            {"ALICE", alice_opt.value_or(shared + "/alice")}};
-  std::printf("bench dialog: load (best of 3) and reply times\n");
-  std::printf("  %-15s %8s %11s %10s %13s %10s\n", "bot", "files", "categories", "load ms",
-              "categories/s", "memory MB");
+  BenchReport table("dialog");
+  table.line("bench dialog: load (best of 3) and reply times\n");
+  table.line("  %-15s %8s %11s %10s %13s %10s\n", "bot", "files", "categories", "load ms",
+             "categories/s", "memory MB");
   for (const Set& s : sets) {
     if (!std::filesystem::exists(s.path)) {
-      std::printf("  %-15s (not found: %s)\n", s.name.c_str(), s.path.c_str());
+      table.line("  %-15s (not found: %s)\n", s.name.c_str(), s.path.c_str());
       continue;
     }
     double best = 1e9;
@@ -104,14 +105,17 @@ int benchDialog(Args& args) {
       best = std::min(best, t);
       keep(bot);
     }
-    std::printf("  %-15s %8zu %11zu %10.1f %13.0f %10.1f\n", s.name.c_str(), report.files,
-                report.categories, best * 1e3, static_cast<double>(report.categories) / best,
-                static_cast<double>(memory) / 1024.0);
+    table.figure(figureKey(s.name + " categories"), static_cast<double>(report.categories));
+    table.figure(figureKey(s.name + " load ms"), best * 1e3);
+    table.figure(figureKey(s.name + " memory mb"), static_cast<double>(memory) / 1024.0);
+    table.line("  %-15s %8zu %11zu %10.1f %13.0f %10.1f\n", s.name.c_str(), report.files,
+               report.categories, best * 1e3, static_cast<double>(report.categories) / best,
+               static_cast<double>(memory) / 1024.0);
   }
   // Reply times with each bot's full substitution tables in force.
   const std::vector<std::string> inputs = mixedInputs();
-  std::printf("  reply times over %zu mixed inputs, 5 passes:\n", inputs.size());
-  std::printf("  %-15s %12s %12s %12s\n", "bot", "median us", "p99 us", "max us");
+  table.line("  reply times over %zu mixed inputs, 5 passes:\n", inputs.size());
+  table.line("  %-15s %12s %12s %12s\n", "bot", "median us", "p99 us", "max us");
   for (const Set& s : sets) {
     if (!std::filesystem::exists(s.path)) continue;
     dialog::Options options;
@@ -131,8 +135,10 @@ int benchDialog(Args& args) {
       }
     }
     std::sort(us.begin(), us.end());
-    std::printf("  %-15s %12.1f %12.1f %12.1f\n", s.name.c_str(), us[us.size() / 2],
-                us[us.size() * 99 / 100], us.back());
+    table.figure(figureKey(s.name + " reply median us"), us[us.size() / 2]);
+    table.figure(figureKey(s.name + " reply p99 us"), us[us.size() * 99 / 100]);
+    table.line("  %-15s %12.1f %12.1f %12.1f\n", s.name.c_str(), us[us.size() / 2],
+               us[us.size() * 99 / 100], us.back());
   }
   return 0;
 }

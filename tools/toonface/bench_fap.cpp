@@ -103,12 +103,18 @@ int benchFap(Args& args) {
     std::fprintf(stderr, "%s: the generated stream did not parse\n", args.program().c_str());
     return 1;
   }
-  std::printf("bench fap: %.1f MB, %zu lines, %zu frames, best of %d\n", megabytes, lines, frames,
+  BenchReport report("fap");
+  report.line("bench fap: %.1f MB, %zu lines, %zu frames, best of %d\n", megabytes, lines, frames,
               runs);
-  std::printf("  baseline: read + count lines   %8.1f MB/s\n", megabytes / t_base);
-  std::printf("  readFap (file)                 %8.1f MB/s   ratio %.2f\n", megabytes / t_read,
+  report.line("  baseline: read + count lines   %8.1f MB/s\n", megabytes / t_base);
+  report.line("  readFap (file)                 %8.1f MB/s   ratio %.2f\n", megabytes / t_read,
               t_base / t_read);
-  std::printf("  parseFap (text in memory)      %8.1f MB/s   ratio %.2f\n", megabytes / t_parse,
+  report.figure("baseline_mb_per_s", megabytes / t_base);
+  report.figure("readfap_mb_per_s", megabytes / t_read);
+  report.figure("readfap_ratio", t_base / t_read);
+  report.figure("parsefap_mb_per_s", megabytes / t_parse);
+  report.figure("parsefap_ratio", t_base / t_parse);
+  report.line("  parseFap (text in memory)      %8.1f MB/s   ratio %.2f\n", megabytes / t_parse,
               t_base / t_parse);
   return 0;
 }

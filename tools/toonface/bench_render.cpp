@@ -26,9 +26,10 @@ int benchRender(Args& args) {
     std::fprintf(stderr, "%s: %s\n", args.program().c_str(), context.error().text().c_str());
     return 1;
   }
-  std::printf("bench render: %s, %d frames of visemes and expressions, best of 3 runs\n",
+  BenchReport report("render");
+  report.line("bench render: %s, %d frames of visemes and expressions, best of 3 runs\n",
               context.value()->description().c_str(), frames);
-  std::printf("  %-9s %8s %8s %8s %8s %8s %10s %8s\n", "size", "fps", "deform", "draw", "readback",
+  report.line("  %-9s %8s %8s %8s %8s %8s %10s %8s\n", "size", "fps", "deform", "draw", "readback",
               "floor", "floor fps", "vs floor");
 
   // A sequence walking through the viseme and emotion sets.
@@ -88,11 +89,17 @@ int benchRender(Args& args) {
     keep(rgb);
     char size[16];
     std::snprintf(size, sizeof size, "%dx%d", w, h);
-    std::printf("  %-9s %8.1f %7.0f%% %7.0f%% %7.0f%% %7.1fms %10.1f %8.2f\n", size, frames / best,
+    report.figure(figureKey(std::string(size) + " fps"), frames / best);
+    report.figure(figureKey(std::string(size) + " deform share"), t_deform / best);
+    report.figure(figureKey(std::string(size) + " draw share"), t_draw / best);
+    report.figure(figureKey(std::string(size) + " readback share"), t_read / best);
+    report.figure(figureKey(std::string(size) + " floor fps"), frames / floor);
+    report.figure(figureKey(std::string(size) + " vs floor"), best / floor);
+    report.line("  %-9s %8.1f %7.0f%% %7.0f%% %7.0f%% %7.1fms %10.1f %8.2f\n", size, frames / best,
                 100 * t_deform / best, 100 * t_draw / best, 100 * t_read / best,
                 1000 * floor / frames, frames / floor, best / floor);
   }
-  std::printf(
+  report.line(
       "  (fps: deformation + draw + readback per frame; floor: clearing and reading back an empty\n"
       "   frame; vs floor: a frame's time as a multiple of the floor's)\n");
   return 0;

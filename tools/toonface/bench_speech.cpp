@@ -61,7 +61,8 @@ int benchSpeech(Args& args) {
     std::fprintf(stderr, "%s\n", w.error().text().c_str());
     return 1;
   }
-  std::printf("bench speech: espeak-ng, voice %s\n", voice_name.c_str());
+  BenchReport report("speech");
+  report.line("bench speech: espeak-ng, voice %s\n", voice_name.c_str());
 
   // 1. Speed: a long text, audio seconds per second of synthesis.
   std::string text;
@@ -74,7 +75,8 @@ int benchSpeech(Args& args) {
     best = std::min(best, std::chrono::duration<double>(Clock::now() - a).count());
     audio_s = s.value().utterance.seconds();
   }
-  std::printf(
+  report.figure("synthesis_x_real_time", audio_s / best);
+  report.line(
       "  synthesis: %.1f s of speech (%zu words) in %.3f s: %.0f x real time (best of 3,\n"
       "             phonemes and viseme track included)\n",
       audio_s, static_cast<size_t>(std::count(text.begin(), text.end(), ' ')), best,
@@ -101,7 +103,9 @@ int benchSpeech(Args& args) {
       first_mouth.push_back(ms(b - a));
     }
   }
-  std::printf(
+  report.figure("first_audio_median_ms", percentile(first_audio, 0.5));
+  report.figure("first_mouth_median_ms", percentile(first_mouth, 0.5));
+  report.line(
       "  latency (20 short sentences): first audio sample median %.2f ms, max %.2f ms;\n"
       "           first mouth frame median %.2f ms, max %.2f ms\n",
       percentile(first_audio, 0.5), percentile(first_audio, 1.0), percentile(first_mouth, 0.5),
@@ -127,21 +131,22 @@ int benchSpeech(Args& args) {
     }
     previous = m.second != fap::Viseme::sil ? m.second : m.first;
   }
-  auto report = [](const char* what, const std::vector<double>& v) {
+  auto onsets = [&report](const char* what, const std::vector<double>& v) {
     size_t within = 0, itu = 0;
     for (double x : v) {
       within += std::fabs(x) <= 20.0;
       itu += x <= 45.0 && x >= -125.0;
     }
-    std::printf(
+    report.figure(figureKey(std::string(what) + " median ms"), percentile(v, 0.5));
+    report.line(
         "  %s: %zu onsets, median %+.1f ms, 5-95%% [%+.1f, %+.1f] ms, within ±20 ms "
         "%.0f%%, inside ITU-R BT.1359 (+45/-125) %.0f%%\n",
         what, v.size(), percentile(v, 0.5), percentile(v, 0.05), percentile(v, 0.95),
         v.empty() ? 0.0 : 100.0 * static_cast<double>(within) / static_cast<double>(v.size()),
         v.empty() ? 0.0 : 100.0 * static_cast<double>(itu) / static_cast<double>(v.size()));
   };
-  report("sync, vowels and continuants", offsets);
-  report("sync, stops (closure before the burst)", stop_offsets);
+  onsets("sync, vowels and continuants", offsets);
+  onsets("sync, stops (closure before the burst)", stop_offsets);
   return 0;
 }
 
