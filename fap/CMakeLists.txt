@@ -3,6 +3,7 @@
 toon_module(fap SOURCES
   src/expression.cpp
   src/expression_lines.cpp
+  src/expression_sets.cpp
   src/fap_file.cpp
   src/fast_scan.cpp
   src/fap_table.cpp

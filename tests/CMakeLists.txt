@@ -18,12 +18,13 @@ add_executable(toon_tests
   anim/animation.test.cpp
   anim/layers.test.cpp
   anim/animator.test.cpp
-  expr/sets.test.cpp
+  fap/expression_sets.test.cpp
   expr/pde.test.cpp
   expr/retarget.test.cpp
+  lipsync/coarticulation.test.cpp
   speech/speech.test.cpp
   audio/wav.test.cpp)
-target_link_libraries(toon_tests PRIVATE toon::fap toon::face toon::anim toon::expr toon::dialog
+target_link_libraries(toon_tests PRIVATE toon::fap toon::face toon::anim toon::lipsync toon::expr toon::dialog
   toon::speech toon::audio doctest::doctest
   toon_options)
 # Reference-vs-fast tests reach the modules' private headers.

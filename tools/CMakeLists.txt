@@ -25,7 +25,7 @@ add_executable(toonface
   toonface/load_stream.cpp)
 find_package(Eigen3 CONFIG QUIET)
 toon_require("Eigen (the blendshape baseline of bench deform)" "libeigen3-dev" Eigen3_FOUND)
-target_link_libraries(toonface PRIVATE toon::fap toon::face toon::dialog toon::render toon::app Eigen3::Eigen
+target_link_libraries(toonface PRIVATE toon::fap toon::face toon::dialog toon::render toon::app toon::expr Eigen3::Eigen
   toon_options)
 target_compile_definitions(toonface PRIVATE TOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

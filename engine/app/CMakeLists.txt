@@ -12,6 +12,6 @@ toon_module(app SOURCES
   src/scene.cpp
   src/take.cpp
   src/talk.cpp
-  PUBLIC_DEPS toon::anim toon::expr toon::face toon::render toon::speech toon::audio
+  PUBLIC_DEPS toon::anim toon::lipsync toon::face toon::render toon::speech toon::audio
   toon::dialog
   PRIVATE_DEPS PkgConfig::IMGUI)

@@ -17,8 +17,8 @@ double msSince(Clock::time_point t) {
 
 }  // namespace
 
-ExpressionSets Conversion::sets() const {
-  ExpressionSets s;
+fap::ExpressionSets Conversion::sets() const {
+  fap::ExpressionSets s;
   for (const ConvertedExpression& e : expressions) {
     if (auto v = fap::visemeByName(e.target)) s.visemes[static_cast<size_t>(*v)] = e.line;
     if (auto x = fap::expressionByName(e.target)) s.emotions[static_cast<size_t>(*x)] = e.line;

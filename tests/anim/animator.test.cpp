@@ -35,7 +35,7 @@ TEST_CASE("animator: speech takes the lips while it lasts, the mood keeps the br
   anim::Animator animator;
   animator.idle_on = false;
   animator.visemes[static_cast<size_t>(fap::Viseme::PP)] = withValue(fap::Fap::lower_t_midlip, 90);
-  anim::VisemeKey on, off;
+  fap::VisemeKey on, off;
   on.time = 1.0;
   on.weight[static_cast<size_t>(fap::Viseme::PP)] = 1.0f;
   off = on;

@@ -119,8 +119,8 @@ TEST_CASE("speechFrame: viseme weights blend the viseme sets and name the heavie
   anim::VisemeSets sets{};
   sets[1] = frameOf({{Fap::lower_t_midlip, 100}, {Fap::raise_b_midlip, 100}});  // PP: lips pressed
   sets[10] = frameOf({{Fap::open_jaw, 500}});                                   // aa: jaw open
-  anim::VisemeTrack track;
-  anim::VisemeKey k0, k1;
+  fap::VisemeTrack track;
+  fap::VisemeKey k0, k1;
   k0.time = 0.0;
   k0.weight[1] = 1.0f;
   k1.time = 0.2;

@@ -114,7 +114,7 @@ TEST_CASE(
     REQUIRE(rig.ok());
     auto c = expr::convertTemplates(kTemplates, f, rig.value());
     REQUIRE(c.ok());
-    const expr::ExpressionSets sets = c.value().sets();
+    const fap::ExpressionSets sets = c.value().sets();
     const auto jaw = [&](fap::Viseme v) {
       return fap::value(sets.visemes[static_cast<size_t>(v)], fap::Fap::open_jaw);
     };

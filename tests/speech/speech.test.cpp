@@ -7,9 +7,10 @@
 #include <set>
 #include <sstream>
 
-#include "toon/expr/coarticulation.h"
-#include "toon/expr/phoneme_visemes.h"
-#include "toon/expr/sets.h"
+#include "toon/anim/layers.h"
+#include "toon/fap/expression_sets.h"
+#include "toon/lipsync/coarticulation.h"
+#include "toon/lipsync/phoneme_visemes.h"
 #include "toon/speech/synthesizer.h"
 
 using namespace toon;
@@ -24,8 +25,8 @@ speech::Utterance say(std::string_view text, const std::string& voice = "en-us")
   return std::move(u.value());
 }
 
-std::vector<expr::TimedPhoneme> timed(const speech::Utterance& u) {
-  std::vector<expr::TimedPhoneme> out;
+std::vector<lipsync::TimedPhoneme> timed(const speech::Utterance& u) {
+  std::vector<lipsync::TimedPhoneme> out;
   for (const speech::PhonemeEvent& p : u.phonemes)
     out.push_back({p.name, static_cast<double>(p.sample) / u.sample_rate});
   return out;
@@ -38,7 +39,7 @@ std::string readText(const std::string& path) {
   return s.str();
 }
 
-float weightAt(const anim::VisemeTrack& track, fap::Viseme v, double t) {
+float weightAt(const fap::VisemeTrack& track, fap::Viseme v, double t) {
   anim::VisemeSets unit{};
   fap::setValue(unit[static_cast<size_t>(v)], fap::Fap::open_jaw, 1000);
   return static_cast<float>(fap::value(anim::speechFrame(track, unit, t), fap::Fap::open_jaw)) /
@@ -79,7 +80,7 @@ TEST_CASE("phonemeViseme: every phoneme espeak-ng speaks in en, en-us, de, fr, e
     std::set<std::string> names, unmapped;
     for (const speech::PhonemeEvent& p : u.phonemes) {
       names.insert(p.name);
-      if (expr::phonemeViseme(u.language, p.name).fallback) unmapped.insert(p.name);
+      if (lipsync::phonemeViseme(u.language, p.name).fallback) unmapped.insert(p.name);
     }
     std::string list;
     for (const std::string& n : unmapped)
@@ -91,29 +92,29 @@ TEST_CASE("phonemeViseme: every phoneme espeak-ng speaks in en, en-us, de, fr, e
 }
 
 TEST_CASE("phonemeViseme: stress marks, diphthongs, pauses, holds and the fallback") {
-  CHECK(expr::stripStress("'aI") == "aI");
-  CHECK(expr::stripStress(",@") == "@");
-  CHECK(expr::stripStress("\xCB\x88"
-                          "a") == "a");
-  const expr::PhonemeViseme ai = expr::phonemeViseme("en-us", "'aI");
+  CHECK(lipsync::stripStress("'aI") == "aI");
+  CHECK(lipsync::stripStress(",@") == "@");
+  CHECK(lipsync::stripStress("\xCB\x88"
+                             "a") == "a");
+  const lipsync::PhonemeViseme ai = lipsync::phonemeViseme("en-us", "'aI");
   CHECK(ai.first == fap::Viseme::aa);
   CHECK(ai.second == fap::Viseme::ih);
-  CHECK(expr::phonemeViseme("en", "0").first == fap::Viseme::oh);
-  CHECK(expr::phonemeViseme("en-us", "0").first == fap::Viseme::aa);
-  CHECK(expr::phonemeViseme("en", "_:").kind == expr::PhonemeKind::pause);
-  CHECK(expr::phonemeViseme("en", ";").kind == expr::PhonemeKind::hold);
-  CHECK(expr::phonemeViseme("de", "(en)").kind == expr::PhonemeKind::hold);
-  CHECK(expr::phonemeViseme("en", "p").stop);
-  const expr::PhonemeViseme guessed = expr::phonemeViseme("ru", "o7");
+  CHECK(lipsync::phonemeViseme("en", "0").first == fap::Viseme::oh);
+  CHECK(lipsync::phonemeViseme("en-us", "0").first == fap::Viseme::aa);
+  CHECK(lipsync::phonemeViseme("en", "_:").kind == lipsync::PhonemeKind::pause);
+  CHECK(lipsync::phonemeViseme("en", ";").kind == lipsync::PhonemeKind::hold);
+  CHECK(lipsync::phonemeViseme("de", "(en)").kind == lipsync::PhonemeKind::hold);
+  CHECK(lipsync::phonemeViseme("en", "p").stop);
+  const lipsync::PhonemeViseme guessed = lipsync::phonemeViseme("ru", "o7");
   CHECK(guessed.fallback);
   CHECK(guessed.first == fap::Viseme::oh);
 }
 
 TEST_CASE("coarticulation: \"mama papa\" closes the lips at every m and p") {
   const speech::Utterance u = say("mama papa");
-  const std::vector<expr::TimedPhoneme> ph = timed(u);
-  const anim::VisemeTrack track = expr::visemeTrack(ph, u.seconds(), u.language);
-  auto sets = expr::readExpressionSets(std::string(TOON_SOURCE_DIR) + "/expressions/sets/generic");
+  const std::vector<lipsync::TimedPhoneme> ph = timed(u);
+  const fap::VisemeTrack track = lipsync::visemeTrack(ph, u.seconds(), u.language);
+  auto sets = fap::readExpressionSets(std::string(TOON_SOURCE_DIR) + "/expressions/sets/generic");
   REQUIRE(sets.ok());
   int bilabials = 0;
   for (size_t i = 0; i < ph.size(); ++i) {
@@ -143,9 +144,9 @@ TEST_CASE("coarticulation: \"mama papa\" closes the lips at every m and p") {
 }
 
 TEST_CASE("coarticulation: silence leaves the mouth at rest; short pauses relax it") {
-  const std::vector<expr::TimedPhoneme> ph = {{"_", 0.0}, {"a", 0.1},  {"_:", 0.3}, {"a", 1.0},
-                                              {"_", 1.2}, {"a", 1.26}, {"_:", 1.5}};
-  const anim::VisemeTrack track = expr::visemeTrack(ph, 2.0, "en-us");
+  const std::vector<lipsync::TimedPhoneme> ph = {{"_", 0.0}, {"a", 0.1},  {"_:", 0.3}, {"a", 1.0},
+                                                 {"_", 1.2}, {"a", 1.26}, {"_:", 1.5}};
+  const fap::VisemeTrack track = lipsync::visemeTrack(ph, 2.0, "en-us");
   // the long pause rests the mouth; so do the start and the end
   CHECK(weightAt(track, fap::Viseme::aa, 0.65) == 0.0f);
   CHECK(weightAt(track, fap::Viseme::aa, 0.02) == 0.0f);
@@ -156,7 +157,7 @@ TEST_CASE("coarticulation: silence leaves the mouth at rest; short pauses relax 
   CHECK(relaxed > 0.2f);
   CHECK(relaxed < 0.9f);
   // weights of every key add up to one
-  for (const anim::VisemeKey& k : track.keys) {
+  for (const fap::VisemeKey& k : track.keys) {
     float sum = 0;
     for (float w : k.weight)
       sum += w;
@@ -165,9 +166,9 @@ TEST_CASE("coarticulation: silence leaves the mouth at rest; short pauses relax 
 }
 
 TEST_CASE("coarticulation: a shape starts before its sound (anticipation) and is half-way at it") {
-  const std::vector<expr::TimedPhoneme> ph = {{"_", 0.0}, {"m", 0.3}, {"u:", 0.45}, {"_:", 0.7}};
-  const anim::VisemeTrack track = expr::visemeTrack(ph, 1.2, "en-us");
+  const std::vector<lipsync::TimedPhoneme> ph = {{"_", 0.0}, {"m", 0.3}, {"u:", 0.45}, {"_:", 0.7}};
+  const fap::VisemeTrack track = lipsync::visemeTrack(ph, 1.2, "en-us");
   CHECK(weightAt(track, fap::Viseme::ou, 0.45 - 0.02) > 0.0f);
   CHECK(weightAt(track, fap::Viseme::ou, 0.45) == doctest::Approx(0.5f).epsilon(0.02));
-  CHECK(expr::visemeTrack({}, 1.0, "en").keys.empty());
+  CHECK(lipsync::visemeTrack({}, 1.0, "en").keys.empty());
 }

@@ -10,8 +10,8 @@
 #include "bench.h"
 #include "scene_arg.h"
 #include "toon/app/talk.h"
-#include "toon/expr/phoneme_visemes.h"
 #include "toon/face/deform.h"
+#include "toon/lipsync/phoneme_visemes.h"
 
 namespace toon::cli {
 namespace {
@@ -29,7 +29,7 @@ constexpr const char* kPassage =
 
 // The time nearest `event` (within 150 ms) at which viseme v's weight rises through half, or NaN
 // where it does not (the shape was there already).
-double onset(const anim::VisemeTrack& track, fap::Viseme v, double event) {
+double onset(const fap::VisemeTrack& track, fap::Viseme v, double event) {
   anim::VisemeSets unit{};
   fap::setValue(unit[static_cast<size_t>(v)], fap::Fap::open_jaw, 1000);
   auto weight = [&](double t) {
@@ -116,13 +116,13 @@ int benchSpeech(Args& args) {
   // measured against the closure start (event − closure) as well.
   auto spoken = app::speak(text.substr(0, 4 * std::string(kPassage).size()), voice);
   const speech::Utterance& u = spoken.value().utterance;
-  const std::vector<expr::TimedPhoneme> ph = app::timedPhonemes(u);
+  const std::vector<lipsync::TimedPhoneme> ph = app::timedPhonemes(u);
   std::vector<double> offsets, stop_offsets;
   fap::Viseme previous = fap::Viseme::sil;
-  for (const expr::TimedPhoneme& p : ph) {
-    const expr::PhonemeViseme m = expr::phonemeViseme(u.language, p.name);
-    if (m.kind != expr::PhonemeKind::shape) {
-      if (m.kind == expr::PhonemeKind::pause) previous = fap::Viseme::sil;
+  for (const lipsync::TimedPhoneme& p : ph) {
+    const lipsync::PhonemeViseme m = lipsync::phonemeViseme(u.language, p.name);
+    if (m.kind != lipsync::PhonemeKind::shape) {
+      if (m.kind == lipsync::PhonemeKind::pause) previous = fap::Viseme::sil;
       continue;
     }
     if (m.first != previous && m.weight >= 0.99f) {

@@ -59,13 +59,13 @@ constexpr std::array<Rule, fap::kFapCount> kRules = [] {
 
 }  // namespace
 
-fap::Frame speechFrame(const VisemeTrack& track, const VisemeSets& sets, double t) {
+fap::Frame speechFrame(const fap::VisemeTrack& track, const VisemeSets& sets, double t) {
   fap::Frame out;
   if (track.keys.empty() || t < track.keys.front().time || t > track.keys.back().time) return out;
   auto next = std::upper_bound(track.keys.begin(), track.keys.end(), t,
-                               [](double x, const VisemeKey& k) { return x < k.time; });
-  const VisemeKey& a = *(next == track.keys.begin() ? next : next - 1);
-  const VisemeKey& b = next == track.keys.end() ? a : *next;
+                               [](double x, const fap::VisemeKey& k) { return x < k.time; });
+  const fap::VisemeKey& a = *(next == track.keys.begin() ? next : next - 1);
+  const fap::VisemeKey& b = next == track.keys.end() ? a : *next;
   const double s = b.time > a.time ? (t - a.time) / (b.time - a.time) : 0.0;
   std::array<double, fap::kVisemeCount> w{};
   for (size_t v = 0; v < w.size(); ++v) {

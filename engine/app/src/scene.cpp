@@ -13,7 +13,7 @@ fap::Result<Scene> loadScene(const std::string& face_path, const std::string& se
   auto rig = face::buildRig(scene.face);
   if (!rig) return rig.error();
   scene.rig = std::move(rig.value());
-  auto sets = expr::readExpressionSets(sets_folder);
+  auto sets = fap::readExpressionSets(sets_folder);
   if (!sets) return sets.error();
   scene.sets = sets.value();
   return scene;

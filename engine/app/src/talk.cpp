@@ -3,8 +3,8 @@
 
 namespace toon::app {
 
-std::vector<expr::TimedPhoneme> timedPhonemes(const speech::Utterance& u) {
-  std::vector<expr::TimedPhoneme> out;
+std::vector<lipsync::TimedPhoneme> timedPhonemes(const speech::Utterance& u) {
+  std::vector<lipsync::TimedPhoneme> out;
   out.reserve(u.phonemes.size());
   for (const speech::PhonemeEvent& p : u.phonemes)
     out.push_back({p.name, static_cast<double>(p.sample) / u.sample_rate});
@@ -12,20 +12,20 @@ std::vector<expr::TimedPhoneme> timedPhonemes(const speech::Utterance& u) {
 }
 
 fap::Result<Spoken> speak(std::string_view text, const speech::VoiceOptions& voice,
-                          const expr::CoarticulationOptions& coarticulation,
+                          const lipsync::CoarticulationOptions& coarticulation,
                           const speech::ChunkSink& sink) {
   auto u = speech::synthesize(text, voice, sink);
   if (!u) return u.error();
   Spoken s;
   s.utterance = std::move(u.value());
-  const std::vector<expr::TimedPhoneme> phonemes = timedPhonemes(s.utterance);
+  const std::vector<lipsync::TimedPhoneme> phonemes = timedPhonemes(s.utterance);
   s.track =
-      expr::visemeTrack(phonemes, s.utterance.seconds(), s.utterance.language, coarticulation);
+      lipsync::visemeTrack(phonemes, s.utterance.seconds(), s.utterance.language, coarticulation);
   return s;
 }
 
-anim::VisemeTrack shifted(anim::VisemeTrack track, double seconds) {
-  for (anim::VisemeKey& k : track.keys)
+fap::VisemeTrack shifted(fap::VisemeTrack track, double seconds) {
+  for (fap::VisemeKey& k : track.keys)
     k.time += seconds;
   return track;
 }

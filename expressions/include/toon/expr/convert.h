@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "toon/expr/retarget.h"
-#include "toon/expr/sets.h"
+#include "toon/fap/expression_sets.h"
 
 namespace toon::expr {
 
@@ -26,7 +26,7 @@ struct Conversion {
   std::vector<ConvertedExpression> expressions;  // index.txt's order: the 15 visemes, then the 7
   double surfaces_ms = 0;  // reading the templates and solving the poses' surfaces
   double retarget_ms = 0;  // the neutral's surface, alignment, matching, displacements, FAP lines
-  ExpressionSets sets() const;  // the FAP lines as viseme and emotion sets
+  fap::ExpressionSets sets() const;  // the FAP lines as viseme and emotion sets
 };
 
 // Reads the templates in `folder` and retargets them onto the face.

@@ -26,7 +26,7 @@ struct Animator {
   Source base;
   double base_start = 0.0;  // seconds: when the base source starts playing
 
-  VisemeTrack speech;  // times on the animator's clock
+  fap::VisemeTrack speech;  // times on the animator's clock
   VisemeSets visemes{};
 
   Mood mood;  // its intensity 0 means no mood

@@ -10,28 +10,20 @@
 #include <vector>
 
 #include "toon/fap/frame.h"
+#include "toon/fap/viseme_track.h"
 
 namespace toon::anim {
 
 // ---- speech: viseme weights over time ----------------------------------------------------------
 
-// Viseme weights at a time; between keys they interpolate linearly.
-struct VisemeKey {
-  double time = 0.0;                              // seconds
-  std::array<float, fap::kVisemeCount> weight{};  // per MPEG-4 viseme, summing to at most 1
-};
-
-// A viseme track, keys in increasing time.
-struct VisemeTrack {
-  std::vector<VisemeKey> keys;
-};
+// (fap::VisemeTrack, the viseme weights over time, is what engine/lipsync makes.)
 
 // The mouth shape of each viseme as FAPs (index = viseme number; sil is usually all zero).
 using VisemeSets = std::array<fap::Frame, fap::kVisemeCount>;
 
 // The mouth at time t: Σ weight(v, t) × set(v) over the low-level FAPs; FAP 1 names the two
 // heaviest visemes. Outside the track: silence.
-fap::Frame speechFrame(const VisemeTrack& track, const VisemeSets& sets, double t);
+fap::Frame speechFrame(const fap::VisemeTrack& track, const VisemeSets& sets, double t);
 
 // ---- mood: an expression fading in and out
 // -------------------------------------------------------

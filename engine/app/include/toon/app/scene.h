@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "toon/expr/sets.h"
 #include "toon/face/face.h"
 #include "toon/face/rig.h"
+#include "toon/fap/expression_sets.h"
 #include "toon/fap/result.h"
 
 namespace toon::app {
@@ -14,7 +14,7 @@ namespace toon::app {
 struct Scene {
   face::Face face;
   face::Rig rig;
-  expr::ExpressionSets sets;
+  fap::ExpressionSets sets;
 };
 
 // Loads the face at `face_path` (.glb/.gltf), binds its rig and reads the sets in `sets_folder`.

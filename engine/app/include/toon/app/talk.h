@@ -12,26 +12,26 @@
 #include "toon/app/scene.h"
 #include "toon/audio/output.h"
 #include "toon/audio/wav.h"
-#include "toon/expr/coarticulation.h"
+#include "toon/lipsync/coarticulation.h"
 #include "toon/speech/synthesizer.h"
 
 namespace toon::app {
 
 struct Spoken {
   speech::Utterance utterance;
-  anim::VisemeTrack track;  // seconds from the utterance's first sample
+  fap::VisemeTrack track;  // seconds from the utterance's first sample
 };
 
 // Synthesizes `text` and makes its viseme track (phoneme samples / sample rate = times).
 fap::Result<Spoken> speak(std::string_view text, const speech::VoiceOptions& voice,
-                          const expr::CoarticulationOptions& coarticulation = {},
+                          const lipsync::CoarticulationOptions& coarticulation = {},
                           const speech::ChunkSink& sink = {});
 
 // The timed phonemes of an utterance, seconds from its start.
-std::vector<expr::TimedPhoneme> timedPhonemes(const speech::Utterance& utterance);
+std::vector<lipsync::TimedPhoneme> timedPhonemes(const speech::Utterance& utterance);
 
 // The track moved `seconds` later.
-anim::VisemeTrack shifted(anim::VisemeTrack track, double seconds);
+fap::VisemeTrack shifted(fap::VisemeTrack track, double seconds);
 
 // The utterance as a WAV's PCM.
 audio::Pcm pcm(const speech::Utterance& utterance);

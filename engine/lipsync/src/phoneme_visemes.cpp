@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "toon/expr/phoneme_visemes.h"
+#include "toon/lipsync/phoneme_visemes.h"
 
 #include <algorithm>
 #include <array>
 
-namespace toon::expr {
+namespace toon::lipsync {
 namespace {
 
 using V = fap::Viseme;
@@ -287,4 +287,4 @@ PhonemeViseme phonemeViseme(std::string_view language, std::string_view name) {
   return guess(name);
 }
 
-}  // namespace toon::expr
+}  // namespace toon::lipsync

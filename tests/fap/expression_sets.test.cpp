@@ -1,6 +1,6 @@
 // The bundled viseme and emotion FAP sets, and the reader's rejections.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "toon/expr/sets.h"
+#include "toon/fap/expression_sets.h"
 
 #include <doctest/doctest.h>
 
@@ -13,7 +13,7 @@ using namespace toon;
 
 TEST_CASE(
     "sets: the bundled generic sets hold every viseme and expression, sil and neutral at rest") {
-  auto sets = expr::readExpressionSets(std::string(TOON_SOURCE_DIR) + "/expressions/sets/generic");
+  auto sets = fap::readExpressionSets(std::string(TOON_SOURCE_DIR) + "/expressions/sets/generic");
   REQUIRE_MESSAGE(sets.ok(), (sets.ok() ? "" : sets.error().text()));
   CHECK(fap::isNeutral(sets.value().visemes[0]));
   CHECK(fap::isNeutral(sets.value().emotions[0]));
@@ -37,14 +37,14 @@ TEST_CASE(
 TEST_CASE("sets: a missing file or label is named") {
   const auto dir = std::filesystem::temp_directory_path() / "toon_sets_test";
   std::filesystem::create_directories(dir);
-  CHECK(expr::readExpressionSets((dir / "none").string()).error().file ==
+  CHECK(fap::readExpressionSets((dir / "none").string()).error().file ==
         (dir / "none" / "visemes.expr").string());
   std::vector<fap::ExpressionLine> lines(15);
   for (size_t i = 0; i < 15; ++i)
     lines[i].label = std::string(fap::visemeTable()[i].name);
   lines[7].label = "SZ";
   REQUIRE(fap::writeExpressionLines((dir / "visemes.expr").string(), lines).ok());
-  auto r = expr::readExpressionSets(dir.string());
+  auto r = fap::readExpressionSets(dir.string());
   REQUIRE_FALSE(r.ok());
   CHECK(r.error().message == "no line labelled 'SS'");
   std::filesystem::remove_all(dir);

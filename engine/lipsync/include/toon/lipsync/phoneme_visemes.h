@@ -8,7 +8,7 @@
 
 #include "toon/fap/viseme.h"
 
-namespace toon::expr {
+namespace toon::lipsync {
 
 enum class PhonemeKind : uint8_t {
   shape,  // a mouth shape: first (and second) viseme
@@ -35,4 +35,4 @@ std::string_view stripStress(std::string_view name);
 // (first letter: vowels to their nearest vowel viseme, consonants by place) with fallback = true.
 PhonemeViseme phonemeViseme(std::string_view language, std::string_view name);
 
-}  // namespace toon::expr
+}  // namespace toon::lipsync

@@ -11,16 +11,16 @@
 #include "toon/fap/result.h"
 #include "toon/fap/viseme.h"
 
-namespace toon::expr {
+namespace toon::fap {
 
 struct ExpressionSets {
-  std::array<fap::Frame, fap::kVisemeCount> visemes;       // index = viseme 0 (sil) .. 14 (ou)
-  std::array<fap::Frame, fap::kExpressionCount> emotions;  // index = expression 0 .. 6
+  std::array<Frame, fap::kVisemeCount> visemes;       // index = viseme 0 (sil) .. 14 (ou)
+  std::array<Frame, fap::kExpressionCount> emotions;  // index = expression 0 .. 6
 };
 
 // Reads FOLDER/visemes.expr (lines labelled sil, PP, …, ou) and FOLDER/emotions.expr (neutral,
 // joy, …, surprise). Labels match exactly (as the tables spell them); a missing one is an error
 // naming the file and the label.
-fap::Result<ExpressionSets> readExpressionSets(const std::string& folder);
+Result<ExpressionSets> readExpressionSets(const std::string& folder);
 
-}  // namespace toon::expr
+}  // namespace toon::fap
