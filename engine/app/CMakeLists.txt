@@ -2,9 +2,10 @@
 # speech for the face, and the conversation loop.
 find_package(PkgConfig QUIET)
 pkg_check_modules(IMGUI QUIET IMPORTED_TARGET imgui)
-toon_require("Dear ImGui (the editor's panels)" "libimgui-dev" IMGUI_FOUND)
+toon_require("Dear ImGui (the chat's overlay and the editor's panels)" "libimgui-dev" IMGUI_FOUND)
 toon_module(app SOURCES
   src/chat.cpp
+  src/chat_overlay.cpp
   src/chat_window.cpp
   src/editor.cpp
   src/editor_window.cpp

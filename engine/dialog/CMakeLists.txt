@@ -2,6 +2,7 @@
 find_package(pugixml CONFIG QUIET)
 toon_require("pugixml" "libpugixml-dev" pugixml_FOUND)
 toon_module(dialog SOURCES
+  src/aiml_responder.cpp
   src/bot.cpp
   src/evaluate.cpp
   src/graph.cpp

@@ -7,16 +7,16 @@ toon_require("libepoxy (GL and EGL loading)" "libepoxy-dev" EPOXY_FOUND)
 pkg_check_modules(GLFW QUIET IMPORTED_TARGET glfw3)
 toon_require("GLFW (windows)" "libglfw3-dev" GLFW_FOUND)
 pkg_check_modules(IMGUI QUIET IMPORTED_TARGET imgui)
-toon_require("Dear ImGui (the chat's input line and subtitles)" "libimgui-dev" IMGUI_FOUND)
+toon_require("Dear ImGui (its GLFW and OpenGL 3 backends)" "libimgui-dev" IMGUI_FOUND)
 find_path(TOON_STB_WRITE stb/stb_image_write.h)
 toon_require("stb_image_write" "libstb-dev" TOON_STB_WRITE)
 toon_module(render SOURCES
   src/offscreen.cpp
-  src/overlay.cpp
   src/decode_image.cpp
   src/image.cpp
   src/png.cpp
   src/renderer.cpp
+  src/ui_backend.cpp
   src/video.cpp
   src/window.cpp
   PUBLIC_DEPS toon::face

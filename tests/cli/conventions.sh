@@ -38,6 +38,12 @@ expect 2 "$T" chat --seed -1
 expect 2 "$T" play x.fap --hold nan
 [ "$(wc -l <err)" -eq 1 ] || fail "one line per error: $(cat err)"
 
+# A transcript that cannot be written is refused before the conversation starts.
+for log in /nonexistent/talk.txt "$work" /proc/version; do
+  expect 1 "$T" chat --headless --log "$log"
+  grep -q "$log: " err || fail "chat --log $log: $(cat err)"
+done
+
 # Outputs by name: unknown extensions are refused with the list, before any work; a folder only
 # for a name ending in / or an existing folder.
 for name in x.glb x.json x.webm noext; do

@@ -80,4 +80,19 @@ set +e
 set -e
 [ $rc1 = 1 ] && grep >/dev/null 'unsaved.txt:2:1: unsaved changes (expression)' e1 || fail "unsaved quit: $(cat e1)"
 [ $rc2 = 1 ] && grep >/dev/null 'bad.txt:2:' e2 || fail "bad command: $(cat e2)"
+
+# A script without quit ends by itself; a screenshot that cannot be written fails once, not every
+# frame after.
+printf 'fap open_jaw 100
+' >noquit.txt
+printf 'screenshot /nonexistent/folder/x.png
+fap open_jaw 10
+fap open_jaw 20
+' >badshot.txt
+set +e
+timeout 60 "$toonface" editor --script noquit.txt 2>e3; rc3=$?
+timeout 60 "$toonface" editor --script badshot.txt 2>e4; rc4=$?
+set -e
+[ $rc3 = 0 ] || fail "a script without quit: exit $rc3 (124: it never ended): $(cat e3)"
+[ $rc4 = 1 ] && [ "$(grep -c 'x.png' e4)" = 1 ] || fail "a failing screenshot: exit $rc4: $(cat e4)"
 echo "editor: ok"

@@ -69,10 +69,14 @@ int run(Args& args) {
     }
     return 1;
   }
-  if (headless) return app::chatHeadless(*conversation.value(), std::cin, stdout);
-  if (fap::Status s = app::chatInWindow(*conversation.value()); !s) {
+  if (!headless) {
+    fap::Status s = app::chatInWindow(*conversation.value());
+    if (s) return 0;
     std::fprintf(stderr, "toonface chat: %s; going on headless\n", s.error().text().c_str());
-    return app::chatHeadless(*conversation.value(), std::cin, stdout);
+  }
+  if (fap::Status s = app::chatHeadless(*conversation.value(), std::cin, stdout); !s) {
+    std::fprintf(stderr, "toonface chat: %s\n", s.error().text().c_str());
+    return 1;
   }
   return 0;
 }

@@ -47,7 +47,11 @@ int run(Args& args) {
                  editor.error().text().c_str());
     return 1;
   }
-  return app::editInWindow(editor.value(), script);
+  if (fap::Status s = app::editInWindow(editor.value(), script); !s) {
+    std::fprintf(stderr, "%s: %s\n", args.program().c_str(), s.error().text().c_str());
+    return 1;
+  }
+  return 0;
 }
 
 }  // namespace

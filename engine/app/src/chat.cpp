@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "toon/app/chat.h"
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -105,18 +107,31 @@ fap::Result<std::unique_ptr<Conversation>> Conversation::open(const ChatOptions&
   c->scene_ = std::move(scene.value());
   dialog::Options bot_options;
   bot_options.seed = options.seed;
-  c->bot_ = dialog::Bot(bot_options);
-  const dialog::LoadReport report = c->bot_.load(options.bot);
+  dialog::Bot bot(bot_options);
+  const dialog::LoadReport report = bot.load(options.bot);
   for (const dialog::LoadProblem& p : report.problems)
     notices.push_back(p.text());
-  if (c->bot_.categoryCount() == 0) {
+  if (bot.categoryCount() == 0) {
     return fap::Error{options.bot, 0, 0, "no AIML categories loaded: nothing to chat with"};
+  }
+  c->responder_ = std::make_unique<dialog::AimlResponder>(std::move(bot));
+  // The transcript is appended to; a place it cannot go is an error now, not lost turns later.
+  if (!options.log.empty()) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(options.log, ec)) {
+      return fap::Error{options.log, 0, 0, "is a folder; --log takes a file"};
+    }
+    std::ofstream probe(options.log, std::ios::app);
+    if (!probe) {
+      return fap::Error{options.log, 0, 0,
+                        std::string("cannot write the conversation log: ") + std::strerror(errno)};
+    }
   }
   return c;
 }
 
 std::string Conversation::botName() const {
-  return bot_.property("name").value_or("bot");
+  return responder_->name();
 }
 
 fap::Result<Turn> Conversation::respond(const std::string& line) {
@@ -124,7 +139,7 @@ fap::Result<Turn> Conversation::respond(const std::string& line) {
   Turn turn;
   turn.number = ++turns_;
   turn.input = line;
-  const dialog::Reply reply = bot_.respond(session_, line);
+  const dialog::Reply reply = responder_->reply(line);
   turn.bot_ms = msSince(start);
   turn.reply = reply.text.empty() ? "Hmm." : reply.text;
   turn.notices = reply.notices;
@@ -154,6 +169,12 @@ void Conversation::log(const Turn& turn) {
   const std::string at = now(false);
   out << "[" << at << "] you: " << turn.input << "\n[" << at << "] " << botName() << ": "
       << turn.reply << "\n";
+  out.flush();
+  if (!out && !log_failed_) {
+    std::fprintf(stderr, "toonface chat: %s: the conversation log can no longer be written\n",
+                 options_.log.c_str());
+    log_failed_ = true;
+  }
 }
 
 void speakTurn(anim::Animator& animator, const Scene& scene, const Turn& turn, double start) {
@@ -162,14 +183,10 @@ void speakTurn(anim::Animator& animator, const Scene& scene, const Turn& turn, d
           start + turn.spoken.utterance.seconds() + 1.0);
 }
 
-int chatHeadless(Conversation& c, std::istream& in, std::FILE* out) {
+fap::Status chatHeadless(Conversation& c, std::istream& in, std::FILE* out) {
   std::error_code ec;
   std::filesystem::create_directories(c.options().out_dir, ec);
-  if (ec) {
-    std::fprintf(stderr, "%s: cannot make the folder: %s\n", c.options().out_dir.c_str(),
-                 ec.message().c_str());
-    return 1;
-  }
+  if (ec) return fap::Error{c.options().out_dir, 0, 0, "cannot make the folder: " + ec.message()};
   const bool video = render::ffmpegAvailable();
   if (!video) {
     std::fprintf(stderr,
@@ -232,7 +249,7 @@ int chatHeadless(Conversation& c, std::istream& in, std::FILE* out) {
                  static_cast<long long>(r.value().frames));
     std::fflush(out);
   }
-  return 0;
+  return fap::Ok{};
 }
 
 }  // namespace toon::app

@@ -3,9 +3,10 @@
 
 #include "toon/anim/clock.h"
 #include "toon/app/chat.h"
+#include "toon/app/chat_overlay.h"
 #include "toon/audio/output.h"
 #include "toon/face/deform.h"
-#include "toon/render/overlay.h"
+#include "toon/render/ui_backend.h"
 #include "toon/render/window.h"
 
 namespace toon::app {
@@ -14,8 +15,9 @@ fap::Status chatInWindow(Conversation& c) {
   auto window = render::Window::create("toonface chat", 900, 700);
   if (!window) return window.error();
   render::Window& win = *window.value();
-  auto overlay = render::Overlay::create(win);
-  if (!overlay) return overlay.error();
+  auto ui = render::UiBackend::create(win);
+  if (!ui) return ui.error();
+  ChatOverlay overlay;
   render::RenderOptions options;
   options.width = win.width();
   options.height = win.height();
@@ -32,7 +34,7 @@ fap::Status chatInWindow(Conversation& c) {
 
   anim::Animator animator = animatorFor(c.scene());
   face::Pose pose = face::restPose(c.scene().rig);
-  render::OverlayState state;
+  OverlayState state;
   state.bot_name = c.botName();
   state.status = "toonface: " + notice.substr(std::string("audio: ").size());
   double subtitle_until = 0;
@@ -43,8 +45,12 @@ fap::Status chatInWindow(Conversation& c) {
     if (t > subtitle_until) state.subtitle.clear();
     face::deform(c.scene().rig, anim::frameAt(animator, t), pose);
     renderer.value()->draw(pose);
-    win.blockMouse(overlay.value()->wantsInput());
-    win.show(*renderer.value(), [&] { pending = overlay.value()->draw(state); });
+    win.blockMouse(ui.value()->wantsInput());
+    win.show(*renderer.value(), [&] {
+      ui.value()->beginFrame();
+      pending = overlay.draw(state);
+      ui.value()->endFrame();
+    });
     if (!pending) continue;
     std::string n;
     const std::string line = sanitizeInput(*pending, n);

@@ -11,7 +11,7 @@
 #include "toon/app/editor_window.h"
 #include "toon/app/player.h"
 #include "toon/face/deform.h"
-#include "toon/render/overlay.h"
+#include "toon/render/ui_backend.h"
 #include "toon/render/window.h"
 
 namespace toon::app {
@@ -211,27 +211,18 @@ struct Ui {
 
 }  // namespace
 
-int editInWindow(Editor& e, const std::string& script_path) {
+fap::Status editInWindow(Editor& e, const std::string& script_path) {
   std::optional<EditorScript> script;
   if (!script_path.empty()) {
     auto s = EditorScript::read(script_path);
-    if (!s) {
-      std::fprintf(stderr, "%s\n", s.error().text().c_str());
-      return 1;
-    }
+    if (!s) return s.error();
     script = std::move(s.value());
   }
   auto window = render::Window::create("toonface editor", 1200, 760);
-  if (!window) {
-    std::fprintf(stderr, "toonface editor: %s\n", window.error().text().c_str());
-    return 1;
-  }
+  if (!window) return window.error();
   render::Window& win = *window.value();
-  auto overlay = render::Overlay::create(win);  // sets Dear ImGui up on the window
-  if (!overlay) {
-    std::fprintf(stderr, "toonface editor: %s\n", overlay.error().text().c_str());
-    return 1;
-  }
+  auto overlay = render::UiBackend::create(win);  // sets Dear ImGui up on the window
+  if (!overlay) return overlay.error();
   render::RenderOptions options;
   options.width = std::max(win.width() - kPanel, 16);
   options.height = win.height();
@@ -241,7 +232,7 @@ int editInWindow(Editor& e, const std::string& script_path) {
   Ui ui{e, view};
   face::Pose pose;
   auto last = std::chrono::steady_clock::now();
-  int status = 0;
+  fap::Status status = fap::Ok{};
   bool quit = false, quit_after_frame = false, dragging = false;
   while (!quit) {
     win.poll();
@@ -252,10 +243,7 @@ int editInWindow(Editor& e, const std::string& script_path) {
     }
     if (face_version != e.faceVersion() || !renderer) {
       auto r = render::Renderer::create(e.scene().face, e.scene().rig, options);
-      if (!r) {
-        std::fprintf(stderr, "toonface editor: %s\n", r.error().text().c_str());
-        return 1;
-      }
+      if (!r) return r.error();
       renderer = std::move(r.value());
       renderer->setView(win.view());
       pose = face::restPose(e.scene().rig);
@@ -331,8 +319,7 @@ int editInWindow(Editor& e, const std::string& script_path) {
           e.scene(), [&a](double at) { return anim::sample(a, at); }, job);
       ui.status = r ? "rendered " + r.value().path : r.error().text();
       if (!r && script) {
-        std::fprintf(stderr, "%s\n", r.error().text().c_str());
-        status = 1;
+        status = r.error();
         break;
       }
     }
@@ -343,8 +330,7 @@ int editInWindow(Editor& e, const std::string& script_path) {
                                    [&](const std::string& path) { win.requestScreenshot(path); });
       if (view.tab != tab_before) ui.want_tab_ = view.tab;
       if (!s) {
-        std::fprintf(stderr, "%s\n", s.error().text().c_str());
-        status = 1;
+        status = s.error();
         break;
       }
       if (script_quit) {
@@ -353,10 +339,14 @@ int editInWindow(Editor& e, const std::string& script_path) {
       }
     } else if (quit_after_frame) {
       quit = true;
+    } else if (script) {
+      // The script ran out without a quit: it ends all the same, after one more frame.
+      quit_after_frame = true;
     }
     if (!win.lastScreenshot()) {
-      std::fprintf(stderr, "%s\n", win.lastScreenshot().error().text().c_str());
-      status = 1;
+      // A screenshot that failed ends a script's run (it failed every frame after).
+      status = win.lastScreenshot().error();
+      break;
     }
   }
   return status;

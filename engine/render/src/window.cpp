@@ -122,7 +122,7 @@ int Window::height() const {
   return h;
 }
 
-void Window::show(Renderer& renderer, const std::function<void()>& overlay, int left) {
+void Window::show(Renderer& renderer, FrameCallback overlay, int left) {
   const int w = std::max(width(), 1), h = std::max(height(), 1);
   left = std::clamp(left, 0, w - 1);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -13,7 +13,7 @@
 
 #include "toon/app/scene.h"
 #include "toon/app/talk.h"
-#include "toon/dialog/bot.h"
+#include "toon/dialog/responder.h"
 #include "toon/render/renderer.h"
 
 namespace toon::app {
@@ -69,8 +69,8 @@ class Conversation {
   Conversation() = default;
   ChatOptions options_;
   Scene scene_;
-  dialog::Bot bot_;
-  dialog::Session session_;
+  std::unique_ptr<dialog::Responder> responder_;
+  bool log_failed_ = false;  // the notice that the transcript cannot be written, once
   int turns_ = 0;
 };
 
@@ -78,8 +78,8 @@ class Conversation {
 void speakTurn(anim::Animator& animator, const Scene& scene, const Turn& turn, double start);
 
 // Headless chat: reads lines from `in` until its end or "quit", writes replies (and each turn's
-// video path) to `out`, notices to stderr. Returns the exit status.
-int chatHeadless(Conversation& conversation, std::istream& in, std::FILE* out);
+// video path) to `out`, notices to stderr. Fails where the output folder cannot be made.
+fap::Status chatHeadless(Conversation& conversation, std::istream& in, std::FILE* out);
 
 // Chat in a window with sound; fails where no window can be opened.
 fap::Status chatInWindow(Conversation& conversation);

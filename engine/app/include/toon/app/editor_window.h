@@ -6,11 +6,12 @@
 #include <string>
 
 #include "toon/app/editor.h"
+#include "toon/fap/result.h"
 
 namespace toon::app {
 
-// Runs the editor until the user quits (or the script ends); the exit status: 0, or 1 where the
-// window could not open or a script command failed.
-int editInWindow(Editor& editor, const std::string& script_path = "");
+// Runs the editor until the user quits, or the script ends (with or without its quit); fails where
+// the window could not open or a script command (a screenshot included) failed.
+fap::Status editInWindow(Editor& editor, const std::string& script_path = "");
 
 }  // namespace toon::app

@@ -3,9 +3,10 @@
 // includes GLFW. SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include <functional>
 #include <memory>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 #include "toon/fap/result.h"
 #include "toon/render/renderer.h"
@@ -14,6 +15,26 @@ namespace toon::render {
 
 // Whether a window can be opened here: a display ($DISPLAY or $WAYLAND_DISPLAY) is named.
 bool displayAvailable();
+
+// A non-owning reference to something callable with no arguments, for a call that runs it during
+// the call only: unlike std::function, making one allocates nothing (show() runs every frame).
+class FrameCallback {
+ public:
+  FrameCallback() = default;
+  template <class F>
+  requires(!std::is_same_v<std::remove_cvref_t<F>, FrameCallback> && std::is_invocable_v<F&>)
+      FrameCallback(F&& f)  // NOLINT: implicit by design, like std::function
+      : object_(const_cast<void*>(static_cast<const void*>(&f))),
+        call_([](void* o) { (*static_cast<std::remove_reference_t<F>*>(o))(); }) {}
+  void operator()() const {
+    if (call_ != nullptr) call_(object_);
+  }
+  explicit operator bool() const { return call_ != nullptr; }
+
+ private:
+  void* object_ = nullptr;
+  void (*call_)(void*) = nullptr;
+};
 
 class Window {
  public:
@@ -39,7 +60,8 @@ class Window {
   // window) and moves its camera to the user's view.
   // `left` pixels at the window's left are left to the overlay (a side panel): the face fills the
   // rest.
-  void show(Renderer& renderer, const std::function<void()>& overlay = {}, int left = 0);
+  // (`overlay` is only called during show: a lambda passed straight in is fine.)
+  void show(Renderer& renderer, FrameCallback overlay = {}, int left = 0);
 
   // The next show() also saves what the window shows (face and overlay) as PNG at `path`; the
   // result of the last such save.

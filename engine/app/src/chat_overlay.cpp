@@ -1,54 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "toon/render/overlay.h"
+#include "toon/app/chat_overlay.h"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
-#define GLFW_INCLUDE_NONE
-#include <GLFW/glfw3.h>
-#include <backends/imgui_impl_glfw.h>
-#include <backends/imgui_impl_opengl3.h>
 
-namespace toon::render {
+namespace toon::app {
 
-fap::Result<std::unique_ptr<Overlay>> Overlay::create(Window& window) {
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = nullptr;  // nothing written beside the user's files
-  ImGui::StyleColorsLight();
-  ImGui::GetStyle().WindowRounding = 6.0f;
-  if (!ImGui_ImplGlfw_InitForOpenGL(static_cast<GLFWwindow*>(window.handle()), true) ||
-      !ImGui_ImplOpenGL3_Init("#version 330 core")) {
-    ImGui::DestroyContext();
-    return fap::Error{"", 0, 0, "Dear ImGui could not start on the window"};
-  }
-  return std::unique_ptr<Overlay>(new Overlay());
-}
-
-Overlay::~Overlay() {
-  ImGui_ImplOpenGL3_Shutdown();
-  ImGui_ImplGlfw_Shutdown();
-  ImGui::DestroyContext();
-}
-
-bool Overlay::wantsInput() const {
-  const ImGuiIO& io = ImGui::GetIO();
-  return io.WantCaptureMouse;
-}
-
-void Overlay::beginFrame() {
-  ImGui_ImplOpenGL3_NewFrame();
-  ImGui_ImplGlfw_NewFrame();
-  ImGui::NewFrame();
-}
-
-void Overlay::endFrame() {
-  ImGui::Render();
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-}
-
-std::optional<std::string> Overlay::draw(const OverlayState& state) {
-  beginFrame();
+std::optional<std::string> ChatOverlay::draw(const OverlayState& state) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   const float w = vp->Size.x, h = vp->Size.y;
   const ImGuiWindowFlags bare = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
@@ -94,8 +52,7 @@ std::optional<std::string> Overlay::draw(const OverlayState& state) {
     focus_ = true;
   }
   ImGui::End();
-  endFrame();
   return entered;
 }
 
-}  // namespace toon::render
+}  // namespace toon::app
