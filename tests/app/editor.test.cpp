@@ -31,7 +31,7 @@ TEST_CASE("editor: an object's sliders are the FAPs of its feature points, with 
   CHECK(found_jaw);
 }
 
-TEST_CASE("editor: undo and redo walk back and forth through edits; unsaved tracks each part") {
+TEST_CASE("editor: undo and redo walk back and forth through edits, and unsaved tracks each part") {
   app::Editor e = open();
   CHECK(e.unsaved().empty());
   e.checkpoint();

@@ -102,14 +102,14 @@ TEST_CASE("match: $WORD outranks _ at its position, and _ outranks plain words")
   CHECK(c.say("who is mike") == "under");
 }
 
-TEST_CASE("match: adjacent wildcards are shortest first; stars index the input's wildcards") {
+TEST_CASE("match: adjacent wildcards are shortest first, and stars index the input's wildcards") {
   TestBot b(cat("* *", "[<star/>][<star index=\"2\"/>]") +
             cat("A * C * E", "<star index=\"2\"/>,<star/>"));
   CHECK(b.say("1 2 3") == "[1][2 3]");
   CHECK(b.say("a b c d e") == "d,b");
 }
 
-TEST_CASE("match: a <set> takes its longest phrase; <star/> returns it") {
+TEST_CASE("match: a <set> takes its longest phrase and <star/> returns it") {
   TestBot b(cat("I LIKE <set>food</set>", "food: <star/>") + cat("I LIKE *", "other: <star/>"),
             {{"sets/food.set", R"([["ice"],["ice","cream"],["pizza"]])"}});
   CHECK(b.say("I like ice cream") == "food: ice cream");

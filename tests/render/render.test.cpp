@@ -212,7 +212,7 @@ TEST_CASE("render: the eyes carry a white highlight") {
   CHECK(white > 4);
 }
 
-TEST_CASE("render: a material's texture colours its mesh; an undecodable image is named") {
+TEST_CASE("render: a material's texture colours its mesh, and an undecodable image is named") {
   context();
   auto f = face::loadFace(std::string(TOON_SOURCE_DIR) + "/faces/models/pip.glb");
   REQUIRE(f.ok());

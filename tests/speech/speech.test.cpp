@@ -143,7 +143,7 @@ TEST_CASE("coarticulation: \"mama papa\" closes the lips at every m and p") {
   CHECK(bilabials == 4);
 }
 
-TEST_CASE("coarticulation: silence leaves the mouth at rest; short pauses relax it") {
+TEST_CASE("coarticulation: silence leaves the mouth at rest, and short pauses relax it") {
   const std::vector<lipsync::TimedPhoneme> ph = {{"_", 0.0}, {"a", 0.1},  {"_:", 0.3}, {"a", 1.0},
                                                  {"_", 1.2}, {"a", 1.26}, {"_:", 1.5}};
   const fap::VisemeTrack track = lipsync::visemeTrack(ph, 2.0, "en-us");

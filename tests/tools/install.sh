@@ -9,6 +9,9 @@ checkout=$1
 fail() { echo "FAIL: $*" >&2; exit 1; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+# The scripts' temporary files go here, where the test can see what they leave.
+export TMPDIR=$work/tmp
+mkdir -p "$TMPDIR"
 
 # A copy of the scripts in a checkout of their own, with a built "toonface" that says where it ran.
 root=$work/ws/toonface
@@ -42,13 +45,14 @@ case " $* " in
   *" update "*)
     [ -z "${FAKE_UPDATE_FAILS:-}" ] || { echo "E: Failed to fetch http://deb.example/dists/bookworm/InRelease  Temporary failure resolving" >&2; exit 100; }
     touch "$FAKE/lists"; exit 0 ;;
-  *" --assume-no "*)
+  *" --print-uris "*)
+    # Plans only: never installs (--assume-no did install where apt had no question to ask).
     [ -f "$FAKE/lists" ] || { echo "E: Unable to locate package ${!#}" >&2; exit 100; }
     echo "The following NEW packages will be installed:"
     echo "0 upgraded, 7 newly installed, 0 to remove and 0 not upgraded."
-    echo "Need to get 12.3 MB of archives."
+    echo "Need to get 2048 kB/12.3 MB of archives."
     echo "After this operation, 45.6 MB of additional disk space will be used."
-    echo "Abort."; exit 1 ;;
+    exit 0 ;;
   *" -y "*)
     [ -z "${FAKE_INSTALL_FAILS:-}" ] || { echo "E: Sub-process /usr/bin/dpkg returned an error code (1)" >&2; exit 100; }
     for p in "$@"; do case $p in -*|install) ;; *) echo "$p ii " >>"$FAKE/status" ;; esac; done
@@ -73,7 +77,7 @@ printf '#!/bin/sh\necho "sudo $*" >>"$FAKE/log"\nexec "$@"\n' >"$fake/sudo"
 chmod +x "$fake/bin/"* "$fake/sudo"
 # Only the ordinary tools beside the fakes: no real sudo, apt-get or dpkg-query can be reached.
 mkdir -p "$fake/sys"
-for t in bash sh env sed grep wc tr nproc mkdir rm cat head tail dirname basename readlink sort touch cp mv; do
+for t in bash sh env sed grep wc tr nproc mkdir rm cat head tail dirname basename readlink sort touch cp mv mktemp du cut ls; do
   ln -s "$(command -v "$t")" "$fake/sys/$t"
 done
 export PATH=$fake/bin:$fake/sys
@@ -122,11 +126,13 @@ reset "alpha ii " "gamma rc " "delta ii "
 run run --help
 [ "$rc" -eq 0 ] || fail "missing packages: exit $rc: $err"
 grep -q 'toonface ran .* with: --help' <<<"$out" || fail "goes on to the program after installing"
-grep -q '^tools/run: installing 2 Debian packages from tools/packages.txt (7 with what they need, about 12.3 MB to download, 45.6 MB of disk): beta gamma$' <<<"$err" ||
+grep -q '^tools/run: installing 2 Debian packages from tools/packages.txt (7 packages in all with their dependencies, about 2048 kB to download, 45.6 MB of disk): beta gamma$' <<<"$err" ||
   fail "says what it installs and how big: $err"
 grep -q 'update' "$fake/log" || fail "stale lists: apt-get update first"
 grep -q '^apt-get install -y -q --no-install-recommends beta gamma \[' "$fake/log" || fail "installs exactly the missing: $(cat "$fake/log")"
 grep -v 'stdin=/dev/null' "$fake/log" | grep -q apt-get && fail "apt-get must not read the chat's stdin: $(cat "$fake/log")"
+grep -- '--print-uris' "$fake/log" | grep -q sudo && fail "planning needs no root"
+ls "$TMPDIR"/toonface-apt.* 2>/dev/null | grep -q . && fail "a successful install leaves its apt log behind"
 grep -v 'frontend=noninteractive' "$fake/log" | grep -q apt-get && fail "apt-get must be non-interactive"
 
 # 3. The main job with no arguments: the first line says how it runs, then the chat starts.
@@ -150,7 +156,7 @@ fails_clearly "update fails" test "apt-get update failed: E: Failed to fetch .*c
 # 6. Not root and no sudo: says what to run as root, and never calls apt-get.
 reset "alpha ii " "beta ii "
 FAKE_UID=1000 run run --help
-fails_clearly "no sudo" run "needs root.*apt-get install gamma delta"
+fails_clearly "no sudo" run "2 Debian packages missing, and installing needs root.*apt-get install gamma delta"
 grep -q apt-get "$fake/log" && fail "no sudo: apt-get was called"
 
 # 7. Not root with sudo: apt-get through sudo, the frontend kept through it.
@@ -159,6 +165,8 @@ touch "$fake/lists"
 cp "$fake/sudo" "$fake/bin/sudo"
 FAKE_UID=1000 run run --help
 [ "$rc" -eq 0 ] || fail "sudo: exit $rc: $err"
+grep -q 'sudo may ask for your password' <<<"$err" && grep -q '^tools/run: installing 1 Debian package from' <<<"$err" ||
+  fail "one package, said in the singular: $err"
 grep -q '^sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends delta$' "$fake/log" ||
   fail "sudo env DEBIAN_FRONTEND=noninteractive apt-get …: $(cat "$fake/log")"
 grep -q 'sudo may ask for your password' <<<"$err" || fail "sudo: says why it asks"
@@ -191,6 +199,7 @@ fails_clearly "no shared" test "the tests need the workspace's shared folder at 
 mv "$work/ws/shared.away" "$work/ws/shared"
 run test --preset nonsense
 fails_clearly "bad preset" test "unknown preset 'nonsense'"
+[ "$rc" -eq 2 ] || fail "a bad preset is bad usage: exit $rc, not 2"
 
 # 12. Anything unforeseen still ends in a line, never a silent exit 1.
 mv "$root/tools/packages.txt" "$root/tools/packages.away"

@@ -14,6 +14,12 @@ toon_fail() {
   toon_said=1
   exit 1
 }
+# Bad usage: one line and exit 2, as toonface's own commands do.
+toon_usage() {
+  toon_say "$*"
+  toon_said=1
+  exit 2
+}
 # A command that fails where no check of ours expected it still says so, with the place: the ERR
 # trap notes the last failing command (functions included, by set -E), the EXIT trap reports it
 # when the script ends non-zero without having said why. (exec replaces the shell, so toonface's
@@ -50,13 +56,14 @@ toon_apt() {
 }
 
 # toon_apt_plan PACKAGES...: prints apt's own summary of installing them ("N newly installed",
-# "Need to get", "additional disk space") without installing; fails, with apt's error on stderr,
-# when apt cannot plan it (a package it does not know, empty package lists).
+# "Need to get", "additional disk space") without installing anything (--print-uris only plans,
+# and needs no root); fails, with apt's error on stderr, when apt cannot plan it (a package it
+# does not know, empty package lists).
 toon_apt_plan() {
   local out status=0
-  out=$(toon_apt install --no-install-recommends --assume-no "$@" 2>&1) || status=$?
-  # --assume-no answers the prompt with "no": apt prints the summary, "Abort." and exits 1.
-  if [ "$status" -eq 0 ] || { [ "$status" -eq 1 ] && grep -q '^Abort\.$' <<<"$out"; }; then
+  out=$(DEBIAN_FRONTEND=noninteractive apt-get install --print-uris --no-install-recommends "$@" \
+    </dev/null 2>&1) || status=$?
+  if [ "$status" -eq 0 ] && ! grep -q '^E: ' <<<"$out"; then
     echo "$out"
     return 0
   fi
@@ -72,28 +79,35 @@ toon_install_missing() {
   missing=${missing% }
   [ -n "$missing" ] || return 0
   count=$(wc -w <<<"$missing")
+  local packages="$count Debian packages"
+  [ "$count" -ne 1 ] || packages="1 Debian package"
   if [ "$(id -u)" != 0 ] && ! command -v sudo >/dev/null 2>&1; then
-    toon_fail "$count Debian packages are missing and installing them needs root; run as root, or install sudo, or as root: apt-get install $missing"
+    toon_fail "$packages missing, and installing needs root; run as root, or install sudo, or as root: apt-get install $missing"
   fi
   if [ "$(id -u)" != 0 ]; then
-    toon_say "installing $count Debian packages needs root: sudo may ask for your password"
+    toon_say "installing $packages needs root: sudo may ask for your password"
   fi
+  # apt's output goes to a file of this run's own (never a fixed name in /tmp that another user,
+  # or a link, could hold), kept only where something failed.
+  toon_apt_log=$(mktemp "${TMPDIR:-/tmp}/toonface-apt.XXXXXX") ||
+    toon_fail "cannot make a temporary file in ${TMPDIR:-/tmp}; set TMPDIR to a writable folder"
   # Fresh machines (and containers) often have empty or stale package lists: update once when
   # apt cannot plan the install.
   if ! plan=$(toon_apt_plan $missing 2>/dev/null); then
     toon_say "updating the package lists (apt-get update)"
-    toon_apt update -q >/dev/null 2>"$toon_apt_log" ||
-      toon_fail "apt-get update failed: $(toon_last_error "$toon_apt_log"); check the network and /etc/apt/sources.list, then run $toon_me again"
+    toon_apt update -q >"$toon_apt_log" 2>&1 ||
+      toon_fail "apt-get update failed: $(toon_last_error "$toon_apt_log"); check the network and /etc/apt/sources.list, then run $toon_me again (the whole log is $toon_apt_log)"
     plan=$(toon_apt_plan $missing 2>"$toon_apt_log") ||
       toon_fail "apt cannot install the packages: $(toon_last_error "$toon_apt_log"); tools/packages.txt names Debian 12 (bookworm) packages"
   fi
   summary=$(toon_plan_summary "$plan")
-  toon_say "installing $count Debian packages from tools/packages.txt${summary:+ ($summary)}: $missing"
+  toon_say "installing $packages from tools/packages.txt${summary:+ ($summary)}: $missing"
   toon_apt install -y -q --no-install-recommends $missing >"$toon_apt_log" 2>&1 ||
     toon_fail "apt-get install failed: $(toon_last_error "$toon_apt_log"); the whole log is $toon_apt_log"
-  toon_say "installed $count packages"
+  rm -f "$toon_apt_log"
+  toon_say "installed; apt-get clean frees the downloaded archives ($(du -sh /var/cache/apt/archives 2>/dev/null | cut -f1))"
 }
-toon_apt_log=${TMPDIR:-/tmp}/toonface-apt.log
+
 
 # toon_last_error LOG: the last line of apt's log that says what went wrong.
 toon_last_error() {
@@ -103,15 +117,16 @@ toon_last_error() {
   echo "${line:-no output}"
 }
 
-# toon_plan_summary APT_OUTPUT: "with 215 more they need; about 310 MB to download, 1,2 GB of disk".
+# toon_plan_summary APT_OUTPUT: "342 packages in all with their dependencies, about 281 MB to
+# download, 1107 MB of disk" (the download counts the archives not already in apt's cache).
 toon_plan_summary() {
   local newly download disk
   newly=$(sed -n 's/^.* \([0-9]\+\) newly installed.*$/\1/p' <<<"$1" | head -1)
-  download=$(sed -n 's/^Need to get \([^ ]* [kMG]\?B\).*$/\1/p' <<<"$1" | sed 's#/.*##' | head -1)
+  download=$(sed -n 's/^Need to get \([^ ]* [kMG]\?B\).*$/\1/p' <<<"$1" | head -1)
   disk=$(sed -n 's/^After this operation, \([^ ]* [kMG]\?B\) of additional.*$/\1/p' <<<"$1" | head -1)
   local parts=()
-  [ -n "$newly" ] && parts+=("$newly with what they need")
-  [ -n "$download" ] && parts+=("about $download to download")
+  [ -n "$newly" ] && parts+=("$newly packages in all with their dependencies")
+  [ -n "$download" ] && [ "${download%% *}" != 0 ] && parts+=("about $download to download")
   [ -n "$disk" ] && parts+=("$disk of disk")
   local IFS=,
   echo "${parts[*]}" | sed 's/,/, /g'

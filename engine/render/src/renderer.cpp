@@ -6,9 +6,11 @@
 #include <epoxy/gl.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <optional>
 
 namespace toon::render {
 namespace {
@@ -18,7 +20,8 @@ layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec2 uv;
 uniform mat4 view_proj;
-uniform float outline;
+uniform float outline;  // pixels: the hull's back faces pushed out this far on screen
+uniform vec2 viewport;  // pixels
 out vec3 v_normal;
 out vec3 v_position;
 out vec2 v_uv;
@@ -26,13 +29,24 @@ void main() {
   v_normal = normal;
   v_position = position;
   v_uv = uv;
-  gl_Position = view_proj * vec4(position + normal * outline, 1.0);
+  vec4 c = view_proj * vec4(position, 1.0);
+  if (outline > 0.0) {
+    // Along the normal as it appears on screen, a constant number of pixels: the outline is as
+    // wide near and far, zoomed in and out.
+    vec4 n = view_proj * vec4(position + normal * 0.01, 1.0);
+    vec2 dir = n.xy / n.w - c.xy / c.w;
+    float len = length(dir);
+    if (len > 1e-9) c.xy += dir / len * (2.0 * outline / viewport) * c.w;
+  }
+  gl_Position = c;
 }
 )";
 
 // Cel shading: the diffuse light in a few flat bands, and a flat colour for the outline pass.
 // Glossy parts (the eyes) get a hard-edged white highlight where the light's reflection meets the
-// camera, the cartoon catch-light.
+// camera, the cartoon catch-light. An eye (eye == 1) is shaded as the sphere it is: its normal
+// from its centre, and white, iris and pupil chosen by the angle from its axis — round discs at
+// any size, their edges smoothed over a pixel.
 constexpr const char* kFragment = R"(#version 330 core
 in vec3 v_normal;
 in vec3 v_position;
@@ -45,17 +59,42 @@ uniform vec3 camera;
 uniform float bands;
 uniform int flat_color;
 uniform int gloss;
+uniform int eye;
+uniform vec3 eye_centre;
+uniform vec3 eye_axis;
+uniform vec2 eye_angles;  // iris, pupil: angular radii (rad)
+uniform vec3 iris_color;
+uniform vec3 pupil_color;
+uniform vec3 white_color;
 out vec4 frag;
 void main() {
   if (flat_color == 1) { frag = vec4(color, 1.0); return; }
   vec3 n = normalize(v_normal);
+  vec3 base = textured == 1 ? color * texture(tex, v_uv).rgb : color;
+  if (eye == 1) {
+    n = normalize(v_position - eye_centre);
+    float a = acos(clamp(dot(n, eye_axis), -1.0, 1.0));
+    float w = max(fwidth(a), 1e-4);
+    float in_iris = 1.0 - smoothstep(eye_angles.x - w, eye_angles.x + w, a);
+    float in_pupil = 1.0 - smoothstep(eye_angles.y - w, eye_angles.y + w, a);
+    // a thin darker ring at the iris's edge, as cartoon eyes draw it
+    float rim = smoothstep(eye_angles.x - 0.12, eye_angles.x - 0.02, a) * in_iris;
+    vec3 iris = mix(iris_color, iris_color * 0.55, rim);
+    base = mix(mix(white_color, iris, in_iris), pupil_color, in_pupil);
+  }
   if (gloss == 1) {
     vec3 h = normalize(light + normalize(camera - v_position));
-    if (dot(n, h) > 0.985) { frag = vec4(1.0); return; }
+    float g = dot(n, h);
+    float w = max(fwidth(g), 1e-4);
+    float spot = smoothstep(0.985 - w, 0.985 + w, g);
+    if (spot >= 1.0) { frag = vec4(1.0); return; }
+    float d0 = max(dot(n, light), 0.0);
+    float q0 = min(floor(d0 * bands + 0.35) / bands, 1.0);
+    frag = vec4(mix(base * mix(0.72, 1.0, q0), vec3(1.0), spot), 1.0);
+    return;
   }
   float d = max(dot(n, light), 0.0);
   float q = min(floor(d * bands + 0.35) / bands, 1.0);
-  vec3 base = textured == 1 ? color * texture(tex, v_uv).rgb : color;
   frag = vec4(base * mix(0.72, 1.0, q), 1.0);
 }
 )";
@@ -100,16 +139,31 @@ struct Renderer::Gl {
     glm::vec3 color;
     GLuint texture = 0;  // 0: the colour alone
   };
+  // An eyeball drawn analytically: its rest geometry, and three of its vertices whose posed
+  // positions give its rigid motion each frame.
+  struct Eye {
+    glm::vec3 centre{0.0f}, axis{0, 0, 1};  // at rest
+    float iris = 0, pupil = 0;              // angular radii, rad
+    glm::vec3 iris_color{0.3f}, pupil_color{0.02f}, white_color{0.97f};
+    std::array<uint32_t, 3> ref{};  // rig vertices
+    std::array<glm::vec3, 3> ref_rest{};
+  };
   struct Mesh {
     GLuint vao = 0, positions = 0, normals = 0, uvs = 0, indices = 0;
     size_t vertices = 0;
     std::vector<Part> parts;
     bool outline = true;
     bool gloss = false;
+    std::optional<Eye> eye;
   };
-  GLuint program = 0, fbo = 0, color = 0, depth = 0;
-  GLint u_view_proj = -1, u_outline = -1, u_color = -1, u_light = -1, u_bands = -1, u_flat = -1,
-        u_camera = -1, u_gloss = -1, u_tex = -1, u_textured = -1;
+  GLuint program = 0;
+  // Drawn into `fbo` (multisampled where samples > 1), resolved into `resolved` for readback.
+  GLuint fbo = 0, color = 0, depth = 0, resolved = 0, resolved_color = 0;
+  int samples = 1;
+  GLint u_view_proj = -1, u_outline = -1, u_viewport = -1, u_color = -1, u_light = -1, u_bands = -1,
+        u_flat = -1, u_camera = -1, u_gloss = -1, u_tex = -1, u_textured = -1, u_eye = -1,
+        u_eye_centre = -1, u_eye_axis = -1, u_eye_angles = -1, u_iris_color = -1,
+        u_pupil_color = -1, u_white_color = -1;
   std::vector<Mesh> meshes;
   std::vector<GLuint> textures;  // per face image, 0 where no material uses it
   glm::mat4 view_proj{1.0f};
@@ -118,14 +172,108 @@ struct Renderer::Gl {
   glm::vec3 centre{0.0f};  // of the face's bounds
   float radius = 1.0f;
 
-  // The framebuffer's colour and depth storage at a size.
+  // The framebuffers' colour and depth storage at a size.
   void allocate(int width, int height) {
     glBindRenderbuffer(GL_RENDERBUFFER, color);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
     glBindRenderbuffer(GL_RENDERBUFFER, depth);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, resolved_color);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
   }
 };
+
+namespace {
+
+// The analytic eye of an eyeball whose materials name its iris and pupil ("iris", "pupil" in the
+// name); nullopt where it has none (then its mesh colours show as they are).
+std::optional<Renderer::Gl::Eye> eyeOf(const face::Face& face, const face::Object& obj,
+                                       const face::ObjectRig& o) {
+  if (o.rest.size() < 3) return std::nullopt;
+  std::vector<uint32_t> iris, pupil;
+  Renderer::Gl::Eye eye;
+  for (const face::Submesh& s : obj.submeshes) {
+    if (s.material < 0) continue;
+    const face::Material& mat = face.materials[static_cast<size_t>(s.material)];
+    std::vector<uint32_t>* into = mat.name.find("pupil") != std::string::npos  ? &pupil
+                                  : mat.name.find("iris") != std::string::npos ? &iris
+                                                                               : nullptr;
+    if (into == nullptr) {
+      eye.white_color = glm::vec3(mat.base_color);  // the rest of the ball: its white
+      continue;
+    }
+    (into == &pupil ? eye.pupil_color : eye.iris_color) = glm::vec3(mat.base_color);
+    for (uint32_t k = s.first_index; k < s.first_index + s.index_count; ++k)
+      into->push_back(o.indices[k]);
+  }
+  if (iris.empty() || pupil.empty()) return std::nullopt;
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (const glm::vec3& p : o.rest) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  eye.centre = 0.5f * (lo + hi);
+  glm::vec3 front(0.0f);
+  for (uint32_t v : pupil)
+    front += o.rest[v];
+  front /= static_cast<float>(pupil.size());
+  if (glm::length(front - eye.centre) < 1e-9f) return std::nullopt;
+  eye.axis = glm::normalize(front - eye.centre);
+  auto angle = [&](uint32_t v) {
+    return std::acos(
+        std::clamp(glm::dot(glm::normalize(o.rest[v] - eye.centre), eye.axis), -1.0f, 1.0f));
+  };
+  for (uint32_t v : iris)
+    eye.iris = std::max(eye.iris, angle(v));
+  for (uint32_t v : pupil)
+    eye.pupil = std::max(eye.pupil, angle(v));
+  // Three far-apart vertices follow the eyeball's rigid motion: the frontmost, and the two most
+  // off the axis in perpendicular directions.
+  const glm::vec3 u = glm::normalize(
+      glm::cross(eye.axis, std::abs(eye.axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
+  const glm::vec3 w = glm::cross(eye.axis, u);
+  const glm::vec3 dirs[3] = {eye.axis, u, w};
+  for (size_t r = 0; r < 3; ++r) {
+    float best = -1e30f;
+    for (uint32_t v = 0; v < o.rest.size(); ++v) {
+      const float d = glm::dot(o.rest[v] - eye.centre, dirs[r]);
+      if (d > best) {
+        best = d;
+        eye.ref[r] = v;
+      }
+    }
+    eye.ref_rest[r] = o.rest[eye.ref[r]];
+  }
+  return eye;
+}
+
+// An orthonormal frame of three points (columns).
+glm::mat3 frameOf(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+  const glm::vec3 e1 = glm::normalize(b - a);
+  const glm::vec3 e2 = glm::normalize(glm::cross(e1, c - a));
+  return glm::mat3(e1, e2, glm::cross(e2, e1));
+}
+
+// The eye's centre and axis where the pose has moved it (rigidly, with the head and its gaze),
+// into the shader.
+void setEye(const Renderer::Gl& g, const Renderer::Gl::Eye& eye,
+            const std::vector<glm::vec3>& positions) {
+  const glm::vec3& a = positions[eye.ref[0]];
+  const glm::mat3 rotation =
+      frameOf(a, positions[eye.ref[1]], positions[eye.ref[2]]) *
+      glm::transpose(frameOf(eye.ref_rest[0], eye.ref_rest[1], eye.ref_rest[2]));
+  const glm::vec3 centre = a + rotation * (eye.centre - eye.ref_rest[0]);
+  const glm::vec3 axis = glm::normalize(rotation * eye.axis);
+  glUniform1i(g.u_eye, 1);
+  glUniform3fv(g.u_eye_centre, 1, glm::value_ptr(centre));
+  glUniform3fv(g.u_eye_axis, 1, glm::value_ptr(axis));
+  glUniform2f(g.u_eye_angles, eye.iris, eye.pupil);
+  glUniform3fv(g.u_iris_color, 1, glm::value_ptr(eye.iris_color));
+  glUniform3fv(g.u_pupil_color, 1, glm::value_ptr(eye.pupil_color));
+  glUniform3fv(g.u_white_color, 1, glm::value_ptr(eye.white_color));
+}
+
+}  // namespace
 
 fap::Result<std::unique_ptr<Renderer>> Renderer::create(const face::Face& face,
                                                         const face::Rig& rig,
@@ -146,6 +294,14 @@ fap::Result<std::unique_ptr<Renderer>> Renderer::create(const face::Face& face,
   glDeleteShader(fs);
   g.u_view_proj = glGetUniformLocation(g.program, "view_proj");
   g.u_outline = glGetUniformLocation(g.program, "outline");
+  g.u_viewport = glGetUniformLocation(g.program, "viewport");
+  g.u_eye = glGetUniformLocation(g.program, "eye");
+  g.u_eye_centre = glGetUniformLocation(g.program, "eye_centre");
+  g.u_eye_axis = glGetUniformLocation(g.program, "eye_axis");
+  g.u_eye_angles = glGetUniformLocation(g.program, "eye_angles");
+  g.u_iris_color = glGetUniformLocation(g.program, "iris_color");
+  g.u_pupil_color = glGetUniformLocation(g.program, "pupil_color");
+  g.u_white_color = glGetUniformLocation(g.program, "white_color");
   g.u_color = glGetUniformLocation(g.program, "color");
   g.u_light = glGetUniformLocation(g.program, "light");
   g.u_bands = glGetUniformLocation(g.program, "bands");
@@ -177,16 +333,27 @@ fap::Result<std::unique_ptr<Renderer>> Renderer::create(const face::Face& face,
     g.textures[static_cast<size_t>(mat.image)] = t;
   }
 
-  // The framebuffer: colour and depth.
+  // The framebuffers: colour and depth, multisampled; the resolved colour read back.
+  GLint max_samples = 1;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  g.samples = std::clamp(options.samples, 1, std::max(1, static_cast<int>(max_samples)));
   glGenFramebuffers(1, &g.fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
+  glGenFramebuffers(1, &g.resolved);
   glGenRenderbuffers(1, &g.color);
   glGenRenderbuffers(1, &g.depth);
+  glGenRenderbuffers(1, &g.resolved_color);
   g.allocate(options.width, options.height);
+  glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.color);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.depth);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
     return fap::Error{"", 0, 0, "the offscreen framebuffer is incomplete"};
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, g.resolved);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                            g.resolved_color);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    return fap::Error{"", 0, 0, "the resolve framebuffer is incomplete"};
   }
 
   glm::vec3 lo(1e30f), hi(-1e30f);
@@ -237,6 +404,7 @@ fap::Result<std::unique_ptr<Renderer>> Renderer::create(const face::Face& face,
       }
       m.parts.push_back({s.first_index, s.index_count, color, texture});
     }
+    if (m.gloss) m.eye = eyeOf(face, obj, o);
     g.meshes.push_back(m);
   }
   glBindVertexArray(0);
@@ -284,7 +452,9 @@ Renderer::~Renderer() {
     if (t != 0) glDeleteTextures(1, &t);
   glDeleteRenderbuffers(1, &gl_->color);
   glDeleteRenderbuffers(1, &gl_->depth);
+  glDeleteRenderbuffers(1, &gl_->resolved_color);
   glDeleteFramebuffers(1, &gl_->fbo);
+  glDeleteFramebuffers(1, &gl_->resolved);
   glDeleteProgram(gl_->program);
 }
 
@@ -305,6 +475,9 @@ void Renderer::draw(const face::Pose& pose) {
   glUniform1i(g.u_textured, 0);
   glActiveTexture(GL_TEXTURE0);
   glUniform1f(g.u_bands, static_cast<float>(std::max(1, options_.bands)));
+  glUniform2f(g.u_viewport, static_cast<float>(options_.width),
+              static_cast<float>(options_.height));
+  glUniform1i(g.u_eye, 0);
   // Each part of a mesh in its material's colour, or all in the colour already set.
   auto drawParts = [&](const Gl::Mesh& m, bool coloured) {
     glBindVertexArray(m.vao);
@@ -328,7 +501,7 @@ void Renderer::draw(const face::Pose& pose) {
   if (options_.outline > 0) {
     glCullFace(GL_FRONT);
     glUniform1i(g.u_flat, 1);
-    glUniform1f(g.u_outline, options_.outline);
+    glUniform1f(g.u_outline, options_.outline * static_cast<float>(options_.height) / 480.0f);
     glUniform3f(g.u_color, 0.12f, 0.08f, 0.07f);
     for (const Gl::Mesh& m : g.meshes) {
       if (m.outline) drawParts(m, false);
@@ -338,12 +511,21 @@ void Renderer::draw(const face::Pose& pose) {
   glUniform1i(g.u_flat, 0);
   glUniform1i(g.u_textured, 0);
   glUniform1f(g.u_outline, 0.0f);
-  for (const Gl::Mesh& m : g.meshes) {
+  for (size_t i = 0; i < g.meshes.size(); ++i) {
+    const Gl::Mesh& m = g.meshes[i];
     if (m.gloss) glUniform1i(g.u_gloss, 1);
+    if (m.eye) setEye(g, *m.eye, pose.positions[i]);
     drawParts(m, true);
+    if (m.eye) glUniform1i(g.u_eye, 0);
     if (m.gloss) glUniform1i(g.u_gloss, 0);
   }
   glBindVertexArray(0);
+  // The multisampled drawing resolved: what readback and present() use.
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, g.fbo);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, g.resolved);
+  glBlitFramebuffer(0, 0, options_.width, options_.height, 0, 0, options_.width, options_.height,
+                    GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 void Renderer::finish() const {
@@ -359,7 +541,7 @@ glm::vec2 Renderer::project(const glm::vec3& point, bool* visible) const {
 }
 
 void Renderer::present(int left, int width, int height) const {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->fbo);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->resolved);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
   glBlitFramebuffer(0, 0, options_.width, options_.height, left, 0, left + width, height,
                     GL_COLOR_BUFFER_BIT, GL_LINEAR);
@@ -375,7 +557,7 @@ std::vector<uint8_t> Renderer::pixels() const {
 void Renderer::readPixels(std::vector<uint8_t>& rgb) const {
   const int w = options_.width, h = options_.height;
   rgb.resize(static_cast<size_t>(w) * static_cast<size_t>(h) * 3);
-  glBindFramebuffer(GL_FRAMEBUFFER, gl_->fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->resolved);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
   // GL's rows run bottom up.

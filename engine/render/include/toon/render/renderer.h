@@ -1,5 +1,7 @@
-// The cartoon look: a deformed face drawn with cel shading (tone bands) and silhouette outlines,
-// into an offscreen framebuffer, read back as RGB. Needs a current GL 3.3 core context.
+// The cartoon look: a deformed face drawn with cel shading (tone bands) and silhouette outlines of
+// constant screen width, eyes whose iris and pupil are round discs drawn by angle from the eye's
+// axis (no facets at any size), multisampled into an offscreen framebuffer and resolved, read
+// back as RGB. Needs a current GL 3.3 core context.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
@@ -21,9 +23,12 @@ struct RenderOptions {
   int width = 640;
   int height = 480;
   glm::vec3 background{0.93f, 0.95f, 0.98f};  // linear RGB
-  float outline = 0.0012f;                    // outline width, metres (0: none)
-  int bands = 3;                              // tone bands of the cel shading
-  float yaw = 0.0f;                           // camera turned about the face's vertical axis, rad
+  float outline = 2.2f;  // outline width in pixels of a 480-pixel-high picture, scaled with the
+                         // height: the same on screen at any distance and zoom (0: none)
+  int bands = 3;         // tone bands of the cel shading
+  int samples = 4;       // multisample anti-aliasing: samples per pixel (1: none), resolved
+                         // before readback and display
+  float yaw = 0.0f;      // camera turned about the face's vertical axis, rad
 };
 
 // Where the camera looks from, relative to the framing of the face's bounds.
