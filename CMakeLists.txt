@@ -16,6 +16,7 @@ option(TOON_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
 include(cmake/toon.cmake)
 
+add_subdirectory(base)
 add_subdirectory(fap)
 add_subdirectory(faces)
 add_subdirectory(engine/animation)

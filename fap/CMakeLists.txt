@@ -1,5 +1,5 @@
 # fap/ — the MPEG-4 vocabulary: FAP and feature-point tables, FAPU, visemes, expressions, frames,
-# streams, and the .fap and expression-line readers and writers. Depends on nothing.
+# streams, and the .fap and expression-line readers and writers. Depends on base.
 toon_module(fap SOURCES
   src/expression.cpp
   src/expression_lines.cpp
@@ -10,6 +10,6 @@ toon_module(fap SOURCES
   src/feature_point.cpp
   src/file_io.cpp
   src/frame.cpp
-  src/result.cpp
   src/text_reader.cpp
-  src/viseme.cpp)
+  src/viseme.cpp
+  PUBLIC_DEPS toon::base)

@@ -5,6 +5,7 @@ include(doctest)
 
 add_executable(toon_tests
   main.cpp
+  base/bounded_file.test.cpp
   fap/expression_lines.test.cpp
   fap/fap_file.test.cpp
   fap/fast_scan.test.cpp
@@ -23,7 +24,7 @@ add_executable(toon_tests
   expr/retarget.test.cpp
   speech/speech.test.cpp
   audio/wav.test.cpp)
-target_link_libraries(toon_tests PRIVATE toon::fap toon::face toon::anim toon::expr toon::dialog
+target_link_libraries(toon_tests PRIVATE toon::base toon::fap toon::face toon::anim toon::expr toon::dialog
   toon::speech toon::audio doctest::doctest
   toon_options)
 # Reference-vs-fast tests reach the modules' private headers.

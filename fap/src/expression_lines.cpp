@@ -7,6 +7,7 @@
 #include <cstring>
 #include <memory>
 
+#include "toon/base/bounded_file.h"
 #include "toon/fap/file_io.h"
 #include "toon/fap/text_reader.h"
 
@@ -95,10 +96,6 @@ Result<std::vector<ExpressionLine>> parseLines(LineSource& lines) {
   return out;
 }
 
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
-};
-
 }  // namespace
 
 Result<std::vector<ExpressionLine>> parseExpressionLines(std::string_view text,
@@ -108,9 +105,10 @@ Result<std::vector<ExpressionLine>> parseExpressionLines(std::string_view text,
 }
 
 Result<std::vector<ExpressionLine>> readExpressionLines(const std::string& path) {
-  std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
-  if (!f) return Error{path, 0, 0, std::string("cannot open: ") + std::strerror(errno)};
-  LineSource lines(f.get(), path);
+  // A folder or a FIFO is refused here, before a read could fail oddly or wait for a writer.
+  auto f = base::openRegularFile(path);
+  if (!f) return f.error();
+  LineSource lines(f.value().get(), path);
   return parseLines(lines);
 }
 

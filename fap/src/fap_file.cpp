@@ -11,6 +11,7 @@
 
 #include "fap_parser.h"
 #include "fast_scan.h"
+#include "toon/base/bounded_file.h"
 #include "toon/fap/file_io.h"
 #include "toon/fap/text_reader.h"
 
@@ -318,10 +319,6 @@ class FapParser {
   int64_t declared_frames_ = 0;
 };
 
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
-};
-
 void appendInt(std::string& out, int64_t v) {
   char buf[24];
   auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v);
@@ -340,9 +337,10 @@ Result<Stream> detail::parseFapWith(std::string_view text, std::string_view file
 }
 
 Result<Stream> readFap(const std::string& path) {
-  std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
-  if (!f) return Error{path, 0, 0, std::string("cannot open: ") + std::strerror(errno)};
-  LineSource lines(f.get(), path);
+  // A folder or a FIFO is refused here, before a read could fail oddly or wait for a writer.
+  auto f = base::openRegularFile(path);
+  if (!f) return f.error();
+  LineSource lines(f.value().get(), path);
   return FapParser(lines, true).parse();
 }
 

@@ -34,6 +34,7 @@ foreach(line ${TOON_FUZZ_LINES})
 endforeach()
 if(TOON_FUZZ)
   # The fuzz libraries must carry the sanitizers' coverage too.
+  target_compile_options(toon_base PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
   target_compile_options(toon_fap PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
   target_compile_options(toon_face PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
   target_compile_options(toon_dialog PRIVATE -fsanitize=fuzzer-no-link,address,undefined)

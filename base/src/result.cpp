@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "toon/fap/result.h"
+#include "toon/base/result.h"
 
-namespace toon::fap {
+namespace toon::base {
 
 std::string Error::text() const {
   std::string out = file.empty() ? std::string() : file;
@@ -13,4 +13,4 @@ std::string Error::text() const {
   return out + message;
 }
 
-}  // namespace toon::fap
+}  // namespace toon::base
