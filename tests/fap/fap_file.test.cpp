@@ -3,6 +3,7 @@
 
 #include <doctest/doctest.h>
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -184,6 +185,63 @@ TEST_CASE("writeFap: saves atomically and reads back, no temporary file is left"
   CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 1);
   auto bad = writeFap((dir / "no-such-dir" / "x.fap").string(), s.value());
   CHECK_FALSE(bad.ok());
+  fs::remove_all(dir);
+}
+
+TEST_CASE("writeFap: saving over a 0600 file keeps it 0600") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("toonface-mode-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / "private.fap").string();
+  auto s = readFap(samplePath("xface_joy.fap"));
+  REQUIRE(s.ok());
+  REQUIRE(writeFap(path, s.value()).ok());
+  REQUIRE(::chmod(path.c_str(), 0600) == 0);
+  REQUIRE(writeFap(path, s.value()).ok());
+  struct stat st;
+  REQUIRE(::stat(path.c_str(), &st) == 0);
+  CHECK((st.st_mode & 07777) == 0600);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("writeFap: saving over a symbolic link writes through to its target and keeps the link") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("toonface-link-" + std::to_string(getpid()));
+  fs::create_directories(dir / "real");
+  const fs::path target = dir / "real" / "take.fap";
+  const fs::path link = dir / "take.fap";
+  auto s = readFap(samplePath("xface_joy.fap"));
+  REQUIRE(s.ok());
+  REQUIRE(writeFap(target.string(), Stream{}).ok());
+  fs::create_symlink("real/take.fap", link);
+  REQUIRE(writeFap(link.string(), s.value()).ok());
+  CHECK(fs::is_symlink(fs::symlink_status(link)));
+  auto back = readFap(target.string());
+  REQUIRE(back.ok());
+  CHECK(back.value() == s.value());
+  CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 2);
+  CHECK(std::distance(fs::directory_iterator(dir / "real"), fs::directory_iterator()) == 1);
+  // A link to nowhere is refused, not replaced by a file.
+  fs::create_symlink("real/missing.fap", dir / "dangling.fap");
+  auto dangling = writeFap((dir / "dangling.fap").string(), s.value());
+  REQUIRE_FALSE(dangling.ok());
+  CHECK(dangling.error().message.find("symbolic link") != std::string::npos);
+  CHECK(fs::is_symlink(fs::symlink_status(dir / "dangling.fap")));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("readFap refuses a folder and a FIFO at once, naming the file") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("toonface-fifo-" + std::to_string(getpid()));
+  fs::create_directories(dir / "x.fap");
+  REQUIRE(::mkfifo((dir / "pipe.fap").c_str(), 0600) == 0);
+  auto folder = readFap((dir / "x.fap").string());
+  REQUIRE_FALSE(folder.ok());
+  CHECK(folder.error().file == (dir / "x.fap").string());
+  CHECK(folder.error().message.find("folder") != std::string::npos);
+  auto fifo = readFap((dir / "pipe.fap").string());  // would wait for a writer forever
+  REQUIRE_FALSE(fifo.ok());
+  CHECK(fifo.error().message.find("FIFO") != std::string::npos);
   fs::remove_all(dir);
 }
 
