@@ -14,6 +14,7 @@ toon_module(face SOURCES
   src/face_edit.cpp
   src/feature_triangles.cpp
   src/gltf_io.cpp
+  src/json_depth.cpp
   src/rig.cpp
-  PUBLIC_DEPS toon::fap glm::glm
+  PUBLIC_DEPS toon::fap toon::base glm::glm
   PRIVATE_DEPS TinyGLTF::TinyGLTF)

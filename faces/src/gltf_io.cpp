@@ -4,6 +4,7 @@
 
 #include <tiny_gltf.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -11,8 +12,11 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <map>
+#include <optional>
 #include <sstream>
 
+#include "json_depth.h"
+#include "toon/base/bounded_file.h"
 #include "toon/fap/file_io.h"
 
 namespace toon::face {
@@ -24,6 +28,14 @@ using fap::Error;
 constexpr size_t kMaxVertices = 4'000'000;
 constexpr size_t kMaxIndices = 24'000'000;
 constexpr size_t kMaxNodes = 100'000;
+// A node hierarchy deeper than this is not a face (and would overflow the stack of a recursive
+// walk); JSON deeper than kMaxJsonDepth is refused before tinygltf's recursive parse sees it.
+constexpr int kMaxNodeDepth = 256;
+constexpr int kMaxJsonDepth = 64;
+// The .glb or .gltf file itself; each file a URI names; all the files one face names together.
+constexpr size_t kMaxFileBytes = size_t{256} << 20;
+constexpr size_t kMaxUriFileBytes = size_t{256} << 20;
+constexpr size_t kMaxUriBytesTotal = size_t{512} << 20;
 
 bool endsWith(const std::string& s, std::string_view suffix) {
   return s.size() >= suffix.size() &&
@@ -108,7 +120,7 @@ class Loader {
     face_.name = m_.scenes[static_cast<size_t>(scene)].name;
     visited_.assign(m_.nodes.size(), false);
     for (int root : m_.scenes[static_cast<size_t>(scene)].nodes) {
-      if (auto err = addNode(root, -1, glm::mat4(1.0f))) return *err;
+      if (auto err = addNode(root, -1, glm::mat4(1.0f), 1)) return *err;
     }
     for (const tinygltf::Material& gm : m_.materials) {
       Material mat;
@@ -139,10 +151,15 @@ class Loader {
                 "': " + message);
   }
 
-  std::optional<Error> addNode(int index, int parent, const glm::mat4& parent_world) {
+  // Reads node `index` and, depth first, its children; `depth` is 1 for a scene's root nodes.
+  std::optional<Error> addNode(int index, int parent, const glm::mat4& parent_world, int depth) {
     if (index < 0 || index >= static_cast<int>(m_.nodes.size())) {
       return fail("a scene or node refers to node " + std::to_string(index) +
                   ", which does not exist");
+    }
+    if (depth > kMaxNodeDepth) {
+      return failNode(index, "is nested " + std::to_string(depth) + " levels deep; at most " +
+                                 std::to_string(kMaxNodeDepth) + " are read");
     }
     if (visited_[static_cast<size_t>(index)])
       return failNode(index, "is reached twice (a cycle or a shared child)");
@@ -183,16 +200,10 @@ class Loader {
       face_.nodes[static_cast<size_t>(me)].object = static_cast<int>(face_.objects.size());
       face_.objects.push_back(std::move(obj));
     }
+    // (a node's object is set before its children are read, so a feature point below it finds it
+    // above)
     for (int child : gn.children) {
-      if (auto err = addNode(child, me, world)) return err;
-    }
-    // Points named before their object was read get it now.
-    for (size_t i = 0; i < face_.nodes.size(); ++i) {
-      const Node& n = face_.nodes[i];
-      if (n.feature_point >= 0 && n.parent == me) {
-        face_.point_object[static_cast<size_t>(n.feature_point)] =
-            face_.nodes[static_cast<size_t>(me)].object;
-      }
+      if (auto err = addNode(child, me, world, depth + 1)) return err;
     }
     return std::nullopt;
   }
@@ -408,10 +419,130 @@ int addAccessor(tinygltf::Model& m, int view, int component, int type, size_t co
 
 namespace {
 
-// Turns a tinygltf outcome into a face, or the one-line error.
-fap::Result<Face> faceOf(bool ok, tinygltf::Model& model, std::string err,
-                         const std::string& name) {
+// The files a face's URIs name, as tinygltf asks for them: only regular files inside the face's
+// folder (base::resolveInside), each and all together under a cap; a face read from memory names
+// none. Refusals are kept, to be reported with the buffer or image that named the file.
+struct UriFiles {
+  bool from_memory = false;
+  std::string folder;  // the face's folder, as its path gives it ("" = the current one)
+  std::string root;    // the prefix tinygltf puts before each URI: the folder and a '/'
+  size_t budget = kMaxUriBytesTotal;
+  std::vector<std::pair<std::string, std::string>> refused;  // URI (decoded), why
+
+  // The URI tinygltf joined to the face's folder, or nullopt for a path it made otherwise (its
+  // second try is the current folder, which is not the face's).
+  std::optional<std::string> uriOf(const std::string& joined) const {
+    if (joined.compare(0, root.size(), root) != 0) return std::nullopt;
+    return joined.substr(root.size());
+  }
+
+  static bool exists(const std::string& joined, void* self) {
+    // Whether it may be read is for read() to say, so that the reason reaches the error.
+    return static_cast<UriFiles*>(self)->uriOf(joined).has_value();
+  }
+
+  static bool read(std::vector<unsigned char>* out, std::string* err, const std::string& joined,
+                   void* self) {
+    UriFiles& f = *static_cast<UriFiles*>(self);
+    const std::string uri = f.uriOf(joined).value_or(joined);
+    auto refuse = [&](const std::string& why) {
+      f.refused.emplace_back(uri, why);
+      if (err != nullptr) *err = why;
+      return false;
+    };
+    if (f.from_memory) return refuse("external files are not read for a face given as bytes");
+    const fap::Result<std::string> path = base::resolveInside(f.folder, uri);
+    if (!path) return refuse(path.error().message);
+    fap::Result<std::string> bytes =
+        base::readFileBounded(path.value(), std::min(kMaxUriFileBytes, f.budget));
+    if (!bytes) {
+      return refuse(bytes.error().message +
+                    (f.budget < kMaxUriFileBytes ? " (all the files a face names together)" : ""));
+    }
+    f.budget -= bytes.value().size();
+    out->assign(bytes.value().begin(), bytes.value().end());
+    return true;
+  }
+};
+
+// The error for a refused URI that stopped tinygltf (a buffer's: tinygltf names the joined path
+// in its error), or nullopt.
+std::optional<Error> refusedBuffer(const UriFiles& files, const std::string& err,
+                                   const std::string& name) {
+  for (const auto& [uri, why] : files.refused) {
+    if (err.find(files.root + uri) != std::string::npos) {
+      return Error{name, 0, 0, "buffer URI '" + uri + "': " + why};
+    }
+  }
+  return std::nullopt;
+}
+
+// An image whose URI names a file that could not be read (tinygltf only warns and goes on), or
+// nullopt.
+std::optional<Error> unreadImage(const tinygltf::Model& model, const UriFiles& files,
+                                 const std::string& name) {
+  for (size_t i = 0; i < model.images.size(); ++i) {
+    const tinygltf::Image& im = model.images[i];
+    if (im.uri.empty() || !im.image.empty() || im.uri.compare(0, 5, "data:") == 0) continue;
+    std::string why = "cannot be read";
+    for (const auto& [uri, reason] : files.refused) {
+      if (uri == im.uri) why = reason;
+    }
+    if (why == "cannot be read" && !files.refused.empty()) why = files.refused.front().second;
+    return Error{name, 0, 0,
+                 "image " + std::to_string(i) + " '" + im.name + "' URI '" + im.uri + "': " + why};
+  }
+  return std::nullopt;
+}
+
+// The error for JSON nested too deeply for tinygltf's recursive parse, or nullopt. A .glb's JSON
+// is its first chunk.
+std::optional<Error> tooDeep(std::string_view bytes, bool binary, const std::string& name) {
+  std::string_view json = bytes;
+  if (binary) {
+    if (bytes.size() < 20) return std::nullopt;  // tinygltf says what is wrong with it
+    uint32_t length = 0;
+    std::memcpy(&length, bytes.data() + 12, 4);
+    json = bytes.substr(20, std::min<size_t>(length, bytes.size() - 20));
+  }
+  const std::optional<JsonTooDeep> deep = jsonTooDeep(json, kMaxJsonDepth);
+  if (!deep) return std::nullopt;
+  const std::string what =
+      "JSON nests arrays and objects more than " + std::to_string(kMaxJsonDepth) + " levels deep";
+  if (binary) {
+    return Error{
+        name, 0, 0,
+        "its " + what + " (at byte " + std::to_string(deep->offset) + " of the JSON chunk)"};
+  }
+  return Error{name, deep->line, deep->column, what};
+}
+
+// Reads a face from the bytes of a .glb (binary) or .gltf file; `files` reads what its URIs name.
+fap::Result<Face> faceOfBytes(std::string_view bytes, bool binary, const std::string& name,
+                              UriFiles& files) {
+  if (auto e = tooDeep(bytes, binary, name)) return *e;
+  tinygltf::TinyGLTF gltf;
+  gltf.SetImageLoader(keepImageBytes, nullptr);
+  tinygltf::FsCallbacks fs{};
+  fs.FileExists = UriFiles::exists;
+  fs.ExpandFilePath = [](const std::string& p, void*) { return p; };
+  fs.ReadWholeFile = UriFiles::read;
+  fs.WriteWholeFile = [](std::string*, const std::string&, const std::vector<unsigned char>&,
+                         void*) { return false; };
+  fs.user_data = &files;
+  gltf.SetFsCallbacks(fs);
+  tinygltf::Model model;
+  std::string err;
+  std::string warn;
+  const std::string base_dir =
+      files.root.size() > 1 ? files.root.substr(0, files.root.size() - 1) : files.root;
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  const bool ok = binary ? gltf.LoadBinaryFromMemory(&model, &err, &warn, data,
+                                                     static_cast<unsigned>(bytes.size()), base_dir)
+                         : gltf.LoadASCIIFromString(&model, &err, &warn, bytes.data(),
+                                                    static_cast<unsigned>(bytes.size()), base_dir);
   if (!ok) {
+    if (auto e = refusedBuffer(files, err, name)) return *e;
     for (char& c : err) {
       if (c == '\n' || c == '\r') c = ' ';
     }
@@ -420,6 +551,7 @@ fap::Result<Face> faceOf(bool ok, tinygltf::Model& model, std::string err,
     return Error{name, 0, 0,
                  "not a readable glTF file: " + (err.empty() ? std::string("unknown error") : err)};
   }
+  if (auto e = unreadImage(model, files, name)) return *e;
   Loader loader(model, name);
   fap::Result<Face> face = loader.load();
   if (face && face.value().name.empty()) {
@@ -431,53 +563,29 @@ fap::Result<Face> faceOf(bool ok, tinygltf::Model& model, std::string err,
   return face;
 }
 
-// tinygltf may read files that an embedded glTF names; faces read from memory may not.
-bool noFileExists(const std::string&, void*) {
-  return false;
-}
-
 }  // namespace
 
 fap::Result<Face> loadFace(const std::string& path) {
-  tinygltf::TinyGLTF gltf;
-  gltf.SetImageLoader(keepImageBytes, nullptr);
-  tinygltf::Model model;
-  std::string err;
-  std::string warn;
-  bool ok = false;
-  if (endsWith(path, ".glb") || endsWith(path, ".GLB")) {
-    ok = gltf.LoadBinaryFromFile(&model, &err, &warn, path);
-  } else if (endsWith(path, ".gltf") || endsWith(path, ".GLTF")) {
-    ok = gltf.LoadASCIIFromFile(&model, &err, &warn, path);
-  } else {
+  const bool binary = endsWith(path, ".glb") || endsWith(path, ".GLB");
+  if (!binary && !endsWith(path, ".gltf") && !endsWith(path, ".GLTF")) {
     return Error{path, 0, 0, "unknown format: expected a .glb or .gltf file"};
   }
-  return faceOf(ok, model, err, path);
+  // A folder, a FIFO, a device or a file over the cap is refused before anything is allocated.
+  const fap::Result<std::string> bytes = base::readFileBounded(path, kMaxFileBytes);
+  if (!bytes) return bytes.error();
+  UriFiles files;
+  files.folder = base::folderOf(path);
+  files.root = (files.folder.empty() ? std::string(".") : files.folder) + "/";
+  if (files.folder == "/") files.root = "/";
+  return faceOfBytes(bytes.value(), binary, path, files);
 }
 
 fap::Result<Face> parseFace(std::string_view bytes, const std::string& name) {
-  tinygltf::TinyGLTF gltf;
-  gltf.SetImageLoader(keepImageBytes, nullptr);
-  tinygltf::FsCallbacks fs{};
-  fs.FileExists = noFileExists;
-  fs.ExpandFilePath = [](const std::string& p, void*) { return p; };
-  fs.ReadWholeFile = [](std::vector<unsigned char>*, std::string* e, const std::string&, void*) {
-    if (e) *e = "external files are not read here";
-    return false;
-  };
-  fs.WriteWholeFile = [](std::string*, const std::string&, const std::vector<unsigned char>&,
-                         void*) { return false; };
-  gltf.SetFsCallbacks(fs);
-  tinygltf::Model model;
-  std::string err;
-  std::string warn;
-  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  UriFiles files;
+  files.from_memory = true;
+  files.root = "/";
   const bool binary = bytes.size() >= 4 && bytes.substr(0, 4) == "glTF";
-  const bool ok = binary ? gltf.LoadBinaryFromMemory(&model, &err, &warn, data,
-                                                     static_cast<unsigned>(bytes.size()))
-                         : gltf.LoadASCIIFromString(&model, &err, &warn, bytes.data(),
-                                                    static_cast<unsigned>(bytes.size()), "");
-  return faceOf(ok, model, err, name);
+  return faceOfBytes(bytes, binary, name, files);
 }
 
 fap::Status saveFace(const std::string& path, const Face& face) {

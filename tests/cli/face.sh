@@ -21,6 +21,28 @@ grep -q '^  skin  *skin  *propagated' "$work/check" || fail "check lists the ski
 "$toonface" face edit "$src/faces/models/pip.glb" --move 4.3=0,0.004,0 --move 2.1=0,-0.003,0.001 -o "$work/pip2.glb" >/dev/null
 "$toonface" face check "$work/pip2.glb" | grep >/dev/null 'ok, can be animated' || fail "edited face checks"
 
+# Hostile faces: a folder where the face should be, and an image URI naming a file outside the
+# face's folder (/etc/passwd), which a save would otherwise embed into the new face.
+mkdir "$work/x.glb"
+set +e
+"$toonface" face check "$work/x.glb" >"$work/out" 2>&1; rc=$?
+set -e
+[ $rc -eq 1 ] && grep -q "x.glb: is a folder, not a file" "$work/out" || fail "a folder named .glb: $(cat "$work/out")"
+"$toonface" face edit "$src/faces/models/pip.glb" --move 4.3=0,0.004,0 -o "$work/pip.gltf" >/dev/null
+python3 - "$work/pip.gltf" "$work/hostile.gltf" <<'PY'
+import json, sys
+g = json.load(open(sys.argv[1]))
+g.setdefault("images", []).append({"name": "skin", "uri": "/etc/passwd"})
+g.setdefault("textures", []).append({"source": len(g["images"]) - 1})
+g["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {"index": len(g["textures"]) - 1}
+json.dump(g, open(sys.argv[2], "w"))
+PY
+set +e
+"$toonface" face edit "$work/hostile.gltf" --move 4.3=0,0.004,0 -o "$work/stolen.glb" >"$work/out" 2>&1; rc=$?
+set -e
+[ $rc -eq 1 ] && grep -q "URI '/etc/passwd': is an absolute path" "$work/out" || fail "an image URI out of the folder: $(cat "$work/out")"
+[ ! -e "$work/stolen.glb" ] || fail "a face with /etc/passwd embedded was written"
+
 set +e
 "$toonface" face check "$work/nope.glb" >"$work/out" 2>&1; rc=$?
 "$toonface" face edit "$src/faces/models/pip.glb" --move 4.3=0,0.004 -o "$work/x.glb" 2>"$work/err"; rc2=$?

@@ -2,6 +2,7 @@
 #include "toon/face/gltf_io.h"
 
 #include <doctest/doctest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstring>
@@ -198,4 +199,182 @@ TEST_CASE("editedFace: moving a feature point makes a new face that loads, check
   deform(rig.value(), test::frameWith({{fap::Fap::open_jaw, 400}}), pose);
   CHECK(pose.positions[0] != rig.value().objects[0].rest);
   std::filesystem::remove(path);
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A fresh folder for one test, removed at its end.
+struct FaceDir {
+  fs::path path;
+  explicit FaceDir(const std::string& name)
+      : path(fs::temp_directory_path() / ("toonface-" + name + "-" + std::to_string(getpid()))) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~FaceDir() { fs::remove_all(path); }
+  std::string operator/(const std::string& name) const { return (path / name).string(); }
+};
+
+// A one-triangle .gltf in `dir` whose buffer is the file `buffer_uri` names (36 bytes of
+// positions and 12 of indices) and, unless empty, with an image at `image_uri`.
+std::string externalGltf(const FaceDir& dir, const std::string& buffer_uri,
+                         const std::string& image_uri = "") {
+  const float xyz[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  const uint32_t idx[3] = {0, 1, 2};
+  std::string bin(reinterpret_cast<const char*>(xyz), sizeof xyz);
+  bin.append(reinterpret_cast<const char*>(idx), sizeof idx);
+  std::ofstream(dir / "tri.bin", std::ios::binary) << bin;
+  const std::string path = dir / "face.gltf";
+  std::ofstream out(path);
+  out << R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"scene":0,)"
+      << R"("nodes":[{"name":"skin","mesh":0}],)"
+      << R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],)"
+      << R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"},)"
+      << R"({"bufferView":1,"componentType":5125,"count":3,"type":"SCALAR"}],)"
+      << R"("bufferViews":[{"buffer":0,"byteLength":36},)"
+      << R"({"buffer":0,"byteOffset":36,"byteLength":12}],)"
+      << R"("buffers":[{"byteLength":48,"uri":")" << buffer_uri << R"("}])";
+  if (!image_uri.empty()) {
+    out << R"(,"images":[{"name":"skin.png","uri":")" << image_uri << R"("}],)"
+        << R"("textures":[{"source":0}])";
+  }
+  out << "}";
+  return path;
+}
+
+void checkRefused(const std::string& path, const std::string& fragment) {
+  auto f = loadFace(path);
+  REQUIRE_FALSE(f.ok());
+  INFO(f.error().text());
+  CHECK(f.error().text().find(path) == 0);
+  CHECK(f.error().text().find(fragment) != std::string::npos);
+  CHECK(f.error().text().find('\n') == std::string::npos);
+}
+
+// A face of `depth` nested nodes, each the only child of the one before.
+std::string nestedNodes(int depth) {
+  std::string nodes = "[";
+  for (int i = 0; i < depth; ++i) {
+    if (i > 0) nodes += ",";
+    nodes += R"({"name":"n)" + std::to_string(i) + "\"";
+    if (i + 1 < depth) nodes += R"(,"children":[)" + std::to_string(i + 1) + "]";
+    nodes += "}";
+  }
+  return R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":)" + nodes + "]}";
+}
+
+}  // namespace
+
+TEST_CASE("loadFace: buffers and images in the face's folder and below it load") {
+  FaceDir dir("uri-ok");
+  fs::create_directories(dir.path / "textures");
+  std::ofstream(dir / "textures/skin.png", std::ios::binary) << "\x89PNG not really";
+  auto f = loadFace(externalGltf(dir, "tri.bin", "textures/skin.png"));
+  REQUIRE(f.ok());
+  CHECK(f.value().objects.at(0).positions.size() == 3);
+  REQUIRE(f.value().images.size() == 1);
+  CHECK(f.value().images[0].bytes.size() == 15);
+}
+
+TEST_CASE("loadFace refuses a folder, a FIFO and a huge file where the face should be") {
+  FaceDir dir("face-kind");
+  fs::create_directories(dir.path / "x.glb");
+  checkRefused(dir / "x.glb", "is a folder");
+  REQUIRE(::mkfifo((dir / "fifo.gltf").c_str(), 0600) == 0);
+  checkRefused(dir / "fifo.gltf", "FIFO");  // would wait for a writer
+  std::ofstream(dir / "huge.glb");
+  fs::resize_file(dir.path / "huge.glb", 1ull << 40);  // sparse: a terabyte on paper
+  checkRefused(dir / "huge.glb", "1099511627776 bytes; at most");
+}
+
+TEST_CASE("loadFace: a buffer URI resolves only to a regular file inside the face's folder") {
+  FaceDir dir("uri-buffer");
+  fs::create_directories(dir.path / "sub");
+  std::ofstream(dir.path.parent_path() / ("toonface-outside-" + std::to_string(getpid())))
+      << std::string(48, 'x');
+  fs::create_symlink("/etc/passwd", dir.path / "passwd.bin");
+  REQUIRE(::mkfifo((dir / "fifo.bin").c_str(), 0600) == 0);
+  std::ofstream(dir / "huge.bin");
+  fs::resize_file(dir.path / "huge.bin", 1ull << 40);
+  struct Case {
+    std::string uri, fragment;
+  };
+  for (const Case& c :
+       {Case{"/etc/passwd", "absolute"},
+        Case{"../toonface-outside-" + std::to_string(getpid()), "'..'"},
+        Case{"%2e%2e/toonface-outside-" + std::to_string(getpid()), "'..'"},
+        Case{"passwd.bin", "leads out"}, Case{"sub", "folder"}, Case{"fifo.bin", "FIFO"},
+        Case{"huge.bin", "1099511627776 bytes"}, Case{"missing.bin", "No such file"}}) {
+    INFO(c.uri);
+    checkRefused(externalGltf(dir, c.uri), "buffer URI '");
+    checkRefused(externalGltf(dir, c.uri), c.fragment);
+  }
+  fs::remove(dir.path.parent_path() / ("toonface-outside-" + std::to_string(getpid())));
+}
+
+TEST_CASE("loadFace: an image URI outside the face's folder is refused, so no save embeds it") {
+  FaceDir dir("uri-image");
+  fs::create_symlink("/etc/passwd", dir.path / "skin.png");
+  for (const std::string uri : {"/etc/passwd", "../../../../../../etc/passwd", "skin.png"}) {
+    INFO(uri);
+    const std::string path = externalGltf(dir, "tri.bin", uri);
+    checkRefused(path, "image 0 'skin.png' URI '" + uri + "'");
+  }
+}
+
+TEST_CASE("loadFace refuses nodes nested deeper than 256, naming the node, without recursing on") {
+  FaceDir dir("deep-nodes");
+  std::ofstream(dir / "deep.gltf") << nestedNodes(6000);
+  checkRefused(dir / "deep.gltf", "node 256 'n256': is nested 257 levels deep");
+  std::ofstream(dir / "ok.gltf") << nestedNodes(256);
+  auto ok = loadFace(dir / "ok.gltf");
+  REQUIRE(ok.ok());
+  CHECK(ok.value().nodes.size() == 256);
+}
+
+TEST_CASE("loadFace and parseFace refuse JSON nested too deeply before tinygltf parses it") {
+  FaceDir dir("deep-json");
+  const std::string deep = std::string(30000, '[') + std::string(30000, ']');
+  // Brackets inside strings, escaped quotes included, do not count.
+  const std::string text =
+      std::string(R"({"asset":{"version":"2.0","extras":{"s":"[[[\"[[[{{{"}},)") + "\n" +
+      R"( "scenes":[{"nodes":[]}],"extras":)" + deep + "}";
+  std::ofstream(dir / "deep.gltf") << text;
+  auto f = loadFace(dir / "deep.gltf");
+  REQUIRE_FALSE(f.ok());
+  INFO(f.error().text());
+  CHECK(f.error().line == 2);
+  CHECK(f.error().column == 35 + 63);  // the root object is level 1, extras' first '[' level 2
+  CHECK(f.error().message.find("more than 64 levels deep") != std::string::npos);
+  auto mem = parseFace(text, "mem.gltf");
+  REQUIRE_FALSE(mem.ok());
+  CHECK(mem.error().message.find("levels deep") != std::string::npos);
+  // The same JSON as a .glb's first chunk.
+  std::string json = text;
+  while (json.size() % 4 != 0)
+    json += ' ';
+  auto u32 = [](uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+  const std::string glb = "glTF" + u32(2) + u32(static_cast<uint32_t>(20 + json.size())) +
+                          u32(static_cast<uint32_t>(json.size())) + "JSON" + json;
+  std::ofstream(dir / "deep.glb", std::ios::binary) << glb;
+  checkRefused(dir / "deep.glb", "of the JSON chunk");
+  CHECK_FALSE(parseFace(glb, "mem.glb").ok());
+  // 64 levels are fine (tinygltf then reads the file as usual).
+  const std::string fine = R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[]}],"extras":)" +
+                           std::string(62, '[') + std::string(62, ']') + "}";
+  auto shallow = parseFace(fine, "fine.gltf");
+  CHECK((shallow.ok() || shallow.error().message.find("levels deep") == std::string::npos));
+}
+
+TEST_CASE("parseFace reads no external file at all") {
+  FaceDir dir("mem-uri");
+  const std::string path = externalGltf(dir, "tri.bin");
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto f = parseFace(text, "mem.gltf");
+  REQUIRE_FALSE(f.ok());
+  CHECK(f.error().message.find("buffer URI 'tri.bin': external files are not read") !=
+        std::string::npos);
 }
