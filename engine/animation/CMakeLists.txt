@@ -3,4 +3,4 @@ toon_module(anim SOURCES
   src/animation.cpp
   src/animator.cpp
   src/layers.cpp
-  PUBLIC_DEPS toon::fap)
+  PUBLIC_DEPS toon::fap toon::base)

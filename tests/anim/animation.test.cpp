@@ -3,7 +3,12 @@
 
 #include <doctest/doctest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "toon/anim/clock.h"
@@ -138,6 +143,8 @@ TEST_CASE("parseAnimation rejects bad input at its line and column") {
       {"duration 1\nkey 0 faces.expr#frown\n", 2, 7, "no line labelled 'frown'"},
       {"duration 1\ninterpolation bouncy\n", 2, 15, "linear"},
       {"duration 1\nkey 0 = 1 2 3\n", 2, 14, "expected 68 values"},
+      {"duration 1000000\nkey 0 faces.expr\n", 1, 10, "at most 3600"},
+      {"duration 3600.5\nkey 0 faces.expr\n", 1, 10, "at most 3600"},
   };
   for (const Case& c : cases) {
     INFO(std::string(c.text));
@@ -147,6 +154,78 @@ TEST_CASE("parseAnimation rejects bad input at its line and column") {
     CHECK(r.error().column == c.column);
     CHECK(r.error().message.find(c.fragment) != std::string::npos);
   }
+}
+
+TEST_CASE("parseAnimation: at most 10000 keys") {
+  std::string text = "duration 10\n";
+  for (int k = 0; k <= 10000; ++k)
+    text += "key " + std::to_string(k / 10001.0) + " faces.expr\n";
+  auto r = anim::parseAnimation(text, "many.anim", lines);
+  REQUIRE_FALSE(r.ok());
+  CHECK(r.error().line == 10002);
+  CHECK(r.error().message.find("more than 10000 keys") != std::string::npos);
+}
+
+TEST_CASE("parseAnimation reads each expression file once, however many keys name it") {
+  int reads = 0;
+  auto counting = [&](const std::string& path) {
+    ++reads;
+    return lines(path);
+  };
+  auto r = anim::parseAnimation(
+      "duration 2\nkey 0 faces.expr#neutral\nkey 0.3 faces.expr#smile\nkey 0.6 faces.expr\n"
+      "key 1 faces.expr#smile\n",
+      "four.anim", counting);
+  REQUIRE(r.ok());
+  CHECK(r.value().keys.size() == 4);
+  CHECK(reads == 1);
+}
+
+TEST_CASE(
+    "readAnimation: keys name only regular files in the .anim's folder, and errors show "
+    "nothing of files outside it") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("toonface-anim-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "sub");
+  std::string zeros;
+  for (int i = 0; i < 68; ++i)
+    zeros += (i ? " 0" : "0");
+  std::ofstream(dir / "sub" / "ok.expr") << zeros << "  # neutral\n";
+  std::ofstream(dir / "secret.expr") << "SECRET-BYTES 1 2 3\n";
+  fs::create_symlink("../secret.expr", dir / "sub" / "link.expr");
+  fs::create_symlink("/etc/passwd", dir / "sub" / "passwd.expr");
+  fs::create_symlink("/dev/zero", dir / "sub" / "zero.expr");
+  fs::create_directories(dir / "sub" / "folder.expr");
+  REQUIRE(::mkfifo((dir / "sub" / "fifo.expr").c_str(), 0600) == 0);
+  auto write = [&](const std::string& key) {
+    const std::string path = (dir / "sub" / "a.anim").string();
+    std::ofstream(path) << "duration 1\nkey 0 " << key << "\n";
+    return anim::readAnimation(path);
+  };
+  REQUIRE(write("ok.expr").ok());
+  struct Case {
+    const char* key;
+    const char* fragment;
+  };
+  for (const Case& c : {Case{"/etc/passwd", "absolute"}, Case{"/etc/shadow", "absolute"},
+                        Case{"../secret.expr", "'..'"}, Case{"link.expr", "leads out"},
+                        Case{"passwd.expr", "leads out"}, Case{"zero.expr", "leads out"},
+                        Case{"folder.expr", "folder"}, Case{"fifo.expr", "FIFO"}}) {
+    INFO(c.key);
+    auto r = write(c.key);
+    REQUIRE_FALSE(r.ok());
+    INFO(r.error().text());
+    CHECK(r.error().line == 2);
+    CHECK(r.error().column == 7);
+    CHECK(r.error().message.find(c.fragment) != std::string::npos);
+    CHECK(r.error().message.find("SECRET") == std::string::npos);
+    CHECK(r.error().message.find("root") == std::string::npos);
+  }
+  // The .anim itself: a folder or a FIFO is refused at once.
+  CHECK_FALSE(anim::readAnimation((dir / "sub" / "folder.expr").string()).ok());
+  CHECK_FALSE(anim::readAnimation((dir / "sub" / "fifo.expr").string()).ok());
+  fs::remove_all(dir);
 }
 
 TEST_CASE("clocks: the audio clock follows consumed frames less latency and never runs back") {

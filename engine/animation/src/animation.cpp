@@ -5,8 +5,9 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <filesystem>
+#include <map>
 
+#include "toon/base/bounded_file.h"
 #include "toon/fap/file_io.h"
 #include "toon/fap/text_reader.h"
 
@@ -95,6 +96,14 @@ fap::Frame sample(const fap::Stream& stream, double seconds) {
 
 namespace {
 
+// Beyond these an .anim is not an animation but junk or an attack (docs/formats.md).
+constexpr double kMaxDurationSeconds = 3600.0;
+constexpr size_t kMaxKeys = 10'000;
+constexpr size_t kMaxExpressionFiles = 256;
+constexpr size_t kMaxAnimBytes = size_t{16} << 20;
+constexpr size_t kMaxExpressionFileBytes = size_t{4} << 20;
+constexpr size_t kMaxExpressionBytesTotal = size_t{64} << 20;
+
 struct Token {
   std::string_view text;
   int column;
@@ -114,6 +123,8 @@ fap::Result<Animation> parseAnimation(std::string_view text, std::string_view fi
                                       const ExpressionResolver& resolve) {
   Animation a;
   bool has_duration = false;
+  // Each file is read once, however many keys name it.
+  std::map<std::string, fap::Result<std::vector<fap::ExpressionLine>>> files;
   fap::text::LineSource reader(text, file);
   auto fail = [&](int column, std::string message) {
     return fap::Error{std::string(file), reader.lineNumber(), column, std::move(message)};
@@ -126,9 +137,13 @@ fap::Result<Animation> parseAnimation(std::string_view text, std::string_view fi
     if (word == "duration") {
       if (tok.size() != 2) return fail(tok[0].column, "expected 'duration SECONDS'");
       const std::optional<double> d = fap::text::parseNumber(tok[1].text);
-      if (!d || *d <= 0 || *d > 1e6)
+      if (!d || *d <= 0)
         return fail(tok[1].column, "expected a duration in seconds above 0, found " +
                                        fap::text::quoted(tok[1].text));
+      if (*d > kMaxDurationSeconds) {
+        return fail(tok[1].column, "a duration of " + fap::text::quoted(tok[1].text) +
+                                       " seconds; at most 3600 (an hour) are played");
+      }
       a.duration = *d;
       has_duration = true;
     } else if (word == "interpolation") {
@@ -148,6 +163,8 @@ fap::Result<Animation> parseAnimation(std::string_view text, std::string_view fi
         return fail(tok[1].column, "key times must increase: " + std::string(tok[1].text) +
                                        " after " + std::to_string(a.keys.back().t));
       }
+      if (a.keys.size() >= kMaxKeys)
+        return fail(tok[0].column, "more than " + std::to_string(kMaxKeys) + " keys");
       Key key;
       key.t = *t;
       if (tok[2].text == "=") {
@@ -164,7 +181,15 @@ fap::Result<Animation> parseAnimation(std::string_view text, std::string_view fi
         if (tok.size() != 3)
           return fail(tok[3].column, "expected the end of the line after the file name");
         const auto [path, label] = fap::parseExpressionRef(tok[2].text);
-        auto lines = resolve(path);
+        auto found = files.find(path);
+        if (found == files.end()) {
+          if (files.size() >= kMaxExpressionFiles) {
+            return fail(tok[2].column, "names more than " + std::to_string(kMaxExpressionFiles) +
+                                           " expression files");
+          }
+          found = files.emplace(path, resolve(path)).first;
+        }
+        const auto& lines = found->second;
         if (!lines) return fail(tok[2].column, "cannot read " + path + ": " + lines.error().text());
         const fap::ExpressionLine* chosen = fap::findExpression(lines.value(), label);
         if (chosen == nullptr) {
@@ -189,24 +214,29 @@ fap::Result<Animation> parseAnimation(std::string_view text, std::string_view fi
 }
 
 fap::Result<Animation> readAnimation(const std::string& path) {
-  std::string text;
-  {
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (f == nullptr) return fap::Error{path, 0, 0, "cannot open"};
-    char buf[65536];
-    for (size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) {
-      text.append(buf, n);
-      if (text.size() > (64u << 20)) {
-        std::fclose(f);
-        return fap::Error{path, 0, 0, "larger than 64 MB; this is not a .anim file"};
-      }
-    }
-    std::fclose(f);
-  }
-  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
-  return parseAnimation(text, path, [&](const std::string& name) {
-    return fap::readExpressionLines((folder / name).string());
-  });
+  const fap::Result<std::string> text = base::readFileBounded(path, kMaxAnimBytes);
+  if (!text) return text.error();
+  const std::string folder = base::folderOf(path);
+  size_t budget = kMaxExpressionBytesTotal;
+  return parseAnimation(
+      text.value(), path,
+      [&](const std::string& name) -> fap::Result<std::vector<fap::ExpressionLine>> {
+        // Only regular files in the .anim's folder; nothing else is opened, so
+        // no error can show what a file outside holds.
+        const fap::Result<std::string> at = base::resolveInside(folder, name);
+        if (!at) return fap::Error{"", 0, 0, at.error().message};
+        const std::string shown = folder.empty() ? name : folder + "/" + name;
+        const fap::Result<std::string> bytes =
+            base::readFileBounded(at.value(), std::min(kMaxExpressionFileBytes, budget));
+        if (!bytes) {
+          return fap::Error{
+              "", 0, 0,
+              bytes.error().message +
+                  (budget < kMaxExpressionFileBytes ? " (all the files it names together)" : "")};
+        }
+        budget -= bytes.value().size();
+        return fap::parseExpressionLines(bytes.value(), shown);
+      });
 }
 
 std::string animationText(const Animation& a) {
