@@ -12,4 +12,4 @@ toon_module(expr SOURCES
   src/convert.cpp
   src/phoneme_visemes.cpp
   src/sets.cpp
-  PUBLIC_DEPS toon::fap toon::anim toon::face Eigen3::Eigen)
+  PUBLIC_DEPS toon::fap toon::base toon::anim toon::face Eigen3::Eigen)

@@ -2,13 +2,17 @@
 #include "toon/expr/convert.h"
 
 #include <chrono>
-#include <fstream>
 #include <map>
 
+#include "toon/base/bounded_file.h"
 #include "toon/fap/text_reader.h"
 
 namespace toon::expr {
 namespace {
+
+// index.txt lists each viseme and expression once or a few times; more is not a template set.
+constexpr size_t kMaxIndexBytes = size_t{1} << 20;
+constexpr size_t kMaxIndexEntries = 256;
 
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) {
@@ -28,17 +32,18 @@ ExpressionSets Conversion::sets() const {
 
 fap::Result<Conversion> convertTemplates(const std::string& folder, const face::Face& face,
                                          const face::Rig& rig, const RetargetOptions& options) {
-  // index.txt: "TARGET POSE" per line.
+  // index.txt: "TARGET POSE" per line. It and the poses it names are read only from the folder.
   const std::string index_path = folder + "/index.txt";
-  std::ifstream in(index_path);
-  if (!in) return fap::Error{index_path, 0, 0, "cannot open"};
+  const fap::Result<std::string> at = base::resolveInside(folder, "index.txt");
+  if (!at) return fap::Error{index_path, 0, 0, at.error().message};
+  const fap::Result<std::string> index_text = base::readFileBounded(at.value(), kMaxIndexBytes);
+  if (!index_text) return fap::Error{index_path, 0, 0, index_text.error().message};
   std::vector<std::pair<std::string, std::string>> index;
-  std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (fap::text::isEmptyOrComment(line)) continue;
-    fap::text::Tokens t(line);
+  fap::text::LineSource lines(index_text.value(), index_path);
+  while (const std::optional<std::string_view> line = lines.next()) {
+    const int number = lines.lineNumber();
+    if (fap::text::isEmptyOrComment(*line)) continue;
+    fap::text::Tokens t(*line);
     const std::string target(t.next()), pose(t.next());
     if (pose.empty() || !t.next().empty()) {
       return fap::Error{index_path, number, 1, "expected 'TARGET POSE', e.g. 'PP B_M_P'"};
@@ -47,16 +52,37 @@ fap::Result<Conversion> convertTemplates(const std::string& folder, const face::
       return fap::Error{index_path, number, 1,
                         "'" + target + "' is neither an MPEG-4 viseme nor an expression"};
     }
+    if (index.size() >= kMaxIndexEntries) {
+      return fap::Error{index_path, number, 1,
+                        "more than " + std::to_string(kMaxIndexEntries) + " targets"};
+    }
     index.emplace_back(target, pose);
   }
+  if (lines.error()) return *lines.error();
+  // A pose is a file of the folder: "B_M_P" → B_M_P.curves, never a path out of it.
+  auto readPose = [&](const std::string& pose) -> fap::Result<CurveSet> {
+    const std::string shown = folder + "/" + pose + ".curves";
+    if (pose.find('/') != std::string::npos) {
+      return fap::Error{shown, 0, 0, "a pose is a name, not a path: '" + pose + "'"};
+    }
+    const fap::Result<std::string> path = base::resolveInside(folder, pose + ".curves");
+    if (!path) return fap::Error{shown, 0, 0, path.error().message};
+    fap::Result<CurveSet> set = readCurveSet(path.value());
+    if (!set) {
+      fap::Error e = set.error();
+      e.file = shown;
+      return e;
+    }
+    return set;
+  };
   Conversion c;
   auto start = Clock::now();
-  auto neutral = readCurveSet(folder + "/neutral.curves");
+  auto neutral = readPose("neutral");
   if (!neutral) return neutral.error();
   std::map<std::string, CurveSet> poses;
   for (const auto& [target, pose] : index) {
     if (poses.count(pose) != 0) continue;
-    auto set = readCurveSet(folder + "/" + pose + ".curves");
+    auto set = readPose(pose);
     if (!set) return set.error();
     if (!sameLayout(set.value(), neutral.value())) {
       return fap::Error{folder + "/" + pose + ".curves", 0, 0,

@@ -3,10 +3,9 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <set>
-#include <sstream>
 
+#include "toon/base/bounded_file.h"
 #include "toon/fap/text_reader.h"
 
 namespace toon::expr {
@@ -17,6 +16,12 @@ namespace text = fap::text;
 constexpr int kMaxSamples = 4096;
 constexpr int kMaxCurves = 1024;
 constexpr double kMaxCoordinate = 1000.0;  // metres: a face is not a kilometre wide
+// Each patch is a PDE solve over rows × samples, so their count and their sum bound the work a
+// set can ask for (the generic templates: 8 patches, 32 × 33 in all).
+constexpr int kMaxPatches = 64;
+constexpr int64_t kMaxPatchGrid = 65'536;  // rows × samples, summed over the patches
+constexpr int kMaxLandmarks = 1024;
+constexpr size_t kMaxCurveSetBytes = size_t{16} << 20;
 
 struct Reader {
   text::LineSource lines;
@@ -41,6 +46,7 @@ fap::Result<CurveSet> parseCurveSet(std::string_view input, std::string_view fil
   bool have_header = false;
   Curve* current = nullptr;
   std::set<int> ids;
+  int64_t grid = 0;  // rows × samples of the patches so far
   while (std::optional<std::string_view> line = r.lines.next()) {
     if (text::isEmptyOrComment(*line)) continue;
     text::Tokens t(*line);
@@ -138,6 +144,9 @@ fap::Result<CurveSet> parseCurveSet(std::string_view input, std::string_view fil
       set.curves.push_back(std::move(c));
       current = &set.curves.back();
     } else if (word == "patch") {
+      if (static_cast<int>(set.patches.size()) >= kMaxPatches) {
+        return r.error(word_column, "more than " + std::to_string(kMaxPatches) + " patches");
+      }
       Patch p;
       p.name = std::string(t.next());
       if (p.name.empty()) return r.error(t.column(), "expected the patch's name");
@@ -178,9 +187,17 @@ fap::Result<CurveSet> parseCurveSet(std::string_view input, std::string_view fil
         }
       }
       if (!have_curves) return r.error(word_column, "the patch names no curves");
+      grid += static_cast<int64_t>(p.rows) * set.samples;
+      if (grid > kMaxPatchGrid) {
+        return r.error(word_column, "the patches' rows × samples add up to more than " +
+                                        std::to_string(kMaxPatchGrid));
+      }
       if (p.region.empty()) p.region = p.name;
       set.patches.push_back(std::move(p));
     } else if (word == "landmark") {
+      if (static_cast<int>(set.landmarks.size()) >= kMaxLandmarks) {
+        return r.error(word_column, "more than " + std::to_string(kMaxLandmarks) + " landmarks");
+      }
       const std::string_view name = t.next();
       const std::optional<fap::FeaturePointId> fp = fap::featurePointByName(name);
       if (!fp)
@@ -215,11 +232,9 @@ fap::Result<CurveSet> parseCurveSet(std::string_view input, std::string_view fil
 }
 
 fap::Result<CurveSet> readCurveSet(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fap::Error{path, 0, 0, "cannot open"};
-  std::stringstream s;
-  s << in.rdbuf();
-  return parseCurveSet(s.str(), path);
+  const fap::Result<std::string> text = base::readFileBounded(path, kMaxCurveSetBytes);
+  if (!text) return text.error();
+  return parseCurveSet(text.value(), path);
 }
 
 std::string curveSetText(const CurveSet& set) {

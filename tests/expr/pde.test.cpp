@@ -2,9 +2,14 @@
 // factorisations reused, and the reader's rejections.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <doctest/doctest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <Eigen/Sparse>
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 
 #include "toon/expr/curve_set.h"
@@ -196,4 +201,50 @@ TEST_CASE(
          "no patches");
   expect("toonface-curves 1\nsamples 4\ncurve 0 open\n0 0 0\n0 0 0\n0 0 0\n0 0 0\n0 0 0\n", 8,
          "more than 4 points");
+}
+
+TEST_CASE("curves: patch and landmark lines are capped, so a set cannot ask for unbounded work") {
+  const std::string text = expr::curveSetText(neutral());
+  const int lines = static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+  auto expect = [&](const std::string& extra, int line, std::string_view what) {
+    auto r = expr::parseCurveSet(text + extra, "big.curves");
+    REQUIRE_FALSE(r.ok());
+    INFO(r.error().text());
+    CHECK(r.error().line == line);
+    CHECK(r.error().column == 1);
+    CHECK(r.error().message.find(what) != std::string::npos);
+  };
+  // 200 more patches (each a PDE solve): the 65th patch of the set is refused
+  std::string patches;
+  for (int k = 0; k < 200; ++k)
+    patches += "patch extra" + std::to_string(k) + " rows 4 curves 0 1 2 3\n";
+  expect(patches, lines + 64 - 8 + 1, "more than 64 patches");
+  // few patches, but each as fine as allowed: rows × samples summed is capped
+  std::string fine;
+  for (int k = 0; k < 8; ++k)
+    fine += "patch fine" + std::to_string(k) + " rows 256 curves 0 1 2 3\n";
+  expect(fine, lines + 8, "rows × samples add up to more than 65536");
+  std::string landmarks;
+  for (int k = 0; k < 1100; ++k)
+    landmarks += "landmark 2.1 curve 0 sample 0\n";
+  const int had = static_cast<int>(neutral().landmarks.size());
+  expect(landmarks, lines + 1024 - had + 1, "more than 1024 landmarks");
+}
+
+TEST_CASE("readCurveSet reads regular files only, and not past 16 MiB") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("toonface-curves-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::create_symlink("/dev/zero", dir / "zero.curves");  // must not grow memory without end
+  REQUIRE(::mkfifo((dir / "fifo.curves").c_str(), 0600) == 0);
+  std::ofstream(dir / "huge.curves");
+  fs::resize_file(dir / "huge.curves", 1ull << 34);
+  for (const char* name : {"zero.curves", "fifo.curves", "huge.curves"}) {
+    auto r = expr::readCurveSet((dir / name).string());
+    REQUIRE_FALSE(r.ok());
+    INFO(r.error().text());
+    CHECK(r.error().file == (dir / name).string());
+  }
+  fs::remove_all(dir);
 }

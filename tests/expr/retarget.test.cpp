@@ -1,6 +1,11 @@
 // Motion retargeting of the PDE template: onto itself, onto a scaled face, onto both bundled faces.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <doctest/doctest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "toon/expr/convert.h"
 #include "toon/face/gltf_io.h"
@@ -133,4 +138,56 @@ TEST_CASE(
     CHECK(fap::value(sets.emotions[2], fap::Fap::raise_l_cornerlip) < 0);
     CHECK(fap::value(sets.emotions[6], fap::Fap::raise_l_m_eyebrow) > 0);
   }
+}
+
+TEST_CASE("convertTemplates reads index.txt and the poses it names only inside the set's folder") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("toonface-set-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const face::Face f = loadFace("pip");
+  auto rig = face::buildRig(f);
+  REQUIRE(rig.ok());
+  auto convert = [&](const std::string& index) {
+    fs::remove_all(dir / "set");
+    fs::copy(kTemplates, dir / "set");
+    if (!index.empty()) std::ofstream(dir / "set" / "index.txt") << index;
+    return expr::convertTemplates((dir / "set").string(), f, rig.value());
+  };
+  std::ofstream(dir / "outside.curves") << "toonface-curves 1\n";
+  struct Case {
+    std::string index, fragment;
+  };
+  for (const Case& c : {Case{"PP ../outside\n", "a name"}, Case{"PP /etc/passwd\n", "a name"},
+                        Case{"PP sub/x\n", "a name"}, Case{"PP missing\n", "No such file"}}) {
+    INFO(c.index);
+    auto r = convert(c.index);
+    REQUIRE_FALSE(r.ok());
+    INFO(r.error().text());
+    CHECK(r.error().message.find(c.fragment) != std::string::npos);
+  }
+  // a pose that is a link out of the folder, or to a device
+  convert("");
+  fs::remove(dir / "set" / "B_M_P.curves");
+  fs::create_symlink("../outside.curves", dir / "set" / "B_M_P.curves");
+  auto out = expr::convertTemplates((dir / "set").string(), f, rig.value());
+  REQUIRE_FALSE(out.ok());
+  CHECK(out.error().message.find("leads out") != std::string::npos);
+  fs::remove(dir / "set" / "B_M_P.curves");
+  fs::create_symlink("/dev/zero", dir / "set" / "B_M_P.curves");
+  CHECK_FALSE(expr::convertTemplates((dir / "set").string(), f, rig.value()).ok());
+  // index.txt as a FIFO would wait for a writer; too many targets are refused
+  fs::remove(dir / "set" / "index.txt");
+  REQUIRE(::mkfifo((dir / "set" / "index.txt").c_str(), 0600) == 0);
+  auto fifo = expr::convertTemplates((dir / "set").string(), f, rig.value());
+  REQUIRE_FALSE(fifo.ok());
+  CHECK(fifo.error().message.find("FIFO") != std::string::npos);
+  std::string many;
+  for (int k = 0; k < 300; ++k)
+    many += "PP B_M_P\n";
+  auto big = convert(many);
+  REQUIRE_FALSE(big.ok());
+  CHECK(big.error().line == 257);
+  CHECK(big.error().message.find("more than 256 targets") != std::string::npos);
+  fs::remove_all(dir);
 }
