@@ -16,6 +16,7 @@ toon_module(render SOURCES
   src/decode_image.cpp
   src/image.cpp
   src/png.cpp
+  src/temp_folder.cpp
   src/renderer.cpp
   src/video.cpp
   src/window.cpp

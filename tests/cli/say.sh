@@ -45,6 +45,34 @@ grep -q "voice 'xx-nowhere' is not installed" "$work/err" || fail "fallback noti
 (cd "$work" && env -u DISPLAY -u WAYLAND_DISPLAY "$toonface" say "Hi." --size 32x32 2>err >/dev/null)
 grep -q 'no display; writing toonface-out/say.mp4' "$work/err" || fail "headless say: $(cat "$work/err")"
 
+# An interrupted video render leaves nothing beside its target and the old file as it was: a
+# stand-in ffmpeg that never reads its frames holds the render; SIGTERM, SIGINT and SIGHUP then
+# remove the private temporary folder (WAV and part file with it) and end toonface by the signal.
+# (python3 gives the background job the default SIGINT that a shell's & takes away.)
+mkdir -p "$work/fake" "$work/sig"
+printf '#!/bin/sh\nexec sleep 60\n' >"$work/fake/ffmpeg"
+chmod +x "$work/fake/ffmpeg"
+echo "the old take" >"$work/sig/take.mp4"
+for sig in TERM INT HUP; do
+  PATH="$work/fake:$PATH" python3 -c 'import os, signal, sys
+signal.signal(signal.SIGINT, signal.SIG_DFL)
+os.execv(sys.argv[1], sys.argv[1:])' "$toonface" say "$text" --size 320x240 --out "$work/sig/take.mp4" >/dev/null 2>&1 &
+  pid=$!
+  for _ in $(seq 200); do
+    ls -A "$work/sig" | grep >/dev/null 'audio.wav' && break
+    ls -A "$work/sig"/.take.mp4.tmp-* 2>/dev/null | grep >/dev/null 'audio.wav' && break
+    sleep 0.05
+  done
+  sleep 0.3
+  kill -"$sig" "$pid"
+  set +e
+  wait "$pid" 2>/dev/null; rc=$?  # (quiet: the shell would report the signal)
+  set -e
+  [ $rc -gt 128 ] || fail "SIG$sig: toonface did not end by the signal (exit $rc)"
+  [ "$(ls -A "$work/sig")" = "take.mp4" ] || fail "SIG$sig left files beside the target: $(ls -A "$work/sig")"
+  [ "$(cat "$work/sig/take.mp4")" = "the old take" ] || fail "SIG$sig: the old take was changed"
+done
+
 set +e
 "$toonface" say 2>"$work/e1"; rc1=$?
 "$toonface" say "hi" --rate 9 2>"$work/e2"; rc2=$?

@@ -3,6 +3,7 @@
 #include "toon/render/renderer.h"
 
 #include <doctest/doctest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +17,7 @@
 #include "toon/fap/fap_file.h"
 #include "toon/render/image.h"
 #include "toon/render/offscreen.h"
+#include "toon/render/video.h"
 
 using namespace toon;
 
@@ -263,4 +265,95 @@ TEST_CASE("render: a material's texture colours its mesh; an undecodable image i
   REQUIRE_FALSE(broken.ok());
   CHECK(broken.error().message.find("'split'") != std::string::npos);
   std::filesystem::remove(path);
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A folder with a stand-in `ffmpeg` (a shell script) put first on the PATH while it lives.
+struct FakeFfmpeg {
+  fs::path dir;
+  std::string old_path;
+  explicit FakeFfmpeg(const std::string& script)
+      : dir(fs::temp_directory_path() / ("toonface-ffmpeg-" + std::to_string(getpid()))) {
+    fs::remove_all(dir);
+    fs::create_directories(dir / "bin");
+    fs::create_directories(dir / "out");
+    const fs::path exe = dir / "bin" / "ffmpeg";
+    std::ofstream(exe) << "#!/bin/sh\n" << script << "\n";
+    fs::permissions(exe, fs::perms::owner_all);
+    old_path = std::getenv("PATH") != nullptr ? std::getenv("PATH") : "/usr/bin:/bin";
+    ::setenv("PATH", ((dir / "bin").string() + ":" + old_path).c_str(), 1);
+  }
+  ~FakeFfmpeg() {
+    ::setenv("PATH", old_path.c_str(), 1);
+    fs::remove_all(dir);
+  }
+  size_t outFiles() const {
+    return static_cast<size_t>(
+        std::distance(fs::directory_iterator(dir / "out"), fs::directory_iterator()));
+  }
+};
+
+// Writes up to `frames` small frames into a sink for `path`, then finishes; the first error.
+fap::Result<std::string> encode(const std::string& path, int frames, bool audio = false) {
+  render::VideoFormat format{64, 48, 25.0, {}};
+  if (audio) {
+    format.write_audio = [](const std::string& wav) {
+      std::ofstream(wav) << "RIFF not really";
+      return fap::Status(fap::Ok{});
+    };
+  }
+  auto sink = render::FrameSink::open(path, format);
+  if (!sink) return sink.error();
+  const std::vector<uint8_t> rgb(64 * 48 * 3, 128);
+  for (int k = 0; k < frames; ++k) {
+    if (fap::Status s = sink.value()->write(rgb); !s) return s.error();
+  }
+  return sink.value()->finish();
+}
+
+}  // namespace
+
+TEST_CASE("video: ffmpeg killed mid-encode is a clear error and the old target stays intact") {
+  // reads a little of the frames, then dies as if the OOM killer took it
+  FakeFfmpeg ffmpeg("head -c 20000 >/dev/null; echo 'encoding...' >&2; kill -9 $$");
+  const std::string target = (ffmpeg.dir / "out" / "take.mp4").string();
+  std::ofstream(target) << "the old take";
+  auto r = encode(target, 200, true);
+  REQUIRE_FALSE(r.ok());
+  INFO(r.error().text());
+  CHECK(r.error().file == target);
+  CHECK(r.error().message.find("ffmpeg was killed by signal 9") != std::string::npos);
+  CHECK(r.error().message.find("encoding...") != std::string::npos);
+  CHECK(r.error().message.find("is unchanged") != std::string::npos);
+  std::ifstream in(target);
+  CHECK(std::string(std::istreambuf_iterator<char>(in), {}) == "the old take");
+  CHECK(ffmpeg.outFiles() == 1);  // no part, no WAV, no log, no temporary folder left
+}
+
+TEST_CASE("video: ffmpeg's last stderr lines name a failure even when the disk is full") {
+  FakeFfmpeg ffmpeg(
+      "cat >/dev/null; echo 'frame=  10 fps=0.0' >&2; "
+      "echo '[out#0/mp4] Error writing trailer: No space left on device' >&2; exit 1");
+  const std::string target = (ffmpeg.dir / "out" / "take.mp4").string();
+  auto r = encode(target, 10);
+  REQUIRE_FALSE(r.ok());
+  INFO(r.error().text());
+  CHECK(r.error().message.find("exit status 1") != std::string::npos);
+  CHECK(r.error().message.find("No space left on device") != std::string::npos);
+  CHECK(r.error().message.find('\n') == std::string::npos);
+  CHECK(ffmpeg.outFiles() == 0);
+}
+
+TEST_CASE("video: a finished encode renames into place and leaves nothing else beside it") {
+  // copies its frames (stdin) to the last argument, the part file
+  FakeFfmpeg ffmpeg("for a; do last=$a; done; cat > \"$last\"");
+  const std::string target = (ffmpeg.dir / "out" / "take.mp4").string();
+  std::ofstream(target) << "the old take";
+  auto r = encode(target, 3, true);
+  REQUIRE(r.ok());
+  CHECK(fs::file_size(target) == 3u * 64 * 48 * 3);
+  CHECK(ffmpeg.outFiles() == 1);
 }

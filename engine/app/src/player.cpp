@@ -2,7 +2,6 @@
 #include "toon/app/player.h"
 
 #include <cmath>
-#include <filesystem>
 
 #include "toon/face/deform.h"
 #include "toon/render/offscreen.h"
@@ -35,19 +34,12 @@ fap::Result<OfflineResult> renderOffline(const Scene& scene, const Sampler& samp
   }
   auto renderer = render::Renderer::create(scene.face, scene.rig, job.render);
   if (!renderer) return renderer.error();
-  // The sound goes to the sink as a WAV beside the output while it is made.
-  const std::string wav = job.sound != nullptr ? job.out + ".audio.wav" : "";
-  struct RemoveAfter {
-    const std::string& path;
-    ~RemoveAfter() {
-      std::error_code ec;
-      if (!path.empty()) std::filesystem::remove(path, ec);
-    }
-  } remove_wav{wav};
+  // The sound goes to the sink as a WAV, which the sink places (a video's in its private
+  // temporary folder, removed with it).
+  render::VideoFormat format{job.render.width, job.render.height, job.fps, {}};
   if (job.sound != nullptr) {
-    if (fap::Status s = audio::writeWav(wav, *job.sound); !s) return s.error();
+    format.write_audio = [&](const std::string& wav) { return audio::writeWav(wav, *job.sound); };
   }
-  render::VideoFormat format{job.render.width, job.render.height, job.fps, wav};
   auto sink = render::FrameSink::open(job.out, format);
   if (!sink) return sink.error();
   const auto frames = static_cast<int64_t>(std::llround(job.duration * job.fps));

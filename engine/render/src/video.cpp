@@ -2,6 +2,7 @@
 #include "toon/render/video.h"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/stat.h>
@@ -12,9 +13,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
+#include "temp_folder.h"
 #include "toon/render/renderer.h"
 
 extern char** environ;
@@ -28,30 +29,73 @@ std::string systemError(const std::string& what) {
   return what + ": " + std::strerror(errno);
 }
 
-// The last non-empty line of a file (ffmpeg's reason for failing).
-std::string lastLine(const std::string& path) {
-  std::ifstream in(path);
-  std::string line, last;
-  while (std::getline(in, line)) {
-    if (!line.empty()) last = line;
+// The last lines ffmpeg wrote to stderr, kept in memory (a full disk cannot lose them): at most
+// kTailBytes, the oldest dropped first.
+class StderrTail {
+ public:
+  static constexpr size_t kTailBytes = 4096;
+
+  // Appends what the pipe holds now (non-blocking); false at its end.
+  bool drain(int fd) {
+    char buf[4096];
+    for (;;) {
+      const ssize_t n = ::read(fd, buf, sizeof buf);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) return n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK);
+      text_.append(buf, static_cast<size_t>(n));
+      if (text_.size() > kTailBytes) text_.erase(0, text_.size() - kTailBytes);
+    }
   }
-  return last;
+
+  // The last two non-empty lines, joined by " | " (one line for the CLI), or a note if none.
+  std::string lastLines() const {
+    std::vector<std::string> lines;
+    size_t at = 0;
+    while (at < text_.size()) {
+      size_t end = text_.find('\n', at);
+      if (end == std::string::npos) end = text_.size();
+      std::string line = text_.substr(at, end - at);
+      while (!line.empty() && (line.back() == '\r' || line.back() == ' '))
+        line.pop_back();
+      if (!line.empty()) lines.push_back(line);
+      at = end + 1;
+    }
+    if (lines.empty()) return "ffmpeg said nothing";
+    std::string out;
+    for (size_t i = lines.size() > 2 ? lines.size() - 2 : 0; i < lines.size(); ++i)
+      out += (out.empty() ? "" : " | ") + lines[i];
+    return out;
+  }
+
+ private:
+  std::string text_;
+};
+
+// Why ffmpeg ended, from its wait status.
+std::string howItEnded(int status) {
+  if (WIFSIGNALED(status)) {
+    return "ffmpeg was killed by signal " + std::to_string(WTERMSIG(status)) + " (" +
+           strsignal(WTERMSIG(status)) + ")";
+  }
+  if (WIFEXITED(status))
+    return "ffmpeg failed (exit status " + std::to_string(WEXITSTATUS(status)) + ")";
+  return "ffmpeg failed";
 }
 
-// Pipes frames into `ffmpeg -f rawvideo -i - …`, writing to a temporary file renamed at finish.
+// Pipes frames into `ffmpeg -f rawvideo -i - …`. Everything on the way (the audio WAV, the part
+// being encoded) lies in a private temporary folder beside the target, removed at the end or by
+// SIGINT/SIGTERM/SIGHUP; the finished file is renamed over the target, which stays as it was until
+// then. ffmpeg's stderr comes back through a pipe and its last lines name what went wrong.
 class FfmpegSink final : public FrameSink {
  public:
   ~FfmpegSink() override {
-    if (pid_ > 0) {  // not finished: stop ffmpeg and leave nothing behind
+    if (pid_ > 0) {  // not finished: stop ffmpeg; the temporary folder goes with it
       if (pipe_ >= 0) ::close(pipe_);
       ::kill(pid_, SIGTERM);
       int status = 0;
       ::waitpid(pid_, &status, 0);
-      std::error_code ec;
-      fs::remove(part_, ec);
     }
-    std::error_code ec;
-    fs::remove(log_, ec);
+    if (err_ >= 0) ::close(err_);
   }
 
   static fap::Result<std::unique_ptr<FrameSink>> open(const std::string& path,
@@ -59,9 +103,16 @@ class FfmpegSink final : public FrameSink {
     std::unique_ptr<FfmpegSink> s(new FfmpegSink());
     s->path_ = path;
     s->bytes_ = static_cast<size_t>(f.width) * static_cast<size_t>(f.height) * 3;
+    auto temp = TempFolder::create(path);
+    if (!temp) return temp.error();
+    s->temp_ = std::move(temp.value());
     const std::string ext = fs::path(path).extension().string();
-    s->part_ = path + ".part" + ext;
-    s->log_ = path + ".ffmpeg.log";
+    s->part_ = s->temp_->file("part" + ext);
+    std::string wav;
+    if (f.write_audio) {
+      wav = s->temp_->file("audio.wav");
+      if (fap::Status st = f.write_audio(wav); !st) return st.error();
+    }
     char fps[32];
     std::snprintf(fps, sizeof fps, "%.6f", f.fps);
     std::vector<std::string> argv = {
@@ -71,13 +122,13 @@ class FfmpegSink final : public FrameSink {
         "rgb24",     "-s",       std::to_string(f.width) + "x" + std::to_string(f.height),
         "-r",        fps,        "-i",
         "-"};
-    if (!f.audio_wav.empty()) {
-      for (const char* a : {"-i", f.audio_wav.c_str()})
+    if (!wav.empty()) {
+      for (const char* a : {"-i", wav.c_str()})
         argv.emplace_back(a);
     }
     for (const char* a : {"-map", "0:v"})
       argv.emplace_back(a);
-    if (!f.audio_wav.empty()) {
+    if (!wav.empty()) {
       for (const char* a : {"-map", "1:a", "-c:a", "aac", "-b:a", "96k"})
         argv.emplace_back(a);
     }
@@ -89,29 +140,38 @@ class FfmpegSink final : public FrameSink {
     }
     argv.push_back(s->part_);
 
-    int fds[2];
-    if (::pipe2(fds, O_CLOEXEC) != 0) return fap::Error{path, 0, 0, systemError("pipe")};
+    int in[2], err[2];
+    if (::pipe2(in, O_CLOEXEC) != 0) return fap::Error{path, 0, 0, systemError("pipe")};
+    if (::pipe2(err, O_CLOEXEC) != 0) {
+      ::close(in[0]);
+      ::close(in[1]);
+      return fap::Error{path, 0, 0, systemError("pipe")};
+    }
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, fds[0], 0);
-    posix_spawn_file_actions_addopen(&actions, 2, s->log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                     0644);
+    posix_spawn_file_actions_adddup2(&actions, in[0], 0);
+    posix_spawn_file_actions_adddup2(&actions, err[1], 2);
     std::vector<char*> cargv;
     for (std::string& a : argv)
       cargv.push_back(a.data());
     cargv.push_back(nullptr);
     const int rc = ::posix_spawnp(&s->pid_, "ffmpeg", &actions, nullptr, cargv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
-    ::close(fds[0]);
+    ::close(in[0]);
+    ::close(err[1]);
     if (rc != 0) {
-      ::close(fds[1]);
+      ::close(in[1]);
+      ::close(err[0]);
       s->pid_ = 0;
       return fap::Error{path, 0, 0,
                         "cannot start ffmpeg (" + std::string(std::strerror(rc)) +
                             "); install the Debian package ffmpeg, or write PNG frames into a "
                             "folder instead"};
     }
-    s->pipe_ = fds[1];
+    s->temp_->setChild(s->pid_);
+    s->pipe_ = in[1];
+    s->err_ = err[0];
+    ::fcntl(s->err_, F_SETFL, ::fcntl(s->err_, F_GETFL) | O_NONBLOCK);
     // A dying ffmpeg must give us an error on write, not kill us with SIGPIPE.
     ::signal(SIGPIPE, SIG_IGN);
     return std::unique_ptr<FrameSink>(std::move(s));
@@ -119,40 +179,83 @@ class FfmpegSink final : public FrameSink {
 
   fap::Status write(const std::vector<uint8_t>& rgb) override {
     if (rgb.size() != bytes_) return fap::Error{path_, 0, 0, "frame of the wrong size"};
+    if (pid_ <= 0) return fap::Error{path_, 0, 0, "ffmpeg has already stopped"};
     const uint8_t* p = rgb.data();
     size_t left = rgb.size();
     while (left > 0) {
+      // Wait until ffmpeg takes more frame bytes, reading what it says meanwhile, so neither of
+      // us blocks on a full pipe.
+      pollfd fds[2] = {{pipe_, POLLOUT, 0}, {err_, POLLIN, 0}};
+      const int ready = ::poll(fds, err_ >= 0 ? 2 : 1, -1);
+      if (ready < 0 && errno == EINTR) continue;
+      if (err_ >= 0 && (fds[1].revents & (POLLIN | POLLHUP)) != 0 && !tail_.drain(err_)) {
+        ::close(err_);
+        err_ = -1;
+      }
+      if ((fds[0].revents & (POLLOUT | POLLERR | POLLHUP)) == 0) continue;
       const ssize_t n = ::write(pipe_, p, left);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) return fap::Error{path_, 0, 0, "ffmpeg stopped: " + lastLine(log_)};
+      if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
+      if (n <= 0) return stopped();
       p += n;
       left -= static_cast<size_t>(n);
     }
+    ++frames_;
     return fap::Ok{};
   }
 
   fap::Result<std::string> finish() override {
+    if (pid_ <= 0) return fap::Error{path_, 0, 0, "ffmpeg has already stopped"};
     ::close(pipe_);
     pipe_ = -1;
-    int status = 0;
-    ::waitpid(pid_, &status, 0);
-    pid_ = 0;
-    std::error_code ec;
+    const int status = reap();
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-      fs::remove(part_, ec);
-      return fap::Error{path_, 0, 0, "ffmpeg failed: " + lastLine(log_)};
+      return fap::Error{
+          path_, 0, 0,
+          howItEnded(status) + ": " + tail_.lastLines() + "; " + path_ + " is unchanged"};
     }
-    fs::rename(part_, path_, ec);
-    if (ec) return fap::Error{path_, 0, 0, "cannot rename " + part_ + ": " + ec.message()};
+    if (::rename(part_.c_str(), path_.c_str()) != 0) {
+      return fap::Error{path_, 0, 0, systemError("cannot rename the finished video into place")};
+    }
     return path_;
   }
 
  private:
   FfmpegSink() = default;
-  std::string path_, part_, log_;
+
+  // Reads the rest of ffmpeg's stderr and waits for it to end; its wait status.
+  int reap() {
+    if (err_ >= 0) {
+      ::fcntl(err_, F_SETFL, ::fcntl(err_, F_GETFL) & ~O_NONBLOCK);
+      tail_.drain(err_);
+      ::close(err_);
+      err_ = -1;
+    }
+    int status = 0;
+    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
+    pid_ = 0;
+    temp_->setChild(0);
+    return status;
+  }
+
+  // The error for ffmpeg gone while frames were still coming.
+  fap::Error stopped() {
+    ::close(pipe_);
+    pipe_ = -1;
+    const int status = reap();
+    return fap::Error{path_, 0, 0,
+                      howItEnded(status) + " after " + std::to_string(frames_) +
+                          " frames: " + tail_.lastLines() + "; " + path_ + " is unchanged"};
+  }
+
+  std::string path_, part_;
+  std::unique_ptr<TempFolder> temp_;  // removed with its files once ~FfmpegSink stopped ffmpeg
   size_t bytes_ = 0;
+  int64_t frames_ = 0;
   pid_t pid_ = 0;
-  int pipe_ = -1;
+  int pipe_ = -1;  // ffmpeg's stdin
+  int err_ = -1;   // ffmpeg's stderr
+  StderrTail tail_;
 };
 
 // Numbered PNG frames in a folder, the audio copied in beside them.
@@ -163,10 +266,9 @@ class PngFolderSink final : public FrameSink {
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) return fap::Error{dir, 0, 0, "cannot make the folder: " + ec.message()};
-    if (!f.audio_wav.empty()) {
-      fs::copy_file(f.audio_wav, fs::path(dir) / "audio.wav", fs::copy_options::overwrite_existing,
-                    ec);
-      if (ec) return fap::Error{f.audio_wav, 0, 0, "cannot copy the audio: " + ec.message()};
+    if (f.write_audio) {
+      if (fap::Status s = f.write_audio((fs::path(dir) / "audio.wav").string()); !s)
+        return s.error();
     }
     std::unique_ptr<PngFolderSink> s(new PngFolderSink());
     s->dir_ = dir;

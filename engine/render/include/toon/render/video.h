@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,11 +23,16 @@ struct VideoFormat {
   int width = 640;
   int height = 480;
   double fps = 25.0;
-  std::string audio_wav;  // a WAV file muxed in as AAC; empty: no sound
+  // Writes the sound as a WAV file at the path given (in the video's private temporary folder,
+  // or audio.wav in a PNG folder), muxed in as AAC; empty: no sound.
+  std::function<fap::Status(const std::string& wav_path)> write_audio;
 };
 
 // Where frames go: an MP4 file (path ending in .mp4, .mkv or .mov) or a folder of PNGs
-// (frame_00000.png, …; audio.wav beside them).
+// (frame_00000.png, …; audio.wav beside them). A video is made in a private temporary folder
+// beside its path (".NAME.tmp-XXXXXX", removed at the end, when the sink is dropped unfinished, and
+// on SIGINT, SIGTERM or SIGHUP) and renamed over the path by finish(); until then an old file there
+// stays as it was. Errors from ffmpeg carry the last lines it wrote to stderr.
 class FrameSink {
  public:
   // Opens the sink; a video path without ffmpeg fails naming the Debian package.
