@@ -4,8 +4,12 @@
 
 #include <doctest/doctest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <thread>
 
 #include "toon/audio/output.h"
@@ -47,6 +51,22 @@ TEST_CASE("wav: bad files are rejected naming the byte") {
   s[24] = 10;  // absurd sample rate
   s[25] = s[26] = s[27] = 0;
   expect(s, "sample rate");
+}
+
+TEST_CASE("readWav refuses a folder, a FIFO and /dev/zero at once, naming the file") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("toonface-wav-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "x.wav");
+  REQUIRE(::mkfifo((dir / "fifo.wav").c_str(), 0600) == 0);
+  fs::create_symlink("/dev/zero", dir / "zero.wav");
+  for (const char* name : {"x.wav", "fifo.wav", "zero.wav"}) {
+    auto r = audio::readWav((dir / name).string());
+    REQUIRE_FALSE(r.ok());
+    INFO(r.error().text());
+    CHECK(r.error().file == (dir / name).string());
+  }
+  fs::remove_all(dir);
 }
 
 TEST_CASE(

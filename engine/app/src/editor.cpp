@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "toon/base/bounded_file.h"
 #include "toon/face/gltf_io.h"
 #include "toon/fap/expression_lines.h"
 #include "toon/fap/text_reader.h"
@@ -231,13 +232,15 @@ fap::Status Editor::saveFace(const std::string& path) {
 // ---- scripts ----
 
 fap::Result<EditorScript> EditorScript::read(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return fap::Error{path, 0, 0, "cannot open"};
+  // A script is a few hundred lines; a folder, a FIFO or /dev/zero is refused at once.
+  const fap::Result<std::string> text = base::readFileBounded(path, size_t{1} << 20);
+  if (!text) return text.error();
   EditorScript s;
   s.path_ = path;
-  std::string line;
-  while (std::getline(in, line))
-    s.lines_.push_back(line);
+  fap::text::LineSource lines(text.value(), path);
+  while (const std::optional<std::string_view> line = lines.next())
+    s.lines_.emplace_back(*line);
+  if (lines.error()) return *lines.error();
   return s;
 }
 

@@ -2,9 +2,8 @@
 #include "toon/audio/wav.h"
 
 #include <cstring>
-#include <fstream>
-#include <sstream>
 
+#include "toon/base/bounded_file.h"
 #include "toon/fap/file_io.h"
 
 namespace toon::audio {
@@ -81,11 +80,11 @@ fap::Result<Pcm> parseWav(std::string_view b, std::string_view file) {
 }
 
 fap::Result<Pcm> readWav(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fap::Error{path, 0, 0, std::string("cannot open: ") + std::strerror(errno)};
-  std::stringstream s;
-  s << in.rdbuf();
-  return parseWav(s.str(), path);
+  // An hour of 48 kHz stereo is 660 MiB; a folder, a FIFO or /dev/zero is refused at once.
+  constexpr size_t kMaxWavBytes = size_t{1} << 30;
+  const fap::Result<std::string> bytes = base::readFileBounded(path, kMaxWavBytes);
+  if (!bytes) return bytes.error();
+  return parseWav(bytes.value(), path);
 }
 
 std::string wavBytes(const Pcm& pcm) {

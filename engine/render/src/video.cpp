@@ -77,6 +77,7 @@ std::string howItEnded(int status) {
     return "ffmpeg was killed by signal " + std::to_string(WTERMSIG(status)) + " (" +
            strsignal(WTERMSIG(status)) + ")";
   }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "ffmpeg ended before the frames did";
   if (WIFEXITED(status))
     return "ffmpeg failed (exit status " + std::to_string(WEXITSTATUS(status)) + ")";
   return "ffmpeg failed";
