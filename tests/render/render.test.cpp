@@ -357,3 +357,23 @@ TEST_CASE("video: a finished encode renames into place and leaves nothing else b
   CHECK(fs::file_size(target) == 3u * 64 * 48 * 3);
   CHECK(ffmpeg.outFiles() == 1);
 }
+
+TEST_CASE("video: rendering over a 0600 take keeps it 0600, and over a link writes through it") {
+  FakeFfmpeg ffmpeg("for a; do last=$a; done; cat > \"$last\"");
+  const fs::path out = ffmpeg.dir / "out";
+  fs::create_directories(out / "real");
+  std::ofstream(out / "real" / "take.mp4") << "the old take";
+  fs::permissions(out / "real" / "take.mp4", fs::perms::owner_read | fs::perms::owner_write);
+  fs::create_symlink("real/take.mp4", out / "take.mp4");
+  auto r = encode((out / "take.mp4").string(), 2);
+  REQUIRE(r.ok());
+  CHECK(fs::is_symlink(fs::symlink_status(out / "take.mp4")));
+  CHECK(fs::file_size(out / "real" / "take.mp4") == 2u * 64 * 48 * 3);
+  CHECK(fs::status(out / "real" / "take.mp4").permissions() ==
+        (fs::perms::owner_read | fs::perms::owner_write));
+  CHECK(std::distance(fs::directory_iterator(out / "real"), fs::directory_iterator()) == 1);
+  fs::create_symlink("real/none.mp4", out / "dangling.mp4");
+  auto dangling = encode((out / "dangling.mp4").string(), 1);
+  REQUIRE_FALSE(dangling.ok());
+  CHECK(dangling.error().message.find("symbolic link") != std::string::npos);
+}

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <climits>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -104,7 +105,20 @@ class FfmpegSink final : public FrameSink {
     std::unique_ptr<FfmpegSink> s(new FfmpegSink());
     s->path_ = path;
     s->bytes_ = static_cast<size_t>(f.width) * static_cast<size_t>(f.height) * 3;
-    auto temp = TempFolder::create(path);
+    // As fap::writeFileAtomic does: a link is written through, to the file it leads to (the
+    // temporary folder goes beside that file, so the rename stays on one file system).
+    s->target_ = path;
+    struct stat link;
+    if (::lstat(path.c_str(), &link) == 0 && S_ISLNK(link.st_mode)) {
+      char real[PATH_MAX];
+      if (::realpath(path.c_str(), real) == nullptr) {
+        return fap::Error{path, 0, 0,
+                          systemError("is a symbolic link whose target cannot be reached, so it is "
+                                      "not replaced")};
+      }
+      s->target_ = real;
+    }
+    auto temp = TempFolder::create(s->target_);
     if (!temp) return temp.error();
     s->temp_ = std::move(temp.value());
     const std::string ext = fs::path(path).extension().string();
@@ -214,7 +228,10 @@ class FfmpegSink final : public FrameSink {
           path_, 0, 0,
           howItEnded(status) + ": " + tail_.lastLines() + "; " + path_ + " is unchanged"};
     }
-    if (::rename(part_.c_str(), path_.c_str()) != 0) {
+    // A replaced video keeps its permission bits (a private 0600 take stays private).
+    struct stat old;
+    if (::stat(target_.c_str(), &old) == 0) ::chmod(part_.c_str(), old.st_mode & 07777);
+    if (::rename(part_.c_str(), target_.c_str()) != 0) {
       return fap::Error{path_, 0, 0, systemError("cannot rename the finished video into place")};
     }
     return path_;
@@ -250,6 +267,7 @@ class FfmpegSink final : public FrameSink {
   }
 
   std::string path_, part_;
+  std::string target_;  // the file replaced: path_, or the file a link at path_ leads to
   std::unique_ptr<TempFolder> temp_;  // removed with its files once ~FfmpegSink stopped ffmpeg
   size_t bytes_ = 0;
   int64_t frames_ = 0;
