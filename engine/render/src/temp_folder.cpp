@@ -38,7 +38,7 @@ bool g_installed = false;
 void removeFolder(const char* folder) {
   const int fd = ::open(folder, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd >= 0) {
-    alignas(8) static char buf[8192];
+    alignas(8) char buf[8192];  // on the stack: a signal may interrupt a destructor here
     for (;;) {
       const ssize_t n = ::getdents64(fd, buf, sizeof buf);
       if (n <= 0) break;
