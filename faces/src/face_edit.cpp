@@ -2,13 +2,44 @@
 #include "toon/face/face_edit.h"
 
 #include <array>
+#include <cmath>
+#include <limits>
+#include <string>
 
 #include "toon/face/deform.h"
 #include "toon/face/rig.h"
 
 namespace toon::face {
 
+namespace {
+
+// The diagonal of the box around every vertex of the face, in metres.
+float faceSize(const Face& face) {
+  glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+  for (const Object& o : face.objects) {
+    for (const glm::vec3& p : o.positions) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+  }
+  return hi.x >= lo.x ? glm::length(hi - lo) : 0.0f;
+}
+
+}  // namespace
+
 fap::Result<Face> editedFace(const Face& face, std::span<const PointMove> moves) {
+  // A point moved further than the whole face is a typo or an attack, not an edit.
+  const float size = faceSize(face);
+  for (const PointMove& m : moves) {
+    const std::string name = "fp." + fap::featurePointName(m.point);
+    if (!std::isfinite(m.offset.x) || !std::isfinite(m.offset.y) || !std::isfinite(m.offset.z))
+      return fap::Error{"", 0, 0, "the move of " + name + " is not finite"};
+    if (glm::length(m.offset) > size) {
+      return fap::Error{"", 0, 0,
+                        "the move of " + name + " (" + std::to_string(glm::length(m.offset)) +
+                            " m) is longer than the face is wide (" + std::to_string(size) + " m)"};
+    }
+  }
   fap::Result<Rig> built = buildRig(face);
   if (!built) return built.error();
   const Rig& rig = built.value();

@@ -170,6 +170,20 @@ TEST_CASE("checkFace: a face without feature points says what to add") {
   CHECK(r.problems[0].find("fp.2.1") != std::string::npos);
 }
 
+TEST_CASE("editedFace refuses a move that is not finite or longer than the face") {
+  const Face& face = test::bundledFaces()[0].face;
+  for (const glm::vec3 offset : {glm::vec3(1e30f, 0, 0), glm::vec3(0, NAN, 0),
+                                 glm::vec3(0, 0, INFINITY), glm::vec3(2.0f, 0, 0)}) {
+    const PointMove moves[] = {{{4, 3}, offset}};
+    auto edited = editedFace(face, moves);
+    REQUIRE_FALSE(edited.ok());
+    INFO(edited.error().text());
+    CHECK(edited.error().message.find("fp.4.3") != std::string::npos);
+  }
+  const PointMove small[] = {{{4, 3}, glm::vec3(0, 0.01f, 0)}};
+  CHECK(editedFace(face, small).ok());
+}
+
 TEST_CASE("editedFace: moving a feature point makes a new face that loads, checks and animates") {
   const Face& face = test::bundledFaces()[0].face;
   const PointMove moves[] = {{{4, 3}, glm::vec3(0, 0.004f, 0)}, {{8, 3}, glm::vec3(0.002f, 0, 0)}};

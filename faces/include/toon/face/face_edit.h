@@ -19,7 +19,8 @@ struct PointMove {
 
 // A new face whose feature points are moved by the offsets and whose meshes follow: propagated
 // objects through their feature-point triangles, eyeballs and lids with their pupil (3.5, 3.6),
-// teeth with their points (9.8–9.11), the tongue with its own. Fails where the face has no rig.
+// teeth with their points (9.8–9.11), the tongue with its own. Fails where the face has no rig,
+// and for an offset that is not finite or longer than the face's bounding-box diagonal.
 fap::Result<Face> editedFace(const Face& face, std::span<const PointMove> moves);
 
 }  // namespace toon::face
