@@ -10,4 +10,4 @@ toon_module(expr SOURCES
   src/pde_surface.cpp
   src/retarget.cpp
   src/convert.cpp
-  PUBLIC_DEPS toon::fap toon::face Eigen3::Eigen)
+  PUBLIC_DEPS toon::fap toon::base toon::face Eigen3::Eigen)

@@ -15,6 +15,7 @@ toon_module(render SOURCES
   src/decode_image.cpp
   src/image.cpp
   src/png.cpp
+  src/temp_folder.cpp
   src/renderer.cpp
   src/ui_backend.cpp
   src/video.cpp
