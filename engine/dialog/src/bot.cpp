@@ -4,10 +4,14 @@
 
 #include <pugixml.hpp>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <algorithm>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 
 #include "impl.h"
 #include "side_files.h"
@@ -22,11 +26,55 @@ std::string LoadProblem::text() const {
 
 namespace {
 
-bool readFile(const std::string& path, std::string& out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  out.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  return true;
+// Reads a bot file into `out`: a regular file of at most `cap` bytes. Returns "" or why not.
+// The size is checked before any memory is taken, so a huge or sparse file costs nothing.
+std::string readBotFile(const std::string& path, size_t cap, std::string& out) {
+  // O_NONBLOCK: a FIFO planted in a bot folder must not block the open; it is refused below.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return std::string("cannot be read: ") + std::strerror(errno);
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    return "is not a regular file; skipped";
+  }
+  if (static_cast<uint64_t>(st.st_size) > cap) {
+    ::close(fd);
+    return "is " + std::to_string(st.st_size) + " bytes, over the limit of " + std::to_string(cap) +
+           " for one bot file; skipped";
+  }
+  out.resize(static_cast<size_t>(st.st_size));
+  size_t done = 0;
+  while (done < out.size()) {
+    const ssize_t n = ::read(fd, out.data() + done, out.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const std::string why = std::string("cannot be read: ") + std::strerror(errno);
+      ::close(fd);
+      return why;
+    }
+    if (n == 0) break;  // shrank while read
+    done += static_cast<size_t>(n);
+  }
+  out.resize(done);
+  ::close(fd);
+  return "";
+}
+
+// Whether `p` (a path found under `root`, both absolute or both relative) is a regular file
+// whose real location is inside `root`: a symlink to a file elsewhere (/etc/passwd) is not.
+std::string insideFolder(const fs::path& p, const fs::path& root) {
+  std::error_code ec;
+  const fs::path real = fs::canonical(p, ec);
+  if (ec) return "cannot be resolved; skipped";
+  const fs::path real_root = fs::canonical(root, ec);
+  if (ec) return "cannot be resolved; skipped";
+  auto r = real_root.begin();
+  auto q = real.begin();
+  for (; r != real_root.end(); ++r, ++q) {
+    if (q == real.end() || *q != *r) return "points outside the bot's folder; refused";
+  }
+  if (!fs::is_regular_file(real, ec)) return "is not a regular file; skipped";
+  return "";
 }
 
 // Line numbers of increasing offsets, counted on from the last one asked.
@@ -47,6 +95,9 @@ struct LineCounter {
     return line;
   }
 };
+
+// Entries (files and folders) one folder load looks at.
+constexpr size_t kMaxFolderEntries = 100000;
 
 int lineOf(const std::string& text, ptrdiff_t offset) {
   if (offset < 0) return 0;
@@ -121,8 +172,8 @@ void Bot::Impl::loadSideFile(const std::string& path, LoadReport& report) {
   const std::string name = stem(p);
   const std::string folder = text::lower(p.parent_path().filename().string());
   std::string data;
-  if (!readFile(path, data)) {
-    report.problems.push_back({path, 0, "cannot be read"});
+  if (std::string why = readBotFile(path, options.limits.file_bytes, data); !why.empty()) {
+    report.problems.push_back({path, 0, why});
     return;
   }
   Rows rows;
@@ -230,8 +281,8 @@ std::vector<std::string> patternOf(const pugi::xml_node& el, const Bot::Impl& bo
 
 void Bot::Impl::loadAiml(const std::string& path, LoadReport& report) {
   std::string data;
-  if (!readFile(path, data)) {
-    report.problems.push_back({path, 0, "cannot be read"});
+  if (std::string why = readBotFile(path, options.limits.file_bytes, data); !why.empty()) {
+    report.problems.push_back({path, 0, why});
     return;
   }
   loadAimlText(data, path, report);
@@ -279,7 +330,15 @@ void Bot::Impl::loadAimlText(const std::string& data, const std::string& path, L
           {path, line, "a <category> without <pattern> or <template>; skipped"});
       return;
     }
-    const int replaced = addCategory(pattern, that, topic, templateTree(tmpl), path, line);
+    std::optional<TNode> tree = templateTree(tmpl, options.limits.template_depth);
+    if (!tree) {
+      report.problems.push_back({path, line,
+                                 "a <template> nests elements deeper than " +
+                                     std::to_string(options.limits.template_depth) +
+                                     " (limit); category skipped"});
+      return;
+    }
+    const int replaced = addCategory(pattern, that, topic, std::move(*tree), path, line);
     if (replaced >= 0) {
       ++report.duplicates;
       report.duplicate_paths.push_back(categories[static_cast<size_t>(replaced)].path + " (" +
@@ -324,39 +383,67 @@ Bot& Bot::operator=(Bot&&) noexcept = default;
 LoadReport Bot::load(const std::string& path) {
   LoadReport report;
   std::error_code ec;
-  if (fs::is_regular_file(path, ec)) {
-    impl_->loadAiml(path, report);
-    return report;
-  }
   if (!fs::is_directory(path, ec)) {
-    report.problems.push_back({path, 0, "no such file or folder"});
+    if (fs::exists(path, ec)) {
+      impl_->loadAiml(path, report);  // refused there unless a regular file of a bounded size
+    } else {
+      report.problems.push_back({path, 0, "no such file or folder"});
+    }
     return report;
   }
   std::vector<std::string> aiml, side;
+  size_t bytes = 0, aiml_bytes = 0;
+  size_t seen = 0;
   for (auto it = fs::recursive_directory_iterator(
            path, fs::directory_options::skip_permission_denied, ec);
        it != fs::recursive_directory_iterator(); it.increment(ec)) {
     if (ec) break;
-    if (!it->is_regular_file(ec)) continue;
-    const std::string ext = text::lower(it->path().extension().string());
-    if (ext == ".aiml") {
-      aiml.push_back(it->path().string());
-    } else if (ext == ".set" || ext == ".map" || ext == ".substitution" || ext == ".properties" ||
-               ext == ".pdefaults" || ext == ".txt") {
-      side.push_back(it->path().string());
+    if (++seen > kMaxFolderEntries) {
+      report.problems.push_back({path, 0,
+                                 "holds more than " + std::to_string(kMaxFolderEntries) +
+                                     " entries (limit); the rest was not read"});
+      break;
     }
+    const std::string ext = text::lower(it->path().extension().string());
+    const bool is_aiml = ext == ".aiml";
+    const bool is_side = ext == ".set" || ext == ".map" || ext == ".substitution" ||
+                         ext == ".properties" || ext == ".pdefaults" || ext == ".txt";
+    if (!is_aiml && !is_side) continue;
+    if (it->is_directory(ec)) continue;
+    const std::string file = it->path().string();
+    // Only regular files inside the folder: a symlink planted in it must not read /etc/passwd.
+    if (std::string why = insideFolder(it->path(), path); !why.empty()) {
+      report.problems.push_back({file, 0, why});
+      continue;
+    }
+    const size_t size = static_cast<size_t>(fs::file_size(it->path(), ec));
+    if (ec) continue;
+    if (size > impl_->options.limits.file_bytes) {
+      report.problems.push_back({file, 0,
+                                 "is " + std::to_string(size) + " bytes, over the limit of " +
+                                     std::to_string(impl_->options.limits.file_bytes) +
+                                     " for one bot file; skipped"});
+      continue;
+    }
+    if (bytes + size > impl_->options.limits.bot_bytes) {
+      report.problems.push_back({file, 0,
+                                 "the bot's files pass " +
+                                     std::to_string(impl_->options.limits.bot_bytes) +
+                                     " bytes in all (limit); skipped"});
+      continue;
+    }
+    bytes += size;
+    if (is_aiml) aiml_bytes += size;
+    (is_aiml ? aiml : side).push_back(file);
   }
   std::sort(aiml.begin(), aiml.end());
   std::sort(side.begin(), side.end());
-  // Room for the graph, from the AIML's size (ALICE: about 100 bytes a category).
-  size_t bytes = 0;
-  for (const std::string& f : aiml)
-    bytes += static_cast<size_t>(fs::file_size(f, ec));
-  impl_->edges.reserve(impl_->edges.size() + bytes / 25);
-  impl_->word_ids.reserve(impl_->word_ids.size() + bytes / 250);
-  impl_->nodes.reserve(impl_->nodes.size() + bytes / 25);
-  impl_->categories.reserve(impl_->categories.size() + bytes / 100);
-  impl_->templates.reserve(impl_->templates.size() + bytes / 100);
+  // Room for the graph, from the AIML's size (ALICE: about 100 bytes a category); the files'
+  // sizes are capped above, so this reserves a bounded amount.
+  impl_->edges.reserve(impl_->edges.size() + aiml_bytes / 25);
+  impl_->word_ids.reserve(impl_->word_ids.size() + aiml_bytes / 250);
+  impl_->nodes.reserve(impl_->nodes.size() + aiml_bytes / 25);
+  impl_->categories.reserve(impl_->categories.size() + aiml_bytes / 100);
   // Side files first: patterns read bot properties and sets.
   for (const std::string& f : side)
     impl_->loadSideFile(f, report);

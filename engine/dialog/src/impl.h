@@ -94,9 +94,9 @@ inline std::string_view localName(const char* qualified) {
   return colon == std::string_view::npos ? n : n.substr(colon + 1);
 }
 
-// Builds the tree of a template (or any element's content) from pugixml nodes.
-TNode templateTree(const pugi::xml_node& element);
-std::vector<TNode> contentTrees(const pugi::xml_node& element);
+// Builds the tree of a template from pugixml nodes; nullopt where elements nest deeper than
+// `max_depth` (the tree, its copies and its evaluation recurse, so the depth is capped at load).
+std::optional<TNode> templateTree(const pugi::xml_node& element, int max_depth);
 
 // ---- the graphmaster ------------------------------------------------------------------------
 

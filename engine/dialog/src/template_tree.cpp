@@ -109,10 +109,22 @@ Tag tagOf(std::string_view name) {
   return Tag::unknown;
 }
 
-TNode tree(const pugi::xml_node& n);
+// How deep the tree may still go; a deeper element sets `too_deep` and is left out, so the
+// recursion below never goes past the cap.
+struct Depth {
+  int left;
+  bool too_deep = false;
+};
 
-std::vector<TNode> children(const pugi::xml_node& element, TNode* owner) {
+TNode tree(const pugi::xml_node& n, Depth& depth);
+
+std::vector<TNode> children(const pugi::xml_node& element, TNode* owner, Depth& depth) {
   std::vector<TNode> out;
+  if (depth.left <= 0) {
+    if (element.first_child()) depth.too_deep = true;
+    return out;
+  }
+  --depth.left;
   for (pugi::xml_node c = element.first_child(); c; c = c.next_sibling()) {
     if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
       TNode t;
@@ -132,16 +144,17 @@ std::vector<TNode> children(const pugi::xml_node& element, TNode* owner) {
       Attr a;
       a.name = std::string(name);
       a.dynamic = true;
-      a.nodes = children(c, nullptr);
+      a.nodes = children(c, nullptr, depth);
       owner->attrs.push_back(std::move(a));
       continue;
     }
-    out.push_back(tree(c));
+    out.push_back(tree(c, depth));
   }
+  ++depth.left;
   return out;
 }
 
-TNode tree(const pugi::xml_node& n) {
+TNode tree(const pugi::xml_node& n, Depth& depth) {
   TNode t;
   const std::string_view name = localName(n.name());
   t.tag = tagOf(name);
@@ -149,21 +162,19 @@ TNode tree(const pugi::xml_node& n) {
   for (pugi::xml_attribute a = n.first_attribute(); a; a = a.next_attribute()) {
     t.attrs.push_back(Attr{std::string(localName(a.name())), a.value(), {}, false});
   }
-  t.children = children(n, &t);
+  t.children = children(n, &t, depth);
   return t;
 }
 
 }  // namespace
 
-TNode templateTree(const pugi::xml_node& element) {
+std::optional<TNode> templateTree(const pugi::xml_node& element, int max_depth) {
+  Depth depth{max_depth};
   TNode t;
   t.tag = Tag::template_;
-  t.children = children(element, &t);
+  t.children = children(element, &t, depth);
+  if (depth.too_deep) return std::nullopt;
   return t;
-}
-
-std::vector<TNode> contentTrees(const pugi::xml_node& element) {
-  return children(element, nullptr);
 }
 
 }  // namespace toon::dialog

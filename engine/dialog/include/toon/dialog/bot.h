@@ -16,7 +16,8 @@
 
 namespace toon::dialog {
 
-// Bounds that keep any AIML from hanging or flooding the face; hitting one gives a notice.
+// Bounds that keep any AIML (and any user) from hanging, crashing or flooding the face; hitting
+// one gives a notice (answering) or a LoadProblem (loading), never a hang.
 struct Limits {
   int srai_depth = 48;          // nested <srai>
   int srai_per_reply = 512;     // <srai> evaluations answering one input
@@ -25,6 +26,20 @@ struct Limits {
   size_t reply_bytes = 4000;    // longer replies are cut
   size_t history = 16;          // inputs and replies kept for <that>, <input>, …
   size_t match_steps = 200000;  // graph steps for one match (pathological patterns)
+  // Work answering one input, all sentences and <srai> together: past any of these the reply
+  // stops where it is (the text so far) with a notice.
+  size_t reply_match_steps = 2000000;  // graph steps of all its matches
+  size_t eval_steps = 200000;          // template elements evaluated
+  int reply_ms = 1000;                 // wall-clock milliseconds
+  size_t value_bytes = 65536;  // any text built answering: a variable, a star, an <srai>, a reply
+  size_t predicates = 1000;    // predicates one session may hold; new ones past it are not set
+  size_t learned_per_session = 500;  // categories one session may <learn>; the oldest is dropped
+  size_t learned_nodes = 1000000;    // graph nodes learning may add to a bot, all sessions
+  size_t learnf_bytes = 1000000;     // learnf.aiml stops growing here
+  // Loading.
+  int template_depth = 64;        // nested elements in a template (ALICE, Rosie: ≤ 12)
+  size_t file_bytes = 16u << 20;  // one AIML or side file (ALICE's largest: 0.8 MB)
+  size_t bot_bytes = 256u << 20;  // all the files of one load
 };
 
 struct Options {
