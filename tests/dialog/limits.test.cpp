@@ -18,6 +18,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
+bool noticed(const Reply& r, const std::string& what) {
+  return std::any_of(r.notices.begin(), r.notices.end(),
+                     [&](const std::string& n) { return n.find(what) != std::string::npos; });
+}
+
 bool problem(const LoadReport& r, const std::string& file, const std::string& what) {
   return std::any_of(r.problems.begin(), r.problems.end(), [&](const LoadProblem& p) {
     return p.text().find(file) != std::string::npos && p.text().find(what) != std::string::npos;
@@ -25,6 +30,89 @@ bool problem(const LoadReport& r, const std::string& file, const std::string& wh
 }
 
 }  // namespace
+
+TEST_CASE("limits: a <loop/> that doubles a variable stops at the value cap") {
+  // The 327-byte bot that passed 2 GB in 60 s: x doubles on each of 100 passes.
+  TestBot b(cat("GO",
+                "<think><set var=\"x\">ab</set></think><condition var=\"y\"><li value=\"stop\">"
+                "done</li><li><think><set var=\"x\"><get var=\"x\"/><get var=\"x\"/></set></think>"
+                "<loop/></li></condition><get var=\"x\"/>"));
+  const Reply r = b.bot.respond(b.session, "go");
+  CHECK(noticed(r, "bytes; cut (limit)"));
+  CHECK_FALSE(r.text.empty());
+  CHECK(r.text.size() <= Limits{}.reply_bytes);
+}
+
+TEST_CASE("limits: nested loops stop at the reply's template steps") {
+  const std::string loop_open =
+      "<condition var=\"never\"><li value=\"set\">no</li><li><think>x</think>";
+  const std::string loop_close = "<loop/></li></condition>";
+  TestBot b(cat("GO", "start " + loop_open + loop_open + loop_open + loop_open + loop_close +
+                          loop_close + loop_close + loop_close));
+  const Reply r = b.bot.respond(b.session, "go");
+  CHECK(noticed(r, "template steps; stopped (limit)"));
+  CHECK(r.text.rfind("start", 0) == 0);
+  CHECK(b.say("go").rfind("start", 0) == 0);  // the next reply starts afresh
+}
+
+TEST_CASE("limits: srai that doubles its argument stops within the reply's budget") {
+  TestBot b(cat("DOUBLE *", "<srai>DOUBLE <star/> <star/></srai>") +
+            cat("TWICE *", "<srai>TWICE <star/> <star/></srai><srai>TWICE <star/> <star/></srai>") +
+            cat("HI", "hello"));
+  const Reply r = b.bot.respond(b.session, "double a b c d");
+  CHECK_FALSE(r.notices.empty());
+  const Reply t = b.bot.respond(b.session, "twice a b c d");
+  CHECK_FALSE(t.notices.empty());
+  CHECK(b.say("hi") == "hello");
+}
+
+TEST_CASE("limits: a reply past its wall-clock budget stops with a notice") {
+  Options o;
+  o.limits.reply_ms = 0;
+  o.limits.eval_steps = 100000000;
+  TestBot b(cat("GO", "<condition var=\"n\"><li value=\"x\">no</li><li>a<loop/></li></condition>") +
+                cat("HI", "hello"),
+            {}, o);
+  const Reply r = b.bot.respond(b.session, "go");
+  CHECK(noticed(r, "ms; stopped (limit)"));
+}
+
+TEST_CASE("limits: successor and predecessor of any integer, no overflow") {
+  TestBot b(cat("S *", "<map name=\"successor\"><star/></map>") +
+            cat("P *", "<map name=\"predecessor\"><star/></map>") +
+            cat("SN", "<map name=\"successor\">-1</map>|<map name=\"predecessor\">-9</map>"));
+  CHECK(b.say("s 9223372036854775807") == "9223372036854775808");
+  CHECK(b.say("s 99999999999999999999999999") == "100000000000000000000000000");
+  CHECK(b.say("s 41") == "42");
+  CHECK(b.say("s 007") == "8");
+  CHECK(b.say("p 0") == "-1");
+  CHECK(b.say("p 100") == "99");
+  CHECK(b.say("p 1") == "0");
+  CHECK(b.say("sn") == "0|-10");
+  CHECK(b.say("s many") == "unknown");
+}
+
+TEST_CASE("limits: star indexes past any range read as out of range, not as overflow") {
+  TestBot b(cat("X *",
+                "[<star index=\"99999999999999999999\"/>][<that index=\"99999999999,1\"/>]"
+                "[<input index=\"-3\"/>]"));
+  CHECK(b.say("x a") == "[][][x a]");
+}
+
+TEST_CASE("limits: a session holds a bounded number of predicates") {
+  Options o;
+  o.limits.predicates = 3;
+  TestBot b(cat("SET * *", "<think><set><name><star/></name><star index=\"2\"/></set></think>ok") +
+                cat("GET *", "<get><name><star/></name></get>"),
+            {}, o);
+  for (const char* name : {"a", "b", "c"})
+    b.say(std::string("set ") + name + " 1");
+  const Reply r = b.bot.respond(b.session, "set d 1");
+  CHECK(noticed(r, "predicates"));
+  CHECK(b.say("get d") == "unknown");
+  CHECK(b.say("set a 2") == "ok");  // an existing one still changes
+  CHECK(b.say("get a") == "2");
+}
 
 TEST_CASE("load: a template nested 20,000 deep is a problem at file:line, not a crash") {
   std::string deep;

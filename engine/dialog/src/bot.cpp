@@ -462,7 +462,8 @@ LoadReport Bot::loadText(std::string_view aiml, const std::string& name) {
 Reply Bot::respond(Session& session, std::string_view input) {
   Impl& b = *impl_;
   Reply reply;
-  Eval ev{b, session, reply, 0, std::nullopt, std::nullopt};
+  Eval ev{b, session, reply,
+          std::chrono::steady_clock::now() + std::chrono::milliseconds(b.options.limits.reply_ms)};
   std::string in = text::sanitised(input);
   if (in.size() > b.options.limits.input_bytes) {
     in = std::string(text::cutUtf8(in, b.options.limits.input_bytes));
@@ -480,6 +481,7 @@ Reply Bot::respond(Session& session, std::string_view input) {
     if (session.inputs.size() > keep) session.inputs.pop_back();
     const std::string answer_text = text::collapse(answer(ev, fitted, 0));
     if (!answer_text.empty()) out += (out.empty() ? "" : " ") + answer_text;
+    if (out.size() > b.options.limits.reply_bytes || ev.stopped) break;  // cut below
   }
   reply.text = text::collapse(out);
   if (reply.text.size() > b.options.limits.reply_bytes) {

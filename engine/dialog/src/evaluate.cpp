@@ -1,6 +1,7 @@
 // Template evaluation: every AIML 2.0 element the interpreter supports.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -21,11 +22,58 @@ struct Ctx {
 
 std::string eval(const TNode& n, Eval& ev, Ctx& c);
 
+// Text built while answering is cut at Limits::value_bytes, so no variable, star, <srai> or
+// reply doubles its way to gigabytes.
+void capped(std::string& s, Eval& ev) {
+  const size_t cap = ev.bot.options.limits.value_bytes;
+  if (s.size() <= cap) return;
+  s.resize(text::cutUtf8(s, cap).size());
+  notice(ev, "a text grew past " + std::to_string(cap) + " bytes; cut (limit)");
+}
+
 std::string evalAll(const std::vector<TNode>& nodes, Eval& ev, Ctx& c) {
   std::string out;
-  for (const TNode& n : nodes)
+  for (const TNode& n : nodes) {
     out += eval(n, ev, c);
+    if (out.size() > ev.bot.options.limits.value_bytes) {
+      capped(out, ev);
+      break;
+    }
+  }
   return out;
+}
+
+// Whether the reply has run past Limits::reply_ms; the first time, stops it with a notice.
+bool outOfTime(Eval& ev) {
+  if (std::chrono::steady_clock::now() <= ev.deadline) return false;
+  ev.stopped = true;
+  notice(ev, "answering took more than " + std::to_string(ev.bot.options.limits.reply_ms) +
+                 " ms; stopped (limit)");
+  return true;
+}
+
+// Whether the reply may go on: false, with a notice, once it has used its steps or its time.
+bool budgetLeft(Eval& ev) {
+  if (ev.stopped) return false;
+  const Limits& limits = ev.bot.options.limits;
+  if (++ev.eval_steps > limits.eval_steps) {
+    ev.stopped = true;
+    notice(ev, "answering took more than " + std::to_string(limits.eval_steps) +
+                   " template steps; stopped (limit)");
+    return false;
+  }
+  return (ev.eval_steps & 255) != 0 || !outOfTime(ev);
+}
+
+// A non-negative integer attribute such as index="3": nullopt unless all digits; past size_t,
+// the largest size_t (out of any range it indexes).
+std::optional<size_t> count(std::string_view s) {
+  size_t v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (end != s.data() + s.size() || s.empty()) return std::nullopt;
+  if (ec == std::errc::result_out_of_range) return SIZE_MAX;
+  if (ec != std::errc()) return std::nullopt;
+  return v;
 }
 
 const Attr* findAttr(const TNode& n, std::string_view name) {
@@ -44,14 +92,9 @@ std::optional<std::string> attr(const TNode& n, std::string_view name, Eval& ev,
 int indexAttr(const TNode& n, Eval& ev, Ctx& c, int fallback = 1) {
   const std::optional<std::string> s = attr(n, "index", ev, c);
   if (!s) return fallback;
-  const int v = std::atoi(s->c_str());
-  return v >= 1 ? v : fallback;
-}
-
-void notice(Eval& ev, const std::string& what) {
-  if (std::find(ev.reply.notices.begin(), ev.reply.notices.end(), what) == ev.reply.notices.end()) {
-    ev.reply.notices.push_back(what);
-  }
+  const std::optional<size_t> v = count(text::collapse(*s));
+  if (!v || *v < 1) return fallback;
+  return static_cast<int>(std::min<size_t>(*v, 1000000));  // past any history: ""
 }
 
 std::string defaultOf(const Bot::Impl& bot, const char* property) {
@@ -133,7 +176,8 @@ std::string condition(const TNode& n, Eval& ev, Ctx& c) {
     }
     if (chosen == nullptr) return out;
     out += evalAll(chosen->children, ev, c);
-    if (!hasLoop(*chosen)) return out;
+    capped(out, ev);
+    if (!hasLoop(*chosen) || ev.stopped) return out;
   }
 }
 
@@ -213,14 +257,45 @@ std::string singular(const std::string& w) {
   return w;
 }
 
+// The digits of a non-negative decimal plus or minus one, on the digits themselves: any length,
+// no overflow. `digits` has no sign and no leading zeros (but "0").
+std::string stepDigits(std::string digits, bool up) {
+  size_t i = digits.size();
+  if (up) {
+    while (i > 0 && digits[i - 1] == '9')
+      digits[--i] = '0';
+    if (i == 0) return "1" + digits;
+    ++digits[i - 1];
+    return digits;
+  }
+  while (i > 0 && digits[i - 1] == '0')
+    digits[--i] = '9';
+  --digits[i - 1];  // digits > 0, so a non-zero digit was found
+  const size_t first = digits.find_first_not_of('0');
+  return first == std::string::npos ? "0" : digits.substr(first);
+}
+
+// successor / predecessor of an integer ("-3", "41", a hundred digits): nullopt if `s` is not one.
+std::optional<std::string> decimalStep(const std::string& s, bool up) {
+  const bool negative = !s.empty() && s[0] == '-';
+  std::string digits = s.substr(negative ? 1 : 0);
+  if (digits.empty() ||
+      !std::all_of(digits.begin(), digits.end(), [](char ch) { return ch >= '0' && ch <= '9'; })) {
+    return std::nullopt;
+  }
+  const size_t first = digits.find_first_not_of('0');
+  digits = first == std::string::npos ? "0" : digits.substr(first);
+  if (digits == "0") return up ? "1" : "-1";
+  if (!negative) return stepDigits(digits, up);
+  const std::string m = stepDigits(digits, !up);  // -(m ∓ 1)
+  return m == "0" ? m : "-" + m;
+}
+
 std::string mapLookup(const TNode& n, Eval& ev, Ctx& c) {
   const std::string name = text::lower(attr(n, "name", ev, c).value_or(""));
   const std::string key = text::collapse(evalAll(n.children, ev, c));
   if (name == "successor" || name == "predecessor") {
-    char* end = nullptr;
-    const long long v = std::strtoll(key.c_str(), &end, 10);
-    if (end != key.c_str() && *end == '\0')
-      return std::to_string(name == "successor" ? v + 1 : v - 1);
+    if (std::optional<std::string> v = decimalStep(key, name == "successor")) return *v;
   }
   if (auto it = ev.bot.maps.find(name); it != ev.bot.maps.end()) {
     if (auto v = it->second.find(text::upper(key)); v != it->second.end()) return v->second;
@@ -321,6 +396,7 @@ std::string oob(const TNode& n, Eval& ev, Ctx& c) {
 std::string eval(const TNode& n, Eval& ev, Ctx& c) {
   Bot::Impl& bot = ev.bot;
   Session& s = ev.session;
+  if (!budgetLeft(ev)) return "";
   switch (n.tag) {
     case Tag::text:
       return n.text;
@@ -352,11 +428,16 @@ std::string eval(const TNode& n, Eval& ev, Ctx& c) {
           c.vars[text::lower(*var)] = value;
         }
       } else if (std::optional<std::string> name = attr(n, "name", ev, c)) {
-        if (text::lower(*name) == "topic") ev.topic.reset();
+        const std::string key = text::lower(*name);
+        if (key == "topic") ev.topic.reset();
         if (value.empty()) {
-          s.predicates.erase(text::lower(*name));
+          s.predicates.erase(key);
+        } else if (s.predicates.size() >= bot.options.limits.predicates &&
+                   s.predicates.count(key) == 0) {
+          notice(ev, "a session holds " + std::to_string(bot.options.limits.predicates) +
+                         " predicates; no new one was set (limit)");
         } else {
-          s.predicates[text::lower(*name)] = value;
+          s.predicates[key] = value;
         }
       }
       return value;
@@ -472,9 +553,11 @@ std::string eval(const TNode& n, Eval& ev, Ctx& c) {
       // index="n,m": the n-th previous reply, its m-th sentence from the end.
       size_t reply = 1, sentence = 1;
       if (std::optional<std::string> idx = attr(n, "index", ev, c)) {
-        std::sscanf(idx->c_str(), "%zu,%zu", &reply, &sentence);
-        reply = std::max<size_t>(reply, 1);
-        sentence = std::max<size_t>(sentence, 1);
+        const std::string v = text::collapse(*idx);
+        const size_t comma = v.find(',');
+        reply = std::max<size_t>(count(text::collapse(v.substr(0, comma))).value_or(1), 1);
+        if (comma != std::string::npos)
+          sentence = std::max<size_t>(count(text::collapse(v.substr(comma + 1))).value_or(1), 1);
       }
       if (reply > s.reply_sentences.size()) return "";
       const auto& sentences = s.reply_sentences[reply - 1];
@@ -515,8 +598,15 @@ std::string eval(const TNode& n, Eval& ev, Ctx& c) {
 
 }  // namespace
 
+void notice(Eval& ev, const std::string& what) {
+  if (std::find(ev.reply.notices.begin(), ev.reply.notices.end(), what) == ev.reply.notices.end()) {
+    ev.reply.notices.push_back(what);
+  }
+}
+
 std::string answer(Eval& ev, const std::string& sentence, int depth) {
   const Limits& limits = ev.bot.options.limits;
+  if (ev.stopped) return "";
   if (depth > limits.srai_depth) {
     notice(ev,
            "<srai> nested deeper than " + std::to_string(limits.srai_depth) + "; stopped (limit)");
@@ -536,8 +626,19 @@ std::string answer(Eval& ev, const std::string& sentence, int depth) {
     }
   }
   if (!ev.topic) ev.topic = text::words(ev.bot.fitWords(predicate(ev, "topic")));
+  if (ev.match_steps >= limits.reply_match_steps) {
+    ev.stopped = true;
+    notice(ev, "answering took more than " + std::to_string(limits.reply_match_steps) +
+                   " matching steps; stopped (limit)");
+    return "";
+  }
+  if (outOfTime(ev)) return "";
   bool too_long = false;
-  const Match m = ev.bot.match(words, *ev.that, *ev.topic, &too_long);
+  size_t steps = 0;
+  const Match m = ev.bot.match(
+      words, *ev.that, *ev.topic,
+      std::min(limits.match_steps, limits.reply_match_steps - ev.match_steps), steps, too_long);
+  ev.match_steps += steps;
   if (too_long) notice(ev, "matching took too many steps; gave up on one sentence (limit)");
   if (m.category < 0) return "";
   Ctx c{m, {}, depth};

@@ -193,7 +193,8 @@ struct Matcher {
 }  // namespace
 
 Match Bot::Impl::match(const std::vector<std::string>& input, const std::vector<std::string>& that,
-                       const std::vector<std::string>& topic, bool* too_long) {
+                       const std::vector<std::string>& topic, size_t max_steps, size_t& steps,
+                       bool& too_long) {
   std::vector<std::string> words;
   std::vector<uint32_t> ids;
   std::vector<size_t> part_end;
@@ -218,13 +219,13 @@ Match Bot::Impl::match(const std::vector<std::string>& input, const std::vector<
   add_part(that.empty() ? kUnknown : that, kTopicWord);
   add_part(topic.empty() ? kUnknown : topic, kNoWord);
 
-  Matcher m{*this, ids, words, part_end, {}, 0, options.limits.match_steps, false};
+  Matcher m{*this, ids, words, part_end, {}, 0, max_steps, false};
   Match result;
   int category = -1;
-  if (!m.go(0, 0, category)) {
-    if (too_long) *too_long = m.too_long;
-    return result;
-  }
+  const bool found = m.go(0, 0, category);
+  steps = m.steps;
+  too_long = m.too_long;
+  if (!found) return result;
   result.category = category;
   const size_t that_start = input.size() + 1;
   const size_t topic_start = that_start + (that.empty() ? 1 : that.size()) + 1;

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <chrono>
 #include <set>
 #include <unordered_map>
 #include <unordered_set>
@@ -162,8 +163,11 @@ struct Bot::Impl {
   int addCategory(const std::vector<std::string>& pattern, const std::vector<std::string>& that,
                   const std::vector<std::string>& topic, TNode tmpl, const std::string& file,
                   int line);
+  // Matches a path within `max_steps` graph steps; `steps` gets the steps taken and `too_long`
+  // whether it gave up.
   Match match(const std::vector<std::string>& input, const std::vector<std::string>& that,
-              const std::vector<std::string>& topic, bool* too_long);
+              const std::vector<std::string>& topic, size_t max_steps, size_t& steps,
+              bool& too_long);
 
   // respond pipeline
   std::string fitWords(std::string_view s) const;  // pattern-fitting: upper case, no punctuation
@@ -181,14 +185,21 @@ struct Eval {
   Bot::Impl& bot;
   Session& session;
   Reply& reply;
+  std::chrono::steady_clock::time_point deadline;  // Limits::reply_ms from the start
   int srai_count = 0;
+  size_t eval_steps = 0;   // template elements evaluated (Limits::eval_steps)
+  size_t match_steps = 0;  // graph steps of all matches (Limits::reply_match_steps)
+  bool stopped = false;    // a limit of the whole reply was hit: nothing more is evaluated
   // The previous reply's last sentence as words, read once for the whole reply (<that>).
-  std::optional<std::vector<std::string>> that;
+  std::optional<std::vector<std::string>> that{};
   // The topic predicate as words, read again after a <set name="topic">.
-  std::optional<std::vector<std::string>> topic;
+  std::optional<std::vector<std::string>> topic{};
 };
 
 // Evaluates the category matched for `sentence` (already pattern-fitted) at srai depth `depth`.
 std::string answer(Eval& ev, const std::string& sentence, int depth);
+
+// Adds `what` to the reply's notices, once.
+void notice(Eval& ev, const std::string& what);
 
 }  // namespace toon::dialog
