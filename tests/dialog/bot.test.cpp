@@ -357,3 +357,40 @@ TEST_CASE("template: learn with wildcards and punctuation in the learned pattern
   CHECK(b.say("remember cheese") == "ok");
   CHECK(b.say("who likes tasty cheese") == "tasty does");
 }
+
+TEST_CASE("template: gender, person and person2 swap indented content as the one-line form") {
+  // The substitutions' rules are written with single spaces (" he "); the content's newlines
+  // and indentation must not hide the words from them.
+  TestBot b(cat("G *",
+                "<gender>\n  <star/>\n</gender>|<person>\n  <star/>\n</person>|"
+                "<person2>\n\t<star/> \n</person2>|<gender><star/></gender>"),
+            {{"substitutions/gender.substitution", R"([[" he ", " she "]])"},
+             {"substitutions/person.substitution", R"([[" he ", " you "]])"},
+             {"substitutions/person2.substitution", R"([[" he ", " him "]])"}});
+  CHECK(b.say("g he") == "she|you|him|she");
+}
+
+TEST_CASE("template: condition values are patterns (AIML 1.0.1), in every form") {
+  TestBot b(
+      cat("T *", "<think><set name=\"t\"><star/></set></think>") +
+      cat("ATTR", "<condition name=\"t\" value=\"MATCH *\">yes</condition>") +
+      cat("LI", "<condition name=\"t\"><li value=\"MATCH *\">yes</li><li>no</li></condition>") +
+      cat("EACH", "<condition><li name=\"t\" value=\"* THIS\">ends</li><li>no</li></condition>") +
+      cat("HASH", "<condition name=\"t\" value=\"match # this\">hash</condition>") +
+      cat("UNDER", "<condition name=\"t\" value=\"_ this\">under</condition>"));
+  b.say("t match this");
+  CHECK(b.say("attr") == "yes");
+  CHECK(b.say("li") == "yes");
+  CHECK(b.say("each") == "ends");
+  CHECK(b.say("hash") == "hash");
+  CHECK(b.say("under") == "under");
+  b.say("t Match, this!");  // case and punctuation aside, as in patterns
+  CHECK(b.say("attr") == "yes");
+  b.say("t match");
+  CHECK(b.say("attr") == "");  // * needs a word
+  CHECK(b.say("li") == "no");
+  CHECK(b.say("hash") == "");
+  b.say("t other thing");
+  CHECK(b.say("each") == "no");
+  CHECK(b.say("under") == "");
+}

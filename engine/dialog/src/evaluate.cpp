@@ -111,10 +111,40 @@ std::string predicate(Eval& ev, const std::string& name) {
   return defaultOf(ev.bot, "default-get");
 }
 
-// A condition's value: "*" means bound; else the same words, case aside.
-bool conditionHolds(const std::string& actual, bool bound, const std::string& value) {
-  if (text::collapse(value) == "*") return bound;
-  return text::upper(text::collapse(actual)) == text::upper(text::collapse(value));
+// Whether `words` fit `pattern` (AIML 1.0.1's simple pattern expression): words, case and
+// punctuation aside; * and _ stand for one or more words, # and ^ for zero or more.
+// Dynamic programming over (pattern token, word): O(tokens × words), no backtracking.
+bool patternFits(const std::vector<std::string>& pattern, const std::vector<std::string>& words) {
+  std::vector<char> fit(words.size() + 1, 0), next(words.size() + 1, 0);
+  fit[0] = 1;  // no tokens fit no words
+  for (const std::string& t : pattern) {
+    const bool wild = t == "*" || t == "_" || t == "#" || t == "^";
+    const bool empty_ok = t == "#" || t == "^";
+    std::fill(next.begin(), next.end(), 0);
+    bool reach = false;  // some j' < j (or ≤ j for #, ^) with fit[j']
+    for (size_t j = 0; j <= words.size(); ++j) {
+      if (wild) {
+        if (empty_ok && fit[j]) reach = true;
+        next[j] = reach ? 1 : 0;
+        if (!empty_ok && fit[j]) reach = true;
+      } else if (j > 0 && fit[j - 1] && words[j - 1] == t) {
+        next[j] = 1;
+      }
+    }
+    fit.swap(next);
+  }
+  return fit[words.size()] != 0;
+}
+
+// A condition's value: "*" alone means bound; else a pattern the value must fit.
+bool conditionHolds(const Bot::Impl& bot, const std::string& actual, bool bound,
+                    const std::string& value) {
+  const std::string v = text::collapse(value);
+  if (v == "*") return bound;
+  if (v.find_first_of("*_#^") == std::string::npos)  // the common case: plain words
+    return text::upper(text::collapse(actual)) == text::upper(v) ||
+           text::upper(bot.fitWords(actual)) == text::upper(bot.fitWords(v));
+  return patternFits(bot.patternTokens(v), text::words(text::upper(bot.fitWords(actual))));
 }
 
 struct Binding {
@@ -149,8 +179,9 @@ std::string condition(const TNode& n, Eval& ev, Ctx& c) {
   // Form 1: name and value on the element.
   if (named && findAttr(n, "value") != nullptr) {
     const Binding b = lookup(n, ev, c);
-    return conditionHolds(b.value, b.bound, *attr(n, "value", ev, c)) ? evalAll(n.children, ev, c)
-                                                                      : "";
+    return conditionHolds(ev.bot, b.value, b.bound, *attr(n, "value", ev, c))
+               ? evalAll(n.children, ev, c)
+               : "";
   }
   // Forms 2 and 3: the first <li> that holds; <loop/> in it evaluates the condition again.
   std::string out;
@@ -169,7 +200,7 @@ std::string condition(const TNode& n, Eval& ev, Ctx& c) {
         break;
       }
       const Binding b = li_named ? lookup(li, ev, c) : (named ? lookup(n, ev, c) : Binding{});
-      if ((li_named || named) && conditionHolds(b.value, b.bound, *value)) {
+      if ((li_named || named) && conditionHolds(ev.bot, b.value, b.bound, *value)) {
         chosen = &li;
         break;
       }
@@ -187,10 +218,12 @@ std::string starOf(const std::vector<std::string>& stars, int index) {
              : "";
 }
 
-// Content, or <star/> where the element is empty (person, person2, gender, sr).
+// Content, or <star/> where the element is empty (person, person2, gender, sr), with its blanks
+// collapsed: the substitutions' rules (" he ") are written for single spaces, and an indented
+// <gender>\n  <star/>\n</gender> must swap the same words as the one-line form.
 std::string contentOrStar(const TNode& n, Eval& ev, Ctx& c) {
   if (n.children.empty()) return starOf(c.m.stars, 1);
-  return evalAll(n.children, ev, c);
+  return text::collapse(evalAll(n.children, ev, c));
 }
 
 // A strftime format, from a Java SimpleDateFormat one where `java` (its common letters).
@@ -482,9 +515,9 @@ std::string eval(const TNode& n, Eval& ev, Ctx& c) {
       return out;
     }
     case Tag::normalize:
-      return bot.normal.apply(evalAll(n.children, ev, c));
+      return bot.normal.apply(text::collapse(evalAll(n.children, ev, c)));
     case Tag::denormalize:
-      return bot.denormal.apply(evalAll(n.children, ev, c));
+      return bot.denormal.apply(text::collapse(evalAll(n.children, ev, c)));
     case Tag::first: {
       const auto w = text::words(evalAll(n.children, ev, c));
       return w.empty() ? "NIL" : w[0];
