@@ -3,6 +3,7 @@ find_package(pugixml CONFIG QUIET)
 toon_require("pugixml" "libpugixml-dev" pugixml_FOUND)
 toon_module(dialog SOURCES
   src/bot.cpp
+  src/date_time.cpp
   src/evaluate.cpp
   src/graph.cpp
   src/side_files.cpp

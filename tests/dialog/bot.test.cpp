@@ -394,3 +394,64 @@ TEST_CASE("template: condition values are patterns (AIML 1.0.1), in every form")
   CHECK(b.say("each") == "no");
   CHECK(b.say("under") == "");
 }
+
+namespace {
+
+// TZ=UTC for the duration of a test, so dates read the same on any machine.
+struct Utc {
+  Utc() {
+    setenv("TZ", "UTC", 1);
+    tzset();
+  }
+};
+
+}  // namespace
+
+TEST_CASE("template: jformat letters are runs, one field each (Java SimpleDateFormat)") {
+  Utc utc;
+  Options o;
+  o.now = 1797336000;  // Tuesday 2026-12-15 12:00 UTC
+  TestBot b(cat("D",
+                "<date jformat=\"MMMMMMMMM dd yyyy\"/>|<date jformat=\"MMM d, yy\"/>|"
+                "<date jformat=\"EEEE EEE HH:mm:ss a hh\"/>|<date jformat=\"M/d/yyyy\"/>|"
+                "<date jformat=\"h 'o''clock' 'at' yyyy\"/>"),
+            {}, o);
+  CHECK(b.say("d") ==
+        "December 15 2026|Dec 15, 26|Tuesday Tue 12:00:00 PM 12|12/15/2026|12 o'clock at 2026");
+}
+
+TEST_CASE("template: interval reads with format or jformat, whichever can, preferring format") {
+  Utc utc;
+  TestBot b(
+      // A jformat strptime cannot read (milliseconds), beside a format that works.
+      cat("UNREADABLE",
+          "<interval jformat=\"yyyy-MM-dd'T'HH:mm:ss.SSS\" format=\"%Y-%m-%d\"><from>2026-01-01"
+          "</from><to>2026-01-31</to></interval>") +
+      // Only a jformat, with month names.
+      cat("JAVA",
+          "<interval jformat=\"MMMM d, yyyy\"><from>January 1, 2026</from><to>March 1, 2026</to>"
+          "</interval>") +
+      // Both read it, differently: format wins, as it does in <date>.
+      cat("BOTH",
+          "<interval format=\"%d/%m/%Y\" jformat=\"MM/dd/yyyy\"><from>02/03/2026</from>"
+          "<to>03/03/2026</to></interval>|<date format=\"%Y\" jformat=\"yy\"/>"));
+  CHECK(b.say("unreadable") == "30");
+  CHECK(b.say("java") == "59");
+  CHECK(b.say("both") == "1|2026");
+}
+
+TEST_CASE("template: interval counts calendar months and years") {
+  auto interval = [](const std::string& style, const std::string& from, const std::string& to) {
+    return "<interval format=\"%Y-%m-%d\" style=\"" + style + "\"><from>" + from + "</from><to>" +
+           to + "</to></interval>";
+  };
+  TestBot b(cat("I", interval("months", "2023-01-01", "2023-07-01") + "|" +
+                         interval("years", "2020-03-01", "2021-03-01") + "|" +
+                         interval("months", "2023-07-01", "2023-02-15") + "|" +
+                         interval("months", "2023-01-31", "2023-02-28") + "|" +
+                         interval("years", "2020-02-29", "2024-02-28") + "|" +
+                         interval("years", "2024-02-29", "2020-02-29") + "|" +
+                         interval("days", "2023-03-01", "2023-04-01") + "|" +
+                         interval("weeks", "2023-04-01", "2023-03-01")));
+  CHECK(b.say("i") == "6|1|-4|0|3|-4|31|-4");
+}

@@ -8,6 +8,7 @@
 #include <ctime>
 #include <fstream>
 
+#include "date_time.h"
 #include "impl.h"
 #include "text.h"
 
@@ -226,42 +227,42 @@ std::string contentOrStar(const TNode& n, Eval& ev, Ctx& c) {
   return text::collapse(evalAll(n.children, ev, c));
 }
 
-// A strftime format, from a Java SimpleDateFormat one where `java` (its common letters).
-std::string strftimeFormat(std::string format, bool java) {
-  if (java) {
-    static const std::pair<const char*, const char*> kJava[] = {
-        {"yyyy", "%Y"}, {"yy", "%y"}, {"MMMM", "%B"}, {"MMM", "%b"}, {"MM", "%m"},
-        {"dd", "%d"},   {"d", "%e"},  {"EEEE", "%A"}, {"EEE", "%a"}, {"HH", "%H"},
-        {"hh", "%I"},   {"mm", "%M"}, {"ss", "%S"},   {"a", "%p"}};
-    std::string out;
-    for (size_t i = 0; i < format.size();) {
-      bool done = false;
-      for (auto [j, c] : kJava) {
-        if (format.compare(i, std::strlen(j), j) == 0) {
-          out += c;
-          i += std::strlen(j);
-          done = true;
-          break;
-        }
-      }
-      if (!done) out += format[i++];
-    }
-    format = out;
-  }
-  return format;
-}
-
 std::string formatTime(std::time_t t, const std::string& format, bool java) {
-  const std::string f = strftimeFormat(format, java);
   std::tm tm{};
   localtime_r(&t, &tm);
+  if (java) return javaDate(tm, format);
   char buf[256];
   // The format comes from the AIML author by design; strftime only formats, it reads no arguments.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wformat-nonliteral"
-  const size_t n = std::strftime(buf, sizeof buf, f.c_str(), &tm);
+  const size_t n = std::strftime(buf, sizeof buf, format.c_str(), &tm);
 #pragma GCC diagnostic pop
   return std::string(buf, n);
+}
+
+// <interval>: from and to read with `format` (strftime) or else `jformat` (Java), whichever
+// reads both — the same preference as <date> — then counted by the calendar.
+std::string interval(const TNode& n, Eval& ev, Ctx& c) {
+  std::vector<std::string> formats;
+  const std::optional<std::string> format = attr(n, "format", ev, c);
+  const std::optional<std::string> jformat = attr(n, "jformat", ev, c);
+  if (format) formats.push_back(*format);
+  if (jformat) {
+    if (std::optional<std::string> f = strptimeFormat(*jformat)) formats.push_back(*f);
+  }
+  if (!format && !jformat) formats.emplace_back("%B %d, %Y");
+  const std::string from = text::collapse(attr(n, "from", ev, c).value_or(""));
+  const std::string to = text::collapse(attr(n, "to", ev, c).value_or(""));
+  for (const std::string& f : formats) {
+    const std::optional<std::tm> a = parsedTime(from, f);
+    const std::optional<std::tm> b = parsedTime(to, f);
+    if (a && b) {
+      const std::string style =
+          text::lower(text::collapse(attr(n, "style", ev, c).value_or("days")));
+      return std::to_string(calendarInterval(*a, *b, style));
+    }
+  }
+  return "unknown";
 }
 
 std::string plural(const std::string& w) {
@@ -534,32 +535,8 @@ std::string eval(const TNode& n, Eval& ev, Ctx& c) {
         return formatTime(now, *f, true);
       return formatTime(now, "%A, %B %e, %Y", false);
     }
-    case Tag::interval: {
-      std::string format = attr(n, "format", ev, c).value_or("%B %d, %Y");
-      if (std::optional<std::string> jf = attr(n, "jformat", ev, c))
-        format = strftimeFormat(*jf, true);
-      auto parse = [&](const std::optional<std::string>& v) -> std::optional<std::time_t> {
-        if (!v) return std::nullopt;
-        std::tm tm{};
-        const char* end = strptime(v->c_str(), format.c_str(), &tm);
-        if (end == nullptr) return std::nullopt;
-        tm.tm_isdst = -1;
-        return std::mktime(&tm);
-      };
-      const std::optional<std::time_t> from = parse(attr(n, "from", ev, c));
-      const std::optional<std::time_t> to = parse(attr(n, "to", ev, c));
-      if (!from || !to) return "unknown";
-      const double seconds = std::difftime(*to, *from);
-      const std::string style = attr(n, "style", ev, c).value_or("days");
-      const double unit = style == "years"     ? 365.2425 * 86400
-                          : style == "months"  ? 30.436875 * 86400
-                          : style == "weeks"   ? 7 * 86400.0
-                          : style == "hours"   ? 3600.0
-                          : style == "minutes" ? 60.0
-                          : style == "seconds" ? 1.0
-                                               : 86400.0;
-      return std::to_string(static_cast<long long>(std::floor(seconds / unit)));
-    }
+    case Tag::interval:
+      return interval(n, ev, c);
     case Tag::size:
       return std::to_string(bot.live_categories);
     case Tag::version:
