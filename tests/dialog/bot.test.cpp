@@ -455,3 +455,23 @@ TEST_CASE("template: interval counts calendar months and years") {
                          interval("weeks", "2023-04-01", "2023-03-01")));
   CHECK(b.say("i") == "6|1|-4|0|3|-4|31|-4");
 }
+
+TEST_CASE("load: <set name> patterns, the number set and Unicode spaces match") {
+  TestBot b(cat("I AM <set name=\"number\"/> YEARS OLD", "<star/> years") +
+            cat("HELLO\u00a0WORLD", "hi") + cat("WIDE\u3000SPACE\u200b", "wide"));
+  CHECK(b.report.problems.empty());
+  CHECK(b.say("I am 7 years old") == "7 years");
+  CHECK(b.say("hello world") == "hi");
+  CHECK(b.say("hello\u00a0world") == "hi");
+  CHECK(b.say("wide space") == "wide");
+}
+
+TEST_CASE("load: a pattern that can never match is a problem at file:line") {
+  TestBot b(cat("OK", "fine") + cat("I LIKE <set>nosuchset</set>", "x") +
+            "<category><pattern>A <set></set></pattern><template>y</template></category>\n");
+  REQUIRE(b.report.problems.size() == 2);
+  CHECK(b.report.problems[0].text().find("test.aiml:4") != std::string::npos);
+  CHECK(b.report.problems[0].text().find("nosuchset") != std::string::npos);
+  CHECK(b.report.problems[1].text().find("test.aiml:5") != std::string::npos);
+  CHECK(b.say("ok") == "fine");
+}

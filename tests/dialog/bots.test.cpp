@@ -62,7 +62,13 @@ TEST_CASE("bundled bot: greets, says who it is, remembers the name, tells jokes 
 TEST_CASE("Rosie loads without errors and answers greetings") {
   Bot bot(seeded());
   const LoadReport r = bot.load(corpus("rosie"));
-  CHECK(r.problems.empty());
+  // Two categories name sets Rosie does not ship (acronym, season): they can never match, and say
+  // so.
+  REQUIRE(r.problems.size() == 2);
+  CHECK(r.problems[0].text().find("knowledge.aiml:23: the pattern names the set 'acronym'") !=
+        std::string::npos);
+  CHECK(r.problems[1].text().find(
+            "reductions_update.aiml:36: the pattern names the set 'season'") != std::string::npos);
   CHECK(r.categories == 12158);
   Session s;
   for (const char* in :

@@ -114,9 +114,20 @@ std::string stem(const fs::path& p) {
 std::string Bot::Impl::fitWords(std::string_view s) const {
   std::string out;
   out.reserve(s.size());
-  for (char ch : s) {
+  for (size_t i = 0; i < s.size(); ++i) {
+    const char ch = s[i];
     const auto c = static_cast<unsigned char>(ch);
-    if (c >= 0x80 || (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z')) {
+    if (c >= 0x80) {
+      // Unicode spaces (a no-break space pasted into a pattern or typed) split words as ' '
+      // does; invisible joiners vanish: patterns and input then fit the same way.
+      bool blank = false;
+      if (const size_t len = text::unicodeSpace(s, i, blank); len > 0) {
+        if (blank) out += ' ';
+        i += len - 1;
+        continue;
+      }
+      out += ch;
+    } else if ((c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z')) {
       out += ch;
     } else if (ch != '\'') {
       out += ' ';
@@ -264,7 +275,9 @@ std::vector<std::string> patternOf(const pugi::xml_node& el, const Bot::Impl& bo
     } else if (c.type() == pugi::node_element) {
       const std::string_view name = localName(c.name());
       if (name == "set") {
-        s += " <set>" + text::lower(text::collapse(c.text().get())) + " ";
+        // <set>name</set> (AIML 2.0) or <set name="name"/> (program-y).
+        const pugi::xml_attribute named = c.attribute("name");
+        s += " <set>" + text::lower(text::collapse(named ? named.value() : c.text().get())) + " ";
       } else if (name == "bot") {
         auto it = bot.properties.find(text::lower(c.attribute("name").value()));
         s += " " +
@@ -329,6 +342,18 @@ void Bot::Impl::loadAimlText(const std::string& data, const std::string& path, L
       report.problems.push_back(
           {path, line, "a <category> without <pattern> or <template>; skipped"});
       return;
+    }
+    for (const auto* part : {&pattern, &that, &topic}) {
+      for (const std::string& t : *part) {
+        if (t.rfind("<set>", 0) != 0) continue;
+        const std::string set_name = t.substr(5);
+        if (set_name == "number" || sets.count(set_name) > 0) continue;
+        report.problems.push_back(
+            {path, line,
+             set_name.empty() ? "a <set> without a name in a pattern: the category can never match"
+                              : "the pattern names the set '" + set_name +
+                                    "', which is not loaded: the category can never match"});
+      }
     }
     std::optional<TNode> tree = templateTree(tmpl, options.limits.template_depth);
     if (!tree) {

@@ -173,6 +173,22 @@ std::string formalCase(std::string_view s) {
   return out;
 }
 
+size_t unicodeSpace(std::string_view s, size_t i, bool& blank) {
+  const auto b0 = static_cast<unsigned char>(s[i]);
+  if (b0 != 0xc2 && b0 != 0xe1 && b0 != 0xe2 && b0 != 0xe3 && b0 != 0xef) return 0;
+  uint32_t cp = 0;
+  const size_t len = decode(s, i, cp);
+  if (len == 0) return 0;
+  blank = true;
+  if (cp == 0xa0 || cp == 0x1680 || (cp >= 0x2000 && cp <= 0x200a) || cp == 0x2028 ||
+      cp == 0x2029 || cp == 0x202f || cp == 0x205f || cp == 0x3000) {
+    return len;
+  }
+  blank = false;
+  if (cp == 0x200b || cp == 0x200c || cp == 0x200d || cp == 0x2060 || cp == 0xfeff) return len;
+  return 0;
+}
+
 std::string_view cutUtf8(std::string_view s, size_t bytes) {
   if (s.size() <= bytes) return s;
   size_t end = bytes;

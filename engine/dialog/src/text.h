@@ -32,6 +32,10 @@ inline bool isBlank(char c) {
   return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
 }
 
+// The length of a Unicode space (U+00A0 no-break space, U+2000–U+200A, U+3000, …; `blank`
+// true) or of an invisible joiner (U+200B, U+200D, U+2060, U+FEFF; `blank` false) at s[i], else 0.
+size_t unicodeSpace(std::string_view s, size_t i, bool& blank);
+
 // Text cut to at most `bytes`, on a UTF-8 character boundary.
 std::string_view cutUtf8(std::string_view s, size_t bytes);
 
