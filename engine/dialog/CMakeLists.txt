@@ -10,4 +10,4 @@ toon_module(dialog SOURCES
   src/substitution.cpp
   src/template_tree.cpp
   src/text.cpp
-  PRIVATE_DEPS pugixml::pugixml)
+  PRIVATE_DEPS pugixml::pugixml toon::fap)

@@ -12,6 +12,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <sstream>
 
 #include "impl.h"
 #include "side_files.h"
@@ -95,6 +96,13 @@ struct LineCounter {
     return line;
   }
 };
+
+// Whether `p` is FOLDER/learnf.aiml, the file <learnf> writes.
+bool isLearnf(const fs::path& p, const std::string& learnf_folder) {
+  if (learnf_folder.empty() || p.filename() != "learnf.aiml") return false;
+  std::error_code ec;
+  return fs::equivalent(p, fs::path(learnf_folder) / "learnf.aiml", ec);
+}
 
 // Entries (files and folders) one folder load looks at.
 constexpr size_t kMaxFolderEntries = 100000;
@@ -301,6 +309,31 @@ void Bot::Impl::loadAiml(const std::string& path, LoadReport& report) {
   loadAimlText(data, path, report);
 }
 
+void Bot::Impl::loadLearnf(LoadReport& report) {
+  if (options.learnf_folder.empty() || learnf_loaded) return;
+  learnf_loaded = true;
+  const std::string path = options.learnf_folder + "/learnf.aiml";
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return;
+  std::string data;
+  if (std::string why = readBotFile(path, options.limits.file_bytes, data); !why.empty()) {
+    report.problems.push_back({path, 0, why});
+    return;
+  }
+  loadAimlText(data, path, report);
+  // Keep its categories as written, so the next <learnf> adds to them instead of replacing them.
+  pugi::xml_document doc;
+  if (!doc.load_buffer(data.data(), data.size(), pugi::parse_default | pugi::parse_ws_pcdata))
+    return;
+  for (pugi::xml_node cat = doc.document_element().child("category"); cat;
+       cat = cat.next_sibling("category")) {
+    std::ostringstream xml;
+    cat.print(xml, "", pugi::format_raw);
+    learnf_categories.push_back(xml.str());
+    learnf_bytes += learnf_categories.back().size() + 1;
+  }
+}
+
 void Bot::Impl::loadAimlText(const std::string& data, const std::string& path, LoadReport& report) {
   pugi::xml_document doc;
   const pugi::xml_parse_result parsed = doc.load_buffer(
@@ -457,6 +490,7 @@ LoadReport Bot::load(const std::string& path) {
                                      " bytes in all (limit); skipped"});
       continue;
     }
+    if (is_aiml && isLearnf(it->path(), impl_->options.learnf_folder)) continue;  // loaded last
     bytes += size;
     if (is_aiml) aiml_bytes += size;
     (is_aiml ? aiml : side).push_back(file);
@@ -475,6 +509,7 @@ LoadReport Bot::load(const std::string& path) {
   for (const std::string& f : aiml)
     impl_->loadAiml(f, report);
   if (aiml.empty()) report.problems.push_back({path, 0, "holds no .aiml files"});
+  impl_->loadLearnf(report);  // last: what the bot learned replaces what it was written with
   return report;
 }
 
@@ -514,6 +549,7 @@ Reply Bot::respond(Session& session, std::string_view input) {
     reply.notices.push_back("reply longer than " + std::to_string(b.options.limits.reply_bytes) +
                             " bytes; cut (limit)");
   }
+  b.freeForgotten();
   session.responses.push_front(reply.text);
   session.reply_sentences.push_front(b.sentences(reply.text));
   if (session.responses.size() > keep) session.responses.pop_back();

@@ -6,11 +6,11 @@
 #include <cstdio>
 #include <cstring>
 #include <ctime>
-#include <fstream>
 
 #include "date_time.h"
 #include "impl.h"
 #include "text.h"
+#include "toon/fap/file_io.h"
 
 namespace toon::dialog {
 namespace {
@@ -373,7 +373,31 @@ TNode frozen(const TNode& n, Eval& ev, Ctx& c) {
   return copy;
 }
 
+// A learned pattern, that or topic as AIML: its tokens, <set> tokens as elements, escaped.
+std::string patternAiml(const std::vector<std::string>& tokens) {
+  std::string out;
+  for (const std::string& t : tokens) {
+    if (!out.empty()) out += ' ';
+    out += t.rfind("<set>", 0) == 0 ? "<set>" + xmlEscaped(t.substr(5)) + "</set>" : xmlEscaped(t);
+  }
+  return out;
+}
+
+// Writes the learnf categories to FOLDER/learnf.aiml, all at once (a temporary file renamed).
+void saveLearnf(Eval& ev) {
+  std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<aiml version=\"2.0\">\n";
+  for (const std::string& x : ev.bot.learnf_categories)
+    xml += x + "\n";
+  xml += "</aiml>\n";
+  const std::string path = ev.bot.options.learnf_folder + "/learnf.aiml";
+  if (const fap::Status saved = fap::writeFileAtomic(path, xml); !saved) {
+    notice(ev, "<learnf> could not write " + path + ": " + saved.error().message);
+  }
+}
+
 std::string learn(const TNode& n, Eval& ev, Ctx& c, bool to_file) {
+  const Limits& limits = ev.bot.options.limits;
+  bool wrote = false;
   for (const TNode& cat : n.children) {
     if (cat.tag != Tag::category) continue;
     std::vector<std::string> pattern, that, topic;
@@ -388,28 +412,41 @@ std::string learn(const TNode& n, Eval& ev, Ctx& c, bool to_file) {
           tmpl.children.push_back(frozen(ch, ev, c));
       }
     }
-    if (pattern.empty()) continue;
+    if (pattern.empty() || ev.stopped) continue;
+    // AIML 2.0: what learnf keeps is the category as learned, <eval> parts evaluated and the
+    // rest still AIML, so a reloaded bot answers as this one does.
+    std::string xml;
     if (to_file) {
-      std::string xml = "<category><pattern>" + text::join(pattern) + "</pattern>";
-      if (!that.empty()) xml += "<that>" + text::join(that) + "</that>";
-      xml +=
-          "<template>" + text::collapse(evalAll(tmpl.children, ev, c)) + "</template></category>";
-      ev.bot.learnf_categories.push_back(xml);
+      xml = "<category><pattern>" + patternAiml(pattern) + "</pattern>";
+      if (!that.empty()) xml += "<that>" + patternAiml(that) + "</that>";
+      if (!topic.empty()) xml += "<topic>" + patternAiml(topic) + "</topic>";
+      xml += aimlText(tmpl) + "</category>";
     }
-    ev.bot.addCategory(pattern, that, topic, std::move(tmpl), "<learn>", 0);
-  }
-  if (to_file) {
-    const std::string path = ev.bot.options.learnf_folder + "/learnf.aiml";
-    const std::string tmp = path + ".tmp";
-    {
-      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-      out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<aiml version=\"2.0\">\n";
-      for (const std::string& x : ev.bot.learnf_categories)
-        out << x << "\n";
-      out << "</aiml>\n";
+    const uint64_t id = ev.bot.learnCategory(pattern, that, topic, std::move(tmpl));
+    if (id == 0) {
+      notice(ev, "the bot has learned " + std::to_string(limits.learned_nodes) +
+                     " graph nodes; <learn> refused (limit)");
+      continue;
     }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) notice(ev, "<learnf> could not write " + path);
+    ev.session.learned.push_back(id);
+    while (ev.session.learned.size() > limits.learned_per_session) {
+      ev.bot.forget(ev.session.learned.front());
+      ev.session.learned.pop_front();
+      notice(ev, "this session learned more than " + std::to_string(limits.learned_per_session) +
+                     " categories; the oldest was forgotten (limit)");
+    }
+    if (to_file) {
+      if (ev.bot.learnf_bytes + xml.size() + 1 > limits.learnf_bytes) {
+        notice(ev, "learnf.aiml holds " + std::to_string(limits.learnf_bytes) +
+                       " bytes; the category was learned but not written (limit)");
+        continue;
+      }
+      ev.bot.learnf_bytes += xml.size() + 1;
+      ev.bot.learnf_categories.push_back(std::move(xml));
+      wrote = true;
+    }
   }
+  if (wrote) saveLearnf(ev);
   return "";
 }
 

@@ -1,6 +1,7 @@
 // The graphmaster: categories as paths of words, matched depth first in AIML 2.0's order.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <algorithm>
+#include <atomic>
 
 #include "impl.h"
 #include "text.h"
@@ -28,10 +29,9 @@ int Bot::Impl::setIndex(const std::string& name) {
   return static_cast<int>(set_names.size()) - 1;
 }
 
-int Bot::Impl::addCategory(const std::vector<std::string>& pattern,
+uint32_t Bot::Impl::leafOf(const std::vector<std::string>& pattern,
                            const std::vector<std::string>& that,
-                           const std::vector<std::string>& topic, TNode tmpl,
-                           const std::string& file, int line) {
+                           const std::vector<std::string>& topic, std::string& path) {
   static const std::vector<std::string> kAny{"*"};
   static const std::vector<std::string> kThat{"<THAT>"};
   static const std::vector<std::string> kTopic{"<TOPIC>"};
@@ -39,7 +39,6 @@ int Bot::Impl::addCategory(const std::vector<std::string>& pattern,
                                              that.empty() ? &kAny : &that, &kTopic,
                                              topic.empty() ? &kAny : &topic};
   uint32_t node = 0;
-  std::string path;
   for (const std::vector<std::string>* part : parts) {
     for (const std::string& t : *part) {
       if (!path.empty()) path += ' ';
@@ -90,6 +89,15 @@ int Bot::Impl::addCategory(const std::vector<std::string>& pattern,
       node = child;
     }
   }
+  return node;
+}
+
+int Bot::Impl::addCategory(const std::vector<std::string>& pattern,
+                           const std::vector<std::string>& that,
+                           const std::vector<std::string>& topic, TNode tmpl,
+                           const std::string& file, int line) {
+  std::string path;
+  const uint32_t node = leafOf(pattern, that, topic, path);
   const int replaced = nodes[node].category;
   templates.push_back(std::move(tmpl));
   Category c;
@@ -97,14 +105,85 @@ int Bot::Impl::addCategory(const std::vector<std::string>& pattern,
   c.path = std::move(path);
   c.file = file;
   c.line = line;
-  if (replaced >= 0) {
+  if (replaced >= 0 && categories[static_cast<size_t>(replaced)].learned == 0) {
     categories[static_cast<size_t>(replaced)] = std::move(c);
+  } else if (replaced >= 0) {  // over a learned category: that one stays, hidden, till forgotten
+    nodes[node].category = static_cast<int32_t>(categories.size());
+    categories.push_back(std::move(c));
   } else {
     nodes[node].category = static_cast<int32_t>(categories.size());
     categories.push_back(std::move(c));
     ++live_categories;
   }
   return replaced;
+}
+
+uint64_t Bot::Impl::learnCategory(const std::vector<std::string>& pattern,
+                                  const std::vector<std::string>& that,
+                                  const std::vector<std::string>& topic, TNode tmpl) {
+  static std::atomic<uint64_t> next_id{1};  // unique across bots: a session may meet several
+  if (learned_nodes >= options.limits.learned_nodes) return 0;
+  const size_t nodes_before = nodes.size();
+  std::string path;
+  const uint32_t node = leafOf(pattern, that, topic, path);
+  learned_nodes += nodes.size() - nodes_before;
+  const uint64_t id = next_id++;
+  uint32_t slot = 0;
+  if (!free_slots.empty()) {
+    slot = free_slots.back();
+    free_slots.pop_back();
+    templates[categories[slot].tmpl] = std::move(tmpl);
+  } else {
+    templates.push_back(std::move(tmpl));
+    slot = static_cast<uint32_t>(categories.size());
+    categories.emplace_back();
+    categories[slot].tmpl = static_cast<uint32_t>(templates.size() - 1);
+  }
+  Category& c = categories[slot];
+  c.path = std::move(path);
+  c.file = "<learn>";
+  c.line = 0;
+  c.learned = id;
+  Learned l;
+  l.node = node;
+  l.category = static_cast<int32_t>(slot);
+  l.below = nodes[node].category;
+  if (l.below >= 0) {
+    l.below_id = categories[static_cast<size_t>(l.below)].learned;
+    if (auto it = learned.find(l.below_id); it != learned.end()) it->second.above_id = id;
+  } else {
+    ++live_categories;
+  }
+  nodes[node].category = l.category;
+  learned.emplace(id, l);
+  return id;
+}
+
+void Bot::Impl::forget(uint64_t id) {
+  auto it = learned.find(id);
+  if (it == learned.end()) return;
+  const Learned l = it->second;
+  learned.erase(it);
+  if (nodes[l.node].category == l.category) {  // on top: what it hid comes back
+    nodes[l.node].category = l.below;
+    if (l.below < 0) --live_categories;
+    if (auto b = learned.find(l.below_id); b != learned.end()) b->second.above_id = 0;
+  } else if (auto a = learned.find(l.above_id); a != learned.end()) {  // hidden: splice it out
+    a->second.below = l.below;
+    a->second.below_id = l.below_id;
+    if (auto b = learned.find(l.below_id); b != learned.end()) b->second.above_id = l.above_id;
+  }
+  categories[static_cast<size_t>(l.category)].learned = 0;
+  pending_free.push_back(static_cast<uint32_t>(l.category));
+}
+
+void Bot::Impl::freeForgotten() {
+  for (uint32_t slot : pending_free) {
+    templates[categories[slot].tmpl] = TNode{};
+    categories[slot].path.clear();
+    free_slots.push_back(slot);
+  }
+  pending_free.clear();
 }
 
 namespace {

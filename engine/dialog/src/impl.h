@@ -99,6 +99,10 @@ inline std::string_view localName(const char* qualified) {
 // `max_depth` (the tree, its copies and its evaluation recurse, so the depth is capped at load).
 std::optional<TNode> templateTree(const pugi::xml_node& element, int max_depth);
 
+// A tree written back as AIML (the inverse of templateTree), text XML-escaped.
+std::string aimlText(const TNode& n);
+std::string xmlEscaped(std::string_view s);
+
 // ---- the graphmaster ------------------------------------------------------------------------
 
 inline constexpr uint32_t kThatWord = 0;   // the <THAT> marker in a path
@@ -117,6 +121,17 @@ struct Category {
   std::string path;   // for reports
   std::string file;
   int line = 0;
+  uint64_t learned = 0;  // the id <learn> gave it; 0 for a category from a file
+};
+
+// Where a learned category sits: its graph node, and the categories it hides and that hide it
+// there, so that forgetting it puts back what it replaced.
+struct Learned {
+  uint32_t node = 0;
+  int32_t category = -1;
+  int32_t below = -1;     // the category it replaced at its node, or -1
+  uint64_t below_id = 0;  // that category's learned id; 0 when it came from a file
+  uint64_t above_id = 0;  // the learned category that replaced this one; 0 when none
 };
 
 // A wildcard's span in the matched path.
@@ -143,7 +158,14 @@ struct Bot::Impl {
   FlatMap edges;          // (node << 32 | word) → child
   WordTable word_ids{2};  // ids 0 and 1 are the <THAT> and <TOPIC> markers
   std::vector<Category> categories;
-  std::vector<TNode> templates;
+  std::deque<TNode> templates;  // a deque: <learn> adds while a template is being evaluated
+  // learning
+  std::unordered_map<uint64_t, Learned> learned;  // by learned id
+  std::vector<uint32_t> free_slots;               // category slots of forgotten learned categories
+  std::vector<uint32_t> pending_free;  // forgotten while answering: free once the reply is done
+  size_t learned_nodes = 0;            // graph nodes learning has added (Limits::learned_nodes)
+  size_t learnf_bytes = 0;             // the size of learnf_categories, written
+  bool learnf_loaded = false;
   size_t live_categories = 0;
   // data
   std::map<std::string, std::string> properties;  // lower-case keys
@@ -163,6 +185,19 @@ struct Bot::Impl {
   int addCategory(const std::vector<std::string>& pattern, const std::vector<std::string>& that,
                   const std::vector<std::string>& topic, TNode tmpl, const std::string& file,
                   int line);
+  // The graph node a path ends at, made where missing; `path` gets the path as text.
+  uint32_t leafOf(const std::vector<std::string>& pattern, const std::vector<std::string>& that,
+                  const std::vector<std::string>& topic, std::string& path);
+  // Adds a category taught by <learn> over whatever has its path, and returns its id (never 0),
+  // or 0 where learning has added Limits::learned_nodes graph nodes already.
+  uint64_t learnCategory(const std::vector<std::string>& pattern,
+                         const std::vector<std::string>& that,
+                         const std::vector<std::string>& topic, TNode tmpl);
+  // Forgets a learned category (an unknown id is ignored): the one it replaced comes back.
+  void forget(uint64_t id);
+  // Frees the slots forgotten while answering, for later learning to reuse.
+  void freeForgotten();
+  void loadLearnf(LoadReport& report);
   // Matches a path within `max_steps` graph steps; `steps` gets the steps taken and `too_long`
   // whether it gave up.
   Match match(const std::vector<std::string>& input, const std::vector<std::string>& that,

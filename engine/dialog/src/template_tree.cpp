@@ -168,6 +168,61 @@ TNode tree(const pugi::xml_node& n, Depth& depth) {
 
 }  // namespace
 
+std::string xmlEscaped(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (char ch : s) {
+    switch (ch) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        // XML 1.0 allows no control characters but tab, newline and return.
+        if (static_cast<unsigned char>(ch) >= 0x20 || ch == '\t' || ch == '\n' || ch == '\r')
+          out += ch;
+    }
+  }
+  return out;
+}
+
+std::string aimlText(const TNode& n) {
+  if (n.tag == Tag::text) return xmlEscaped(n.text);
+  std::string_view name = n.text;  // unknown and refused elements keep their own names
+  if (n.tag != Tag::unknown && n.tag != Tag::refused) {
+    for (const TagName& t : kTags) {
+      if (t.tag == n.tag) {
+        name = t.name;
+        break;
+      }
+    }
+  }
+  std::string out = "<" + std::string(name);
+  for (const Attr& a : n.attrs) {
+    if (!a.dynamic) out += " " + a.name + "=\"" + xmlEscaped(a.literal) + "\"";
+  }
+  std::string inner;
+  for (const Attr& a : n.attrs) {
+    if (!a.dynamic) continue;
+    inner += "<" + a.name + ">";
+    for (const TNode& ch : a.nodes)
+      inner += aimlText(ch);
+    inner += "</" + a.name + ">";
+  }
+  for (const TNode& ch : n.children)
+    inner += aimlText(ch);
+  if (inner.empty()) return out + "/>";
+  return out + ">" + inner + "</" + std::string(name) + ">";
+}
+
 std::optional<TNode> templateTree(const pugi::xml_node& element, int max_depth) {
   Depth depth{max_depth};
   TNode t;

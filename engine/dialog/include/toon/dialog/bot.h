@@ -88,6 +88,8 @@ struct Session {
   std::deque<std::string> responses;                     // whole replies, newest first
   std::deque<std::vector<std::string>> reply_sentences;  // the replies' sentences, newest first
   std::string id = "toonface-user";
+  // The categories this session taught with <learn>, oldest first, as the bot numbers them.
+  std::deque<uint64_t> learned;
 };
 
 class Bot {
