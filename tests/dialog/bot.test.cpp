@@ -231,7 +231,7 @@ TEST_CASE("template: input, request, response and that give the history") {
   TestBot b(
       cat("A", "first. second") +
       cat("B *",
-          "<input index=\"2\"/>|<request index=\"2\"/>|<response/>|<that/>|<that index=\"1,2\"/>"));
+          "<input index=\"2\"/>|<request index=\"1\"/>|<response/>|<that/>|<that index=\"1,2\"/>"));
   b.say("a");
   CHECK(b.say("b x. ") == "a|a|first. second|second|first");
 }
@@ -474,4 +474,18 @@ TEST_CASE("load: a pattern that can never match is a problem at file:line") {
   CHECK(b.report.problems[0].text().find("nosuchset") != std::string::npos);
   CHECK(b.report.problems[1].text().find("test.aiml:5") != std::string::npos);
   CHECK(b.say("ok") == "fine");
+}
+
+TEST_CASE("template: request and response count back from the previous one, as Program AB") {
+  // Program AB adds the request and the response to their histories after answering, so index 1
+  // is the previous request; <that/> is the previous reply's last sentence without the '.', '!'
+  // or '?' that split it (PreProcessor.sentenceSplit), other punctuation kept.
+  TestBot b(cat("A", "First, yes. Second, no!") +
+            cat("B *",
+                "<request/>|<request index=\"2\"/>|<response/>|<response index=\"2\"/>|<that/>|"
+                "<input/>") +
+            cat("C", "<request/>|<request index=\"2\"/>|<response index=\"2\"/>"));
+  b.say("a");
+  CHECK(b.say("b x") == "a||First, yes. Second, no!||Second, no|b x");
+  CHECK(b.say("c") == "b x|a|First, yes. Second, no!");
 }

@@ -589,8 +589,9 @@ std::string eval(const TNode& n, Eval& ev, Ctx& c) {
       return i <= s.inputs.size() ? s.inputs[i - 1] : "";
     }
     case Tag::request: {
+      // Program AB: index 1 is the previous request (requests[0] is the one being answered).
       const auto i = static_cast<size_t>(indexAttr(n, ev, c));
-      return i <= s.requests.size() ? s.requests[i - 1] : "";
+      return i < s.requests.size() ? s.requests[i] : "";
     }
     case Tag::response: {
       const auto i = static_cast<size_t>(indexAttr(n, ev, c));
