@@ -59,10 +59,12 @@ TEST_CASE("limits: srai that doubles its argument stops within the reply's budge
   TestBot b(cat("DOUBLE *", "<srai>DOUBLE <star/> <star/></srai>") +
             cat("TWICE *", "<srai>TWICE <star/> <star/></srai><srai>TWICE <star/> <star/></srai>") +
             cat("HI", "hello"));
+  // Before the bounds: each level doubled the text until one match ran out of steps, and the
+  // branching form took 20-40 s of 512 srai over 200,000-step matches.
   const Reply r = b.bot.respond(b.session, "double a b c d");
-  CHECK_FALSE(r.notices.empty());
+  CHECK(noticed(r, "bytes; cut (limit)"));
   const Reply t = b.bot.respond(b.session, "twice a b c d");
-  CHECK_FALSE(t.notices.empty());
+  CHECK(noticed(t, "matching steps; stopped (limit)"));
   CHECK(b.say("hi") == "hello");
 }
 
