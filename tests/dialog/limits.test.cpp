@@ -72,6 +72,7 @@ TEST_CASE("limits: a reply past its wall-clock budget stops with a notice") {
   Options o;
   o.limits.reply_ms = 0;
   o.limits.eval_steps = 100000000;
+  o.limits.loop_iterations = 1000000;
   TestBot b(cat("GO", "<condition var=\"n\"><li value=\"x\">no</li><li>a<loop/></li></condition>") +
                 cat("HI", "hello"),
             {}, o);

@@ -522,8 +522,7 @@ LoadReport Bot::loadText(std::string_view aiml, const std::string& name) {
 Reply Bot::respond(Session& session, std::string_view input) {
   Impl& b = *impl_;
   Reply reply;
-  Eval ev{b, session, reply,
-          std::chrono::steady_clock::now() + std::chrono::milliseconds(b.options.limits.reply_ms)};
+  Eval ev{b, session, reply};
   std::string in = text::sanitised(input);
   if (in.size() > b.options.limits.input_bytes) {
     in = std::string(text::cutUtf8(in, b.options.limits.input_bytes));

@@ -44,9 +44,16 @@ std::string evalAll(const std::vector<TNode>& nodes, Eval& ev, Ctx& c) {
   return out;
 }
 
-// Whether the reply has run past Limits::reply_ms; the first time, stops it with a notice.
+// Whether the reply has run past Limits::reply_ms; the first time, stops it with a notice. The
+// clock starts at the first call (after 256 template steps or at the first <srai>), so the
+// short replies that are most replies never read it.
 bool outOfTime(Eval& ev) {
-  if (std::chrono::steady_clock::now() <= ev.deadline) return false;
+  const auto now = std::chrono::steady_clock::now();
+  if (ev.deadline == std::chrono::steady_clock::time_point{}) {
+    ev.deadline = now + std::chrono::milliseconds(ev.bot.options.limits.reply_ms);
+    return false;
+  }
+  if (now <= ev.deadline) return false;
   ev.stopped = true;
   notice(ev, "answering took more than " + std::to_string(ev.bot.options.limits.reply_ms) +
                  " ms; stopped (limit)");
@@ -680,7 +687,7 @@ std::string answer(Eval& ev, const std::string& sentence, int depth) {
                    " matching steps; stopped (limit)");
     return "";
   }
-  if (outOfTime(ev)) return "";
+  if (depth > 0 && outOfTime(ev)) return "";  // sentences are bounded by the steps above
   bool too_long = false;
   size_t steps = 0;
   const Match m = ev.bot.match(

@@ -220,7 +220,7 @@ struct Eval {
   Bot::Impl& bot;
   Session& session;
   Reply& reply;
-  std::chrono::steady_clock::time_point deadline;  // Limits::reply_ms from the start
+  std::chrono::steady_clock::time_point deadline{};  // Limits::reply_ms on; {}: not started
   int srai_count = 0;
   size_t eval_steps = 0;   // template elements evaluated (Limits::eval_steps)
   size_t match_steps = 0;  // graph steps of all matches (Limits::reply_match_steps)
