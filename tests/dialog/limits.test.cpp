@@ -56,9 +56,13 @@ TEST_CASE("limits: nested loops stop at the reply's template steps") {
 }
 
 TEST_CASE("limits: srai that doubles its argument stops within the reply's budget") {
-  TestBot b(cat("DOUBLE *", "<srai>DOUBLE <star/> <star/></srai>") +
-            cat("TWICE *", "<srai>TWICE <star/> <star/></srai><srai>TWICE <star/> <star/></srai>") +
-            cat("HI", "hello"));
+  Options o;
+  o.limits.reply_ms = 60000;  // the matching budget, not the clock, is what this test shows
+  TestBot b(
+      cat("DOUBLE *", "<srai>DOUBLE <star/> <star/></srai>") +
+          cat("TWICE *", "<srai>TWICE <star/> <star/></srai><srai>TWICE <star/> <star/></srai>") +
+          cat("HI", "hello"),
+      {}, o);
   // Before the bounds: each level doubled the text until one match ran out of steps, and the
   // branching form took 20-40 s of 512 srai over 200,000-step matches.
   const Reply r = b.bot.respond(b.session, "double a b c d");
@@ -78,6 +82,19 @@ TEST_CASE("limits: a reply past its wall-clock budget stops with a notice") {
             {}, o);
   const Reply r = b.bot.respond(b.session, "go");
   CHECK(noticed(r, "ms; stopped (limit)"));
+}
+
+TEST_CASE("limits: templates nested through srai stop at the evaluation depth") {
+  std::string open, close;
+  for (int i = 0; i < 62; ++i) {
+    open += "<sentence>";
+    close += "</sentence>";
+  }
+  TestBot b(cat("X", open + "<srai>X</srai>" + close) + cat("HI", "hello"));
+  CHECK(b.report.problems.empty());  // each template is within the load's depth
+  const Reply r = b.bot.respond(b.session, "x");
+  CHECK(noticed(r, "nested deeper than 512"));
+  CHECK(b.say("hi") == "hello");
 }
 
 TEST_CASE("limits: successor and predecessor of any integer, no overflow") {

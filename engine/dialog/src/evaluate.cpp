@@ -475,6 +475,21 @@ std::string eval(const TNode& n, Eval& ev, Ctx& c) {
   Bot::Impl& bot = ev.bot;
   Session& s = ev.session;
   if (!budgetLeft(ev)) return "";
+  // Templates nest at most Limits::template_depth, but <srai> stacks them: bound the whole
+  // recursion, so even a sanitizer's larger frames fit the stack.
+  if (ev.nesting >= bot.options.limits.eval_depth) {
+    ev.stopped = true;
+    notice(ev, "templates nested deeper than " + std::to_string(bot.options.limits.eval_depth) +
+                   " through <srai>; stopped (limit)");
+    return "";
+  }
+  struct Nested {
+    int& n;
+    explicit Nested(int& count) : n(++count) {}
+    ~Nested() { --n; }
+    Nested(const Nested&) = delete;
+    Nested& operator=(const Nested&) = delete;
+  } nested(ev.nesting);
   switch (n.tag) {
     case Tag::text:
       return n.text;

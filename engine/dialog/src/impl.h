@@ -223,6 +223,7 @@ struct Eval {
   std::chrono::steady_clock::time_point deadline{};  // Limits::reply_ms on; {}: not started
   int srai_count = 0;
   size_t eval_steps = 0;   // template elements evaluated (Limits::eval_steps)
+  int nesting = 0;         // elements being evaluated, one inside the other (Limits::eval_depth)
   size_t match_steps = 0;  // graph steps of all matches (Limits::reply_match_steps)
   bool stopped = false;    // a limit of the whole reply was hit: nothing more is evaluated
   // The previous reply's last sentence as words, read once for the whole reply (<that>).

@@ -31,6 +31,7 @@ struct Limits {
   size_t reply_match_steps = 2000000;  // graph steps of all its matches
   size_t eval_steps = 200000;          // template elements evaluated
   int reply_ms = 1000;                 // wall-clock milliseconds
+  int eval_depth = 512;        // elements nested while evaluating, through every <srai> (the stack)
   size_t value_bytes = 65536;  // any text built answering: a variable, a star, an <srai>, a reply
   size_t predicates = 1000;    // predicates one session may hold; new ones past it are not set
   size_t learned_per_session = 500;  // categories one session may <learn>; the oldest is dropped
