@@ -61,14 +61,13 @@ std::string readBotFile(const std::string& path, size_t cap, std::string& out) {
   return "";
 }
 
-// Whether `p` (a path found under `root`, both absolute or both relative) is a regular file
-// whose real location is inside `root`: a symlink to a file elsewhere (/etc/passwd) is not.
-std::string insideFolder(const fs::path& p, const fs::path& root) {
+// Why a symlink found in a bot folder may not be read, or "": its target must be a regular file
+// inside the folder (`real_root`, canonical), so a planted link cannot read /etc/passwd.
+// Entries that are not symlinks are inside already: the walk does not follow linked folders.
+std::string linkRefused(const fs::path& p, const fs::path& real_root) {
   std::error_code ec;
   const fs::path real = fs::canonical(p, ec);
-  if (ec) return "cannot be resolved; skipped";
-  const fs::path real_root = fs::canonical(root, ec);
-  if (ec) return "cannot be resolved; skipped";
+  if (ec) return "is a symlink that cannot be resolved; skipped";
   auto r = real_root.begin();
   auto q = real.begin();
   for (; r != real_root.end(); ++r, ++q) {
@@ -450,6 +449,7 @@ LoadReport Bot::load(const std::string& path) {
     return report;
   }
   std::vector<std::string> aiml, side;
+  const fs::path real_root = fs::canonical(path, ec);
   size_t bytes = 0, aiml_bytes = 0;
   size_t seen = 0;
   for (auto it = fs::recursive_directory_iterator(
@@ -467,11 +467,16 @@ LoadReport Bot::load(const std::string& path) {
     const bool is_side = ext == ".set" || ext == ".map" || ext == ".substitution" ||
                          ext == ".properties" || ext == ".pdefaults" || ext == ".txt";
     if (!is_aiml && !is_side) continue;
-    if (it->is_directory(ec)) continue;
     const std::string file = it->path().string();
-    // Only regular files inside the folder: a symlink planted in it must not read /etc/passwd.
-    if (std::string why = insideFolder(it->path(), path); !why.empty()) {
-      report.problems.push_back({file, 0, why});
+    if (it->is_symlink(ec)) {
+      if (std::string why = linkRefused(it->path(), real_root); !why.empty()) {
+        report.problems.push_back({file, 0, why});
+        continue;
+      }
+    } else if (it->is_directory(ec)) {
+      continue;
+    } else if (!it->is_regular_file(ec)) {
+      report.problems.push_back({file, 0, "is not a regular file; skipped"});
       continue;
     }
     const size_t size = static_cast<size_t>(fs::file_size(it->path(), ec));
