@@ -16,6 +16,8 @@ add_executable(toon_tests
   face/alloc.test.cpp
   dialog/bot.test.cpp
   dialog/bots.test.cpp
+  dialog/learn.test.cpp
+  dialog/limits.test.cpp
   dialog/responder.test.cpp
   anim/animation.test.cpp
   anim/layers.test.cpp

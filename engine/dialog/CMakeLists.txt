@@ -4,10 +4,11 @@ toon_require("pugixml" "libpugixml-dev" pugixml_FOUND)
 toon_module(dialog SOURCES
   src/aiml_responder.cpp
   src/bot.cpp
+  src/date_time.cpp
   src/evaluate.cpp
   src/graph.cpp
   src/side_files.cpp
   src/substitution.cpp
   src/template_tree.cpp
   src/text.cpp
-  PRIVATE_DEPS pugixml::pugixml)
+  PRIVATE_DEPS pugixml::pugixml toon::fap)

@@ -3,56 +3,18 @@
 #include "toon/dialog/bot.h"
 
 #include <doctest/doctest.h>
-#include <unistd.h>
 
+#include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <set>
 
+#include "test_bot.h"
+
 using namespace toon::dialog;
+using namespace toon::dialog::testing;
 namespace fs = std::filesystem;
-
-namespace {
-
-// A bot made of the given categories (and side files), in a fresh folder.
-struct TestBot {
-  fs::path dir;
-  Bot bot;
-  Session session;
-  LoadReport report;
-
-  explicit TestBot(const std::string& categories,
-                   std::initializer_list<std::pair<std::string, std::string>> files = {},
-                   Options options = {})
-      : bot([&] {
-          options.seed = options.seed == 0 ? 7 : options.seed;
-          options.now = options.now.value_or(1767225600);  // 2026-01-01 00:00 UTC
-          return options;
-        }()) {
-    static int counter = 0;
-    dir = fs::temp_directory_path() /
-          ("toonface-aiml-" + std::to_string(getpid()) + "-" + std::to_string(counter++));
-    fs::create_directories(dir);
-    for (const auto& [name, content] : files) {
-      fs::create_directories((dir / name).parent_path());
-      std::ofstream(dir / name) << content;
-    }
-    std::ofstream(dir / "test.aiml")
-        << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<aiml version=\"2.0\">\n"
-        << categories << "\n</aiml>\n";
-    report = bot.load(dir.string());
-  }
-  ~TestBot() { fs::remove_all(dir); }
-  std::string say(const std::string& input) { return bot.respond(session, input).text; }
-};
-
-std::string cat(const std::string& pattern, const std::string& tmpl, const std::string& that = "") {
-  return "<category><pattern>" + pattern + "</pattern>" +
-         (that.empty() ? "" : "<that>" + that + "</that>") + "<template>" + tmpl +
-         "</template></category>\n";
-}
-
-}  // namespace
 
 TEST_CASE("match: exact words, case and punctuation aside") {
   TestBot b(cat("HELLO THERE", "hi"));
@@ -269,7 +231,7 @@ TEST_CASE("template: input, request, response and that give the history") {
   TestBot b(
       cat("A", "first. second") +
       cat("B *",
-          "<input index=\"2\"/>|<request index=\"2\"/>|<response/>|<that/>|<that index=\"1,2\"/>"));
+          "<input index=\"2\"/>|<request index=\"1\"/>|<response/>|<that/>|<that index=\"1,2\"/>"));
   b.say("a");
   CHECK(b.say("b x. ") == "a|a|first. second|second|first");
 }
@@ -394,4 +356,136 @@ TEST_CASE("template: learn with wildcards and punctuation in the learned pattern
                 "<template><star/> does</template></category></learn>ok"));
   CHECK(b.say("remember cheese") == "ok");
   CHECK(b.say("who likes tasty cheese") == "tasty does");
+}
+
+TEST_CASE("template: gender, person and person2 swap indented content as the one-line form") {
+  // The substitutions' rules are written with single spaces (" he "); the content's newlines
+  // and indentation must not hide the words from them.
+  TestBot b(cat("G *",
+                "<gender>\n  <star/>\n</gender>|<person>\n  <star/>\n</person>|"
+                "<person2>\n\t<star/> \n</person2>|<gender><star/></gender>"),
+            {{"substitutions/gender.substitution", R"([[" he ", " she "]])"},
+             {"substitutions/person.substitution", R"([[" he ", " you "]])"},
+             {"substitutions/person2.substitution", R"([[" he ", " him "]])"}});
+  CHECK(b.say("g he") == "she|you|him|she");
+}
+
+TEST_CASE("template: condition values are patterns (AIML 1.0.1), in every form") {
+  TestBot b(
+      cat("T *", "<think><set name=\"t\"><star/></set></think>") +
+      cat("ATTR", "<condition name=\"t\" value=\"MATCH *\">yes</condition>") +
+      cat("LI", "<condition name=\"t\"><li value=\"MATCH *\">yes</li><li>no</li></condition>") +
+      cat("EACH", "<condition><li name=\"t\" value=\"* THIS\">ends</li><li>no</li></condition>") +
+      cat("HASH", "<condition name=\"t\" value=\"match # this\">hash</condition>") +
+      cat("UNDER", "<condition name=\"t\" value=\"_ this\">under</condition>"));
+  b.say("t match this");
+  CHECK(b.say("attr") == "yes");
+  CHECK(b.say("li") == "yes");
+  CHECK(b.say("each") == "ends");
+  CHECK(b.say("hash") == "hash");
+  CHECK(b.say("under") == "under");
+  b.say("t Match, this!");  // case and punctuation aside, as in patterns
+  CHECK(b.say("attr") == "yes");
+  b.say("t match");
+  CHECK(b.say("attr") == "");  // * needs a word
+  CHECK(b.say("li") == "no");
+  CHECK(b.say("hash") == "");
+  b.say("t other thing");
+  CHECK(b.say("each") == "no");
+  CHECK(b.say("under") == "");
+}
+
+namespace {
+
+// TZ=UTC for the duration of a test, so dates read the same on any machine.
+struct Utc {
+  Utc() {
+    setenv("TZ", "UTC", 1);
+    tzset();
+  }
+};
+
+}  // namespace
+
+TEST_CASE("template: jformat letters are runs, one field each (Java SimpleDateFormat)") {
+  Utc utc;
+  Options o;
+  o.now = 1797336000;  // Tuesday 2026-12-15 12:00 UTC
+  TestBot b(cat("D",
+                "<date jformat=\"MMMMMMMMM dd yyyy\"/>|<date jformat=\"MMM d, yy\"/>|"
+                "<date jformat=\"EEEE EEE HH:mm:ss a hh\"/>|<date jformat=\"M/d/yyyy\"/>|"
+                "<date jformat=\"h 'o''clock' 'at' yyyy\"/>"),
+            {}, o);
+  CHECK(b.say("d") ==
+        "December 15 2026|Dec 15, 26|Tuesday Tue 12:00:00 PM 12|12/15/2026|12 o'clock at 2026");
+}
+
+TEST_CASE("template: interval reads with format or jformat, whichever can, preferring format") {
+  Utc utc;
+  TestBot b(
+      // A jformat strptime cannot read (milliseconds), beside a format that works.
+      cat("UNREADABLE",
+          "<interval jformat=\"yyyy-MM-dd'T'HH:mm:ss.SSS\" format=\"%Y-%m-%d\"><from>2026-01-01"
+          "</from><to>2026-01-31</to></interval>") +
+      // Only a jformat, with month names.
+      cat("JAVA",
+          "<interval jformat=\"MMMM d, yyyy\"><from>January 1, 2026</from><to>March 1, 2026</to>"
+          "</interval>") +
+      // Both read it, differently: format wins, as it does in <date>.
+      cat("BOTH",
+          "<interval format=\"%d/%m/%Y\" jformat=\"MM/dd/yyyy\"><from>02/03/2026</from>"
+          "<to>03/03/2026</to></interval>|<date format=\"%Y\" jformat=\"yy\"/>"));
+  CHECK(b.say("unreadable") == "30");
+  CHECK(b.say("java") == "59");
+  CHECK(b.say("both") == "1|2026");
+}
+
+TEST_CASE("template: interval counts calendar months and years") {
+  auto interval = [](const std::string& style, const std::string& from, const std::string& to) {
+    return "<interval format=\"%Y-%m-%d\" style=\"" + style + "\"><from>" + from + "</from><to>" +
+           to + "</to></interval>";
+  };
+  TestBot b(cat("I", interval("months", "2023-01-01", "2023-07-01") + "|" +
+                         interval("years", "2020-03-01", "2021-03-01") + "|" +
+                         interval("months", "2023-07-01", "2023-02-15") + "|" +
+                         interval("months", "2023-01-31", "2023-02-28") + "|" +
+                         interval("years", "2020-02-29", "2024-02-28") + "|" +
+                         interval("years", "2024-02-29", "2020-02-29") + "|" +
+                         interval("days", "2023-03-01", "2023-04-01") + "|" +
+                         interval("weeks", "2023-04-01", "2023-03-01")));
+  CHECK(b.say("i") == "6|1|-4|0|3|-4|31|-4");
+}
+
+TEST_CASE("load: <set name> patterns, the number set and Unicode spaces match") {
+  TestBot b(cat("I AM <set name=\"number\"/> YEARS OLD", "<star/> years") +
+            cat("HELLO\u00a0WORLD", "hi") + cat("WIDE\u3000SPACE\u200b", "wide"));
+  CHECK(b.report.problems.empty());
+  CHECK(b.say("I am 7 years old") == "7 years");
+  CHECK(b.say("hello world") == "hi");
+  CHECK(b.say("hello\u00a0world") == "hi");
+  CHECK(b.say("wide space") == "wide");
+}
+
+TEST_CASE("load: a pattern that can never match is a problem at file:line") {
+  TestBot b(cat("OK", "fine") + cat("I LIKE <set>nosuchset</set>", "x") +
+            "<category><pattern>A <set></set></pattern><template>y</template></category>\n");
+  REQUIRE(b.report.problems.size() == 2);
+  CHECK(b.report.problems[0].text().find("test.aiml:4") != std::string::npos);
+  CHECK(b.report.problems[0].text().find("nosuchset") != std::string::npos);
+  CHECK(b.report.problems[1].text().find("test.aiml:5") != std::string::npos);
+  CHECK(b.say("ok") == "fine");
+}
+
+TEST_CASE("template: request and response count back from the previous one, as Program AB") {
+  // Program AB adds the request and the response to their histories after answering, so index 1
+  // is the previous request; <that/> is the previous reply's last sentence without the '.', '!'
+  // or '?' that split it (PreProcessor.sentenceSplit), other punctuation kept.
+  TestBot b(cat("A", "First, yes. Second, no!") +
+            cat("B *",
+                "<request/>|<request index=\"2\"/>|<response/>|<response index=\"2\"/>|<that/>|"
+                "<input/>") +
+            cat("C", "<request/>|<request index=\"2\"/>|<response index=\"2\"/>"));
+  b.say("a");
+  CHECK(b.say("b x") == "a||First, yes. Second, no!||Second, no|b x");
+  CHECK(b.say("c") == "b x|a|First, yes. Second, no!");
 }

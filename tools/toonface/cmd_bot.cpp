@@ -14,9 +14,12 @@ namespace {
 
 constexpr std::string_view kHelp =
     "usage:\n"
-    "  toonface bot [--bot DIR] [--seed N]   chat on stdin/stdout: one reply line per input line;\n"
+    "  toonface bot [--bot DIR] [--seed N] [--learnf DIR]\n"
+    "                                        chat on stdin/stdout: one reply line per input line;\n"
     "                                        the mood, when a reply has one, as [mood: joy 0.8]\n"
-    "                                        on stderr (the bundled bot when no --bot)\n"
+    "                                        on stderr (the bundled bot when no --bot); <learnf>\n"
+    "                                        keeps what it learns in DIR/learnf.aiml (else it is\n"
+    "                                        refused), loaded again at the next start\n"
     "  toonface bot --check DIR|FILE...       load bots and report files, categories, duplicate\n"
     "                                        paths, errors and warnings (file:line); exit 1 on\n"
     "                                        errors (a file lost), 0 on warnings alone (a\n"
@@ -74,6 +77,7 @@ int run(Args& args) {
   const bool checking = args.flag("--check");
   const bool verbose = args.flag("--duplicates");
   const std::optional<std::string> dir = args.option("--bot");
+  const std::optional<std::string> learnf = args.option("--learnf");
   const std::optional<int64_t> seed = args.integer("--seed", 0, UINT32_MAX, 0);
   std::vector<std::string> rest = args.rest();
   if (!args.finish() || !seed) return 2;
@@ -85,6 +89,7 @@ int run(Args& args) {
   if (!rest.empty()) return usageError(args, "unexpected " + rest[0] + " (see --help)");
   dialog::Options options;
   options.seed = static_cast<uint32_t>(*seed);
+  options.learnf_folder = learnf.value_or("");
   dialog::Bot bot(options);
   const std::string path = dir.value_or(bundledBotPath());
   const dialog::LoadReport r = bot.load(path);

@@ -14,15 +14,16 @@ namespace {
 
 constexpr std::string_view kHelp =
     "usage:\n"
-    "  toonface chat [--face F] [--bot DIR] [--voice V] [--log FILE] [--headless] [--out DIR]\n"
-    "                [--size WxH] [--fps N] [--null-audio] [--seed N]\n"
+    "  toonface chat [--face F] [--bot DIR] [--learnf DIR] [--voice V] [--log FILE] [--headless]\n"
+    "                [--out DIR] [--size WxH] [--fps N] [--null-audio] [--seed N]\n"
     "      talk with the face (pip) and the bundled bot (Toony): type a line, the bot answers,\n"
     "      the face says it with lip-sync and the bot's mood, and idles between turns.\n"
     "      In a window with sound where there is a display (Esc or 'quit' ends). Headless (no\n"
     "      display, or --headless): lines from stdin, replies to stdout, each turn written as a\n"
     "      lip-synced video with sound into DIR (./toonface-out; PNG frames and a WAV where "
     "ffmpeg\n"
-    "      is missing), its path printed. --log appends the conversation to FILE.\n";
+    "      is missing), its path printed. --log appends the conversation to FILE. --learnf: where\n"
+    "      <learnf> keeps what the bot learns (DIR/learnf.aiml; without it <learnf> is refused).\n";
 
 int run(Args& args) {
   if (args.wantsHelp()) {
@@ -34,6 +35,7 @@ int run(Args& args) {
   o.face = scene_args.face;
   o.sets = scene_args.sets;
   o.bot = args.option("--bot").value_or(bundledBotPath());
+  o.learnf = args.option("--learnf").value_or("");
   o.voice.voice = args.option("--voice").value_or("en-us");
   o.log = args.option("--log").value_or("");
   o.out_dir = args.option("--out").value_or("toonface-out");

@@ -107,6 +107,7 @@ fap::Result<std::unique_ptr<Conversation>> Conversation::open(const ChatOptions&
   c->scene_ = std::move(scene.value());
   dialog::Options bot_options;
   bot_options.seed = options.seed;
+  bot_options.learnf_folder = options.learnf;
   dialog::Bot bot(bot_options);
   const dialog::LoadReport report = bot.load(options.bot);
   for (const dialog::LoadProblem& p : report.problems)

@@ -4,10 +4,15 @@
 
 #include <pugixml.hpp>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <algorithm>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
+#include <sstream>
 
 #include "impl.h"
 #include "side_files.h"
@@ -22,11 +27,54 @@ std::string LoadProblem::text() const {
 
 namespace {
 
-bool readFile(const std::string& path, std::string& out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  out.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  return true;
+// Reads a bot file into `out`: a regular file of at most `cap` bytes. Returns "" or why not.
+// The size is checked before any memory is taken, so a huge or sparse file costs nothing.
+std::string readBotFile(const std::string& path, size_t cap, std::string& out) {
+  // O_NONBLOCK: a FIFO planted in a bot folder must not block the open; it is refused below.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return std::string("cannot be read: ") + std::strerror(errno);
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    return "is not a regular file; skipped";
+  }
+  if (static_cast<uint64_t>(st.st_size) > cap) {
+    ::close(fd);
+    return "is " + std::to_string(st.st_size) + " bytes, over the limit of " + std::to_string(cap) +
+           " for one bot file; skipped";
+  }
+  out.resize(static_cast<size_t>(st.st_size));
+  size_t done = 0;
+  while (done < out.size()) {
+    const ssize_t n = ::read(fd, out.data() + done, out.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const std::string why = std::string("cannot be read: ") + std::strerror(errno);
+      ::close(fd);
+      return why;
+    }
+    if (n == 0) break;  // shrank while read
+    done += static_cast<size_t>(n);
+  }
+  out.resize(done);
+  ::close(fd);
+  return "";
+}
+
+// Why a symlink found in a bot folder may not be read, or "": its target must be a regular file
+// inside the folder (`real_root`, canonical), so a planted link cannot read /etc/passwd.
+// Entries that are not symlinks are inside already: the walk does not follow linked folders.
+std::string linkRefused(const fs::path& p, const fs::path& real_root) {
+  std::error_code ec;
+  const fs::path real = fs::canonical(p, ec);
+  if (ec) return "is a symlink that cannot be resolved; skipped";
+  auto r = real_root.begin();
+  auto q = real.begin();
+  for (; r != real_root.end(); ++r, ++q) {
+    if (q == real.end() || *q != *r) return "points outside the bot's folder; refused";
+  }
+  if (!fs::is_regular_file(real, ec)) return "is not a regular file; skipped";
+  return "";
 }
 
 // Line numbers of increasing offsets, counted on from the last one asked.
@@ -48,6 +96,16 @@ struct LineCounter {
   }
 };
 
+// Whether `p` is FOLDER/learnf.aiml, the file <learnf> writes.
+bool isLearnf(const fs::path& p, const std::string& learnf_folder) {
+  if (learnf_folder.empty() || p.filename() != "learnf.aiml") return false;
+  std::error_code ec;
+  return fs::equivalent(p, fs::path(learnf_folder) / "learnf.aiml", ec);
+}
+
+// Entries (files and folders) one folder load looks at.
+constexpr size_t kMaxFolderEntries = 100000;
+
 int lineOf(const std::string& text, ptrdiff_t offset) {
   if (offset < 0) return 0;
   const auto end = text.begin() + std::min<ptrdiff_t>(offset, static_cast<ptrdiff_t>(text.size()));
@@ -63,9 +121,20 @@ std::string stem(const fs::path& p) {
 std::string Bot::Impl::fitWords(std::string_view s) const {
   std::string out;
   out.reserve(s.size());
-  for (char ch : s) {
+  for (size_t i = 0; i < s.size(); ++i) {
+    const char ch = s[i];
     const auto c = static_cast<unsigned char>(ch);
-    if (c >= 0x80 || (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z')) {
+    if (c >= 0x80) {
+      // Unicode spaces (a no-break space pasted into a pattern or typed) split words as ' '
+      // does; invisible joiners vanish: patterns and input then fit the same way.
+      bool blank = false;
+      if (const size_t len = text::unicodeSpace(s, i, blank); len > 0) {
+        if (blank) out += ' ';
+        i += len - 1;
+        continue;
+      }
+      out += ch;
+    } else if ((c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z')) {
       out += ch;
     } else if (ch != '\'') {
       out += ' ';
@@ -121,8 +190,8 @@ void Bot::Impl::loadSideFile(const std::string& path, LoadReport& report) {
   const std::string name = stem(p);
   const std::string folder = text::lower(p.parent_path().filename().string());
   std::string data;
-  if (!readFile(path, data)) {
-    report.problems.push_back({path, 0, "cannot be read"});
+  if (std::string why = readBotFile(path, options.limits.file_bytes, data); !why.empty()) {
+    report.problems.push_back({path, 0, why});
     return;
   }
   Rows rows;
@@ -213,7 +282,9 @@ std::vector<std::string> patternOf(const pugi::xml_node& el, const Bot::Impl& bo
     } else if (c.type() == pugi::node_element) {
       const std::string_view name = localName(c.name());
       if (name == "set") {
-        s += " <set>" + text::lower(text::collapse(c.text().get())) + " ";
+        // <set>name</set> (AIML 2.0) or <set name="name"/> (program-y).
+        const pugi::xml_attribute named = c.attribute("name");
+        s += " <set>" + text::lower(text::collapse(named ? named.value() : c.text().get())) + " ";
       } else if (name == "bot") {
         auto it = bot.properties.find(text::lower(c.attribute("name").value()));
         s += " " +
@@ -230,11 +301,36 @@ std::vector<std::string> patternOf(const pugi::xml_node& el, const Bot::Impl& bo
 
 void Bot::Impl::loadAiml(const std::string& path, LoadReport& report) {
   std::string data;
-  if (!readFile(path, data)) {
-    report.problems.push_back({path, 0, "cannot be read"});
+  if (std::string why = readBotFile(path, options.limits.file_bytes, data); !why.empty()) {
+    report.problems.push_back({path, 0, why});
     return;
   }
   loadAimlText(data, path, report);
+}
+
+void Bot::Impl::loadLearnf(LoadReport& report) {
+  if (options.learnf_folder.empty() || learnf_loaded) return;
+  learnf_loaded = true;
+  const std::string path = options.learnf_folder + "/learnf.aiml";
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return;
+  std::string data;
+  if (std::string why = readBotFile(path, options.limits.file_bytes, data); !why.empty()) {
+    report.problems.push_back({path, 0, why});
+    return;
+  }
+  loadAimlText(data, path, report);
+  // Keep its categories as written, so the next <learnf> adds to them instead of replacing them.
+  pugi::xml_document doc;
+  if (!doc.load_buffer(data.data(), data.size(), pugi::parse_default | pugi::parse_ws_pcdata))
+    return;
+  for (pugi::xml_node cat = doc.document_element().child("category"); cat;
+       cat = cat.next_sibling("category")) {
+    std::ostringstream xml;
+    cat.print(xml, "", pugi::format_raw);
+    learnf_categories.push_back(xml.str());
+    learnf_bytes += learnf_categories.back().size() + 1;
+  }
 }
 
 void Bot::Impl::loadAimlText(const std::string& data, const std::string& path, LoadReport& report) {
@@ -279,7 +375,29 @@ void Bot::Impl::loadAimlText(const std::string& data, const std::string& path, L
           {path, line, "a <category> without <pattern> or <template>; skipped", true});
       return;
     }
-    const int replaced = addCategory(pattern, that, topic, templateTree(tmpl), path, line);
+    for (const auto* part : {&pattern, &that, &topic}) {
+      for (const std::string& t : *part) {
+        if (t.rfind("<set>", 0) != 0) continue;
+        const std::string set_name = t.substr(5);
+        if (set_name == "number" || sets.count(set_name) > 0) continue;
+        report.problems.push_back(
+            {path, line,
+             set_name.empty() ? "a <set> without a name in a pattern: the category can never match"
+                              : "the pattern names the set '" + set_name +
+                                    "', which is not loaded: the category can never match",
+             true});
+      }
+    }
+    std::optional<TNode> tree = templateTree(tmpl, options.limits.template_depth);
+    if (!tree) {
+      report.problems.push_back({path, line,
+                                 "a <template> nests elements deeper than " +
+                                     std::to_string(options.limits.template_depth) +
+                                     " (limit); category skipped",
+                                 true});
+      return;
+    }
+    const int replaced = addCategory(pattern, that, topic, std::move(*tree), path, line);
     if (replaced >= 0) {
       ++report.duplicates;
       report.duplicate_paths.push_back(categories[static_cast<size_t>(replaced)].path + " (" +
@@ -324,45 +442,81 @@ Bot& Bot::operator=(Bot&&) noexcept = default;
 LoadReport Bot::load(const std::string& path) {
   LoadReport report;
   std::error_code ec;
-  if (fs::is_regular_file(path, ec)) {
-    impl_->loadAiml(path, report);
-    return report;
-  }
   if (!fs::is_directory(path, ec)) {
-    report.problems.push_back({path, 0, "no such file or folder"});
+    if (fs::exists(path, ec)) {
+      impl_->loadAiml(path, report);  // refused there unless a regular file of a bounded size
+    } else {
+      report.problems.push_back({path, 0, "no such file or folder"});
+    }
     return report;
   }
   std::vector<std::string> aiml, side;
+  const fs::path real_root = fs::canonical(path, ec);
+  size_t bytes = 0, aiml_bytes = 0;
+  size_t seen = 0;
   for (auto it = fs::recursive_directory_iterator(
            path, fs::directory_options::skip_permission_denied, ec);
        it != fs::recursive_directory_iterator(); it.increment(ec)) {
     if (ec) break;
-    if (!it->is_regular_file(ec)) continue;
-    const std::string ext = text::lower(it->path().extension().string());
-    if (ext == ".aiml") {
-      aiml.push_back(it->path().string());
-    } else if (ext == ".set" || ext == ".map" || ext == ".substitution" || ext == ".properties" ||
-               ext == ".pdefaults" || ext == ".txt") {
-      side.push_back(it->path().string());
+    if (++seen > kMaxFolderEntries) {
+      report.problems.push_back({path, 0,
+                                 "holds more than " + std::to_string(kMaxFolderEntries) +
+                                     " entries (limit); the rest was not read"});
+      break;
     }
+    const std::string ext = text::lower(it->path().extension().string());
+    const bool is_aiml = ext == ".aiml";
+    const bool is_side = ext == ".set" || ext == ".map" || ext == ".substitution" ||
+                         ext == ".properties" || ext == ".pdefaults" || ext == ".txt";
+    if (!is_aiml && !is_side) continue;
+    const std::string file = it->path().string();
+    if (it->is_symlink(ec)) {
+      if (std::string why = linkRefused(it->path(), real_root); !why.empty()) {
+        report.problems.push_back({file, 0, why});
+        continue;
+      }
+    } else if (it->is_directory(ec)) {
+      continue;
+    } else if (!it->is_regular_file(ec)) {
+      report.problems.push_back({file, 0, "is not a regular file; skipped"});
+      continue;
+    }
+    const size_t size = static_cast<size_t>(fs::file_size(it->path(), ec));
+    if (ec) continue;
+    if (size > impl_->options.limits.file_bytes) {
+      report.problems.push_back({file, 0,
+                                 "is " + std::to_string(size) + " bytes, over the limit of " +
+                                     std::to_string(impl_->options.limits.file_bytes) +
+                                     " for one bot file; skipped"});
+      continue;
+    }
+    if (bytes + size > impl_->options.limits.bot_bytes) {
+      report.problems.push_back({file, 0,
+                                 "the bot's files pass " +
+                                     std::to_string(impl_->options.limits.bot_bytes) +
+                                     " bytes in all (limit); skipped"});
+      continue;
+    }
+    if (is_aiml && isLearnf(it->path(), impl_->options.learnf_folder)) continue;  // loaded last
+    bytes += size;
+    if (is_aiml) aiml_bytes += size;
+    (is_aiml ? aiml : side).push_back(file);
   }
   std::sort(aiml.begin(), aiml.end());
   std::sort(side.begin(), side.end());
-  // Room for the graph, from the AIML's size (ALICE: about 100 bytes a category).
-  size_t bytes = 0;
-  for (const std::string& f : aiml)
-    bytes += static_cast<size_t>(fs::file_size(f, ec));
-  impl_->edges.reserve(impl_->edges.size() + bytes / 25);
-  impl_->word_ids.reserve(impl_->word_ids.size() + bytes / 250);
-  impl_->nodes.reserve(impl_->nodes.size() + bytes / 25);
-  impl_->categories.reserve(impl_->categories.size() + bytes / 100);
-  impl_->templates.reserve(impl_->templates.size() + bytes / 100);
+  // Room for the graph, from the AIML's size (ALICE: about 100 bytes a category); the files'
+  // sizes are capped above, so this reserves a bounded amount.
+  impl_->edges.reserve(impl_->edges.size() + aiml_bytes / 25);
+  impl_->word_ids.reserve(impl_->word_ids.size() + aiml_bytes / 250);
+  impl_->nodes.reserve(impl_->nodes.size() + aiml_bytes / 25);
+  impl_->categories.reserve(impl_->categories.size() + aiml_bytes / 100);
   // Side files first: patterns read bot properties and sets.
   for (const std::string& f : side)
     impl_->loadSideFile(f, report);
   for (const std::string& f : aiml)
     impl_->loadAiml(f, report);
   if (aiml.empty()) report.problems.push_back({path, 0, "holds no .aiml files"});
+  impl_->loadLearnf(report);  // last: what the bot learned replaces what it was written with
   return report;
 }
 
@@ -375,7 +529,7 @@ LoadReport Bot::loadText(std::string_view aiml, const std::string& name) {
 Reply Bot::respond(Session& session, std::string_view input) {
   Impl& b = *impl_;
   Reply reply;
-  Eval ev{b, session, reply, 0, std::nullopt, std::nullopt};
+  Eval ev{b, session, reply};
   std::string in = text::sanitised(input);
   if (in.size() > b.options.limits.input_bytes) {
     in = std::string(text::cutUtf8(in, b.options.limits.input_bytes));
@@ -393,6 +547,7 @@ Reply Bot::respond(Session& session, std::string_view input) {
     if (session.inputs.size() > keep) session.inputs.pop_back();
     const std::string answer_text = text::collapse(answer(ev, fitted, 0));
     if (!answer_text.empty()) out += (out.empty() ? "" : " ") + answer_text;
+    if (out.size() > b.options.limits.reply_bytes || ev.stopped) break;  // cut below
   }
   reply.text = text::collapse(out);
   if (reply.text.size() > b.options.limits.reply_bytes) {
@@ -400,6 +555,7 @@ Reply Bot::respond(Session& session, std::string_view input) {
     reply.notices.push_back("reply longer than " + std::to_string(b.options.limits.reply_bytes) +
                             " bytes; cut (limit)");
   }
+  b.freeForgotten();
   session.responses.push_front(reply.text);
   session.reply_sentences.push_front(b.sentences(reply.text));
   if (session.responses.size() > keep) session.responses.pop_back();

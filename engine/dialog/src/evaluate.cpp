@@ -1,14 +1,16 @@
 // Template evaluation: every AIML 2.0 element the interpreter supports.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
-#include <fstream>
 
+#include "date_time.h"
 #include "impl.h"
 #include "text.h"
+#include "toon/fap/file_io.h"
 
 namespace toon::dialog {
 namespace {
@@ -21,11 +23,65 @@ struct Ctx {
 
 std::string eval(const TNode& n, Eval& ev, Ctx& c);
 
+// Text built while answering is cut at Limits::value_bytes, so no variable, star, <srai> or
+// reply doubles its way to gigabytes.
+void capped(std::string& s, Eval& ev) {
+  const size_t cap = ev.bot.options.limits.value_bytes;
+  if (s.size() <= cap) return;
+  s.resize(text::cutUtf8(s, cap).size());
+  notice(ev, "a text grew past " + std::to_string(cap) + " bytes; cut (limit)");
+}
+
 std::string evalAll(const std::vector<TNode>& nodes, Eval& ev, Ctx& c) {
   std::string out;
-  for (const TNode& n : nodes)
+  for (const TNode& n : nodes) {
     out += eval(n, ev, c);
+    if (out.size() > ev.bot.options.limits.value_bytes) {
+      capped(out, ev);
+      break;
+    }
+  }
   return out;
+}
+
+// Whether the reply has run past Limits::reply_ms; the first time, stops it with a notice. The
+// clock starts at the first call (after 256 template steps or at the first <srai>), so the
+// short replies that are most replies never read it.
+bool outOfTime(Eval& ev) {
+  const auto now = std::chrono::steady_clock::now();
+  if (ev.deadline == std::chrono::steady_clock::time_point{}) {
+    ev.deadline = now + std::chrono::milliseconds(ev.bot.options.limits.reply_ms);
+    return false;
+  }
+  if (now <= ev.deadline) return false;
+  ev.stopped = true;
+  notice(ev, "answering took more than " + std::to_string(ev.bot.options.limits.reply_ms) +
+                 " ms; stopped (limit)");
+  return true;
+}
+
+// Whether the reply may go on: false, with a notice, once it has used its steps or its time.
+bool budgetLeft(Eval& ev) {
+  if (ev.stopped) return false;
+  const Limits& limits = ev.bot.options.limits;
+  if (++ev.eval_steps > limits.eval_steps) {
+    ev.stopped = true;
+    notice(ev, "answering took more than " + std::to_string(limits.eval_steps) +
+                   " template steps; stopped (limit)");
+    return false;
+  }
+  return (ev.eval_steps & 255) != 0 || !outOfTime(ev);
+}
+
+// A non-negative integer attribute such as index="3": nullopt unless all digits; past size_t,
+// the largest size_t (out of any range it indexes).
+std::optional<size_t> count(std::string_view s) {
+  size_t v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (end != s.data() + s.size() || s.empty()) return std::nullopt;
+  if (ec == std::errc::result_out_of_range) return SIZE_MAX;
+  if (ec != std::errc()) return std::nullopt;
+  return v;
 }
 
 const Attr* findAttr(const TNode& n, std::string_view name) {
@@ -44,14 +100,9 @@ std::optional<std::string> attr(const TNode& n, std::string_view name, Eval& ev,
 int indexAttr(const TNode& n, Eval& ev, Ctx& c, int fallback = 1) {
   const std::optional<std::string> s = attr(n, "index", ev, c);
   if (!s) return fallback;
-  const int v = std::atoi(s->c_str());
-  return v >= 1 ? v : fallback;
-}
-
-void notice(Eval& ev, const std::string& what) {
-  if (std::find(ev.reply.notices.begin(), ev.reply.notices.end(), what) == ev.reply.notices.end()) {
-    ev.reply.notices.push_back(what);
-  }
+  const std::optional<size_t> v = count(text::collapse(*s));
+  if (!v || *v < 1) return fallback;
+  return static_cast<int>(std::min<size_t>(*v, 1000000));  // past any history: ""
 }
 
 std::string defaultOf(const Bot::Impl& bot, const char* property) {
@@ -68,10 +119,40 @@ std::string predicate(Eval& ev, const std::string& name) {
   return defaultOf(ev.bot, "default-get");
 }
 
-// A condition's value: "*" means bound; else the same words, case aside.
-bool conditionHolds(const std::string& actual, bool bound, const std::string& value) {
-  if (text::collapse(value) == "*") return bound;
-  return text::upper(text::collapse(actual)) == text::upper(text::collapse(value));
+// Whether `words` fit `pattern` (AIML 1.0.1's simple pattern expression): words, case and
+// punctuation aside; * and _ stand for one or more words, # and ^ for zero or more.
+// Dynamic programming over (pattern token, word): O(tokens × words), no backtracking.
+bool patternFits(const std::vector<std::string>& pattern, const std::vector<std::string>& words) {
+  std::vector<char> fit(words.size() + 1, 0), next(words.size() + 1, 0);
+  fit[0] = 1;  // no tokens fit no words
+  for (const std::string& t : pattern) {
+    const bool wild = t == "*" || t == "_" || t == "#" || t == "^";
+    const bool empty_ok = t == "#" || t == "^";
+    std::fill(next.begin(), next.end(), 0);
+    bool reach = false;  // some j' < j (or ≤ j for #, ^) with fit[j']
+    for (size_t j = 0; j <= words.size(); ++j) {
+      if (wild) {
+        if (empty_ok && fit[j]) reach = true;
+        next[j] = reach ? 1 : 0;
+        if (!empty_ok && fit[j]) reach = true;
+      } else if (j > 0 && fit[j - 1] && words[j - 1] == t) {
+        next[j] = 1;
+      }
+    }
+    fit.swap(next);
+  }
+  return fit[words.size()] != 0;
+}
+
+// A condition's value: "*" alone means bound; else a pattern the value must fit.
+bool conditionHolds(const Bot::Impl& bot, const std::string& actual, bool bound,
+                    const std::string& value) {
+  const std::string v = text::collapse(value);
+  if (v == "*") return bound;
+  if (v.find_first_of("*_#^") == std::string::npos)  // the common case: plain words
+    return text::upper(text::collapse(actual)) == text::upper(v) ||
+           text::upper(bot.fitWords(actual)) == text::upper(bot.fitWords(v));
+  return patternFits(bot.patternTokens(v), text::words(text::upper(bot.fitWords(actual))));
 }
 
 struct Binding {
@@ -106,8 +187,9 @@ std::string condition(const TNode& n, Eval& ev, Ctx& c) {
   // Form 1: name and value on the element.
   if (named && findAttr(n, "value") != nullptr) {
     const Binding b = lookup(n, ev, c);
-    return conditionHolds(b.value, b.bound, *attr(n, "value", ev, c)) ? evalAll(n.children, ev, c)
-                                                                      : "";
+    return conditionHolds(ev.bot, b.value, b.bound, *attr(n, "value", ev, c))
+               ? evalAll(n.children, ev, c)
+               : "";
   }
   // Forms 2 and 3: the first <li> that holds; <loop/> in it evaluates the condition again.
   std::string out;
@@ -126,14 +208,15 @@ std::string condition(const TNode& n, Eval& ev, Ctx& c) {
         break;
       }
       const Binding b = li_named ? lookup(li, ev, c) : (named ? lookup(n, ev, c) : Binding{});
-      if ((li_named || named) && conditionHolds(b.value, b.bound, *value)) {
+      if ((li_named || named) && conditionHolds(ev.bot, b.value, b.bound, *value)) {
         chosen = &li;
         break;
       }
     }
     if (chosen == nullptr) return out;
     out += evalAll(chosen->children, ev, c);
-    if (!hasLoop(*chosen)) return out;
+    capped(out, ev);
+    if (!hasLoop(*chosen) || ev.stopped) return out;
   }
 }
 
@@ -143,48 +226,50 @@ std::string starOf(const std::vector<std::string>& stars, int index) {
              : "";
 }
 
-// Content, or <star/> where the element is empty (person, person2, gender, sr).
+// Content, or <star/> where the element is empty (person, person2, gender, sr), with its blanks
+// collapsed: the substitutions' rules (" he ") are written for single spaces, and an indented
+// <gender>\n  <star/>\n</gender> must swap the same words as the one-line form.
 std::string contentOrStar(const TNode& n, Eval& ev, Ctx& c) {
   if (n.children.empty()) return starOf(c.m.stars, 1);
-  return evalAll(n.children, ev, c);
-}
-
-// A strftime format, from a Java SimpleDateFormat one where `java` (its common letters).
-std::string strftimeFormat(std::string format, bool java) {
-  if (java) {
-    static const std::pair<const char*, const char*> kJava[] = {
-        {"yyyy", "%Y"}, {"yy", "%y"}, {"MMMM", "%B"}, {"MMM", "%b"}, {"MM", "%m"},
-        {"dd", "%d"},   {"d", "%e"},  {"EEEE", "%A"}, {"EEE", "%a"}, {"HH", "%H"},
-        {"hh", "%I"},   {"mm", "%M"}, {"ss", "%S"},   {"a", "%p"}};
-    std::string out;
-    for (size_t i = 0; i < format.size();) {
-      bool done = false;
-      for (auto [j, c] : kJava) {
-        if (format.compare(i, std::strlen(j), j) == 0) {
-          out += c;
-          i += std::strlen(j);
-          done = true;
-          break;
-        }
-      }
-      if (!done) out += format[i++];
-    }
-    format = out;
-  }
-  return format;
+  return text::collapse(evalAll(n.children, ev, c));
 }
 
 std::string formatTime(std::time_t t, const std::string& format, bool java) {
-  const std::string f = strftimeFormat(format, java);
   std::tm tm{};
   localtime_r(&t, &tm);
+  if (java) return javaDate(tm, format);
   char buf[256];
   // The format comes from the AIML author by design; strftime only formats, it reads no arguments.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wformat-nonliteral"
-  const size_t n = std::strftime(buf, sizeof buf, f.c_str(), &tm);
+  const size_t n = std::strftime(buf, sizeof buf, format.c_str(), &tm);
 #pragma GCC diagnostic pop
   return std::string(buf, n);
+}
+
+// <interval>: from and to read with `format` (strftime) or else `jformat` (Java), whichever
+// reads both — the same preference as <date> — then counted by the calendar.
+std::string interval(const TNode& n, Eval& ev, Ctx& c) {
+  std::vector<std::string> formats;
+  const std::optional<std::string> format = attr(n, "format", ev, c);
+  const std::optional<std::string> jformat = attr(n, "jformat", ev, c);
+  if (format) formats.push_back(*format);
+  if (jformat) {
+    if (std::optional<std::string> f = strptimeFormat(*jformat)) formats.push_back(*f);
+  }
+  if (!format && !jformat) formats.emplace_back("%B %d, %Y");
+  const std::string from = text::collapse(attr(n, "from", ev, c).value_or(""));
+  const std::string to = text::collapse(attr(n, "to", ev, c).value_or(""));
+  for (const std::string& f : formats) {
+    const std::optional<std::tm> a = parsedTime(from, f);
+    const std::optional<std::tm> b = parsedTime(to, f);
+    if (a && b) {
+      const std::string style =
+          text::lower(text::collapse(attr(n, "style", ev, c).value_or("days")));
+      return std::to_string(calendarInterval(*a, *b, style));
+    }
+  }
+  return "unknown";
 }
 
 std::string plural(const std::string& w) {
@@ -213,14 +298,45 @@ std::string singular(const std::string& w) {
   return w;
 }
 
+// The digits of a non-negative decimal plus or minus one, on the digits themselves: any length,
+// no overflow. `digits` has no sign and no leading zeros (but "0").
+std::string stepDigits(std::string digits, bool up) {
+  size_t i = digits.size();
+  if (up) {
+    while (i > 0 && digits[i - 1] == '9')
+      digits[--i] = '0';
+    if (i == 0) return "1" + digits;
+    ++digits[i - 1];
+    return digits;
+  }
+  while (i > 0 && digits[i - 1] == '0')
+    digits[--i] = '9';
+  --digits[i - 1];  // digits > 0, so a non-zero digit was found
+  const size_t first = digits.find_first_not_of('0');
+  return first == std::string::npos ? "0" : digits.substr(first);
+}
+
+// successor / predecessor of an integer ("-3", "41", a hundred digits): nullopt if `s` is not one.
+std::optional<std::string> decimalStep(const std::string& s, bool up) {
+  const bool negative = !s.empty() && s[0] == '-';
+  std::string digits = s.substr(negative ? 1 : 0);
+  if (digits.empty() ||
+      !std::all_of(digits.begin(), digits.end(), [](char ch) { return ch >= '0' && ch <= '9'; })) {
+    return std::nullopt;
+  }
+  const size_t first = digits.find_first_not_of('0');
+  digits = first == std::string::npos ? "0" : digits.substr(first);
+  if (digits == "0") return up ? "1" : "-1";
+  if (!negative) return stepDigits(digits, up);
+  const std::string m = stepDigits(digits, !up);  // -(m ∓ 1)
+  return m == "0" ? m : "-" + m;
+}
+
 std::string mapLookup(const TNode& n, Eval& ev, Ctx& c) {
   const std::string name = text::lower(attr(n, "name", ev, c).value_or(""));
   const std::string key = text::collapse(evalAll(n.children, ev, c));
   if (name == "successor" || name == "predecessor") {
-    char* end = nullptr;
-    const long long v = std::strtoll(key.c_str(), &end, 10);
-    if (end != key.c_str() && *end == '\0')
-      return std::to_string(name == "successor" ? v + 1 : v - 1);
+    if (std::optional<std::string> v = decimalStep(key, name == "successor")) return *v;
   }
   if (auto it = ev.bot.maps.find(name); it != ev.bot.maps.end()) {
     if (auto v = it->second.find(text::upper(key)); v != it->second.end()) return v->second;
@@ -264,7 +380,31 @@ TNode frozen(const TNode& n, Eval& ev, Ctx& c) {
   return copy;
 }
 
+// A learned pattern, that or topic as AIML: its tokens, <set> tokens as elements, escaped.
+std::string patternAiml(const std::vector<std::string>& tokens) {
+  std::string out;
+  for (const std::string& t : tokens) {
+    if (!out.empty()) out += ' ';
+    out += t.rfind("<set>", 0) == 0 ? "<set>" + xmlEscaped(t.substr(5)) + "</set>" : xmlEscaped(t);
+  }
+  return out;
+}
+
+// Writes the learnf categories to FOLDER/learnf.aiml, all at once (a temporary file renamed).
+void saveLearnf(Eval& ev) {
+  std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<aiml version=\"2.0\">\n";
+  for (const std::string& x : ev.bot.learnf_categories)
+    xml += x + "\n";
+  xml += "</aiml>\n";
+  const std::string path = ev.bot.options.learnf_folder + "/learnf.aiml";
+  if (const fap::Status saved = fap::writeFileAtomic(path, xml); !saved) {
+    notice(ev, "<learnf> could not write " + path + ": " + saved.error().message);
+  }
+}
+
 std::string learn(const TNode& n, Eval& ev, Ctx& c, bool to_file) {
+  const Limits& limits = ev.bot.options.limits;
+  bool wrote = false;
   for (const TNode& cat : n.children) {
     if (cat.tag != Tag::category) continue;
     std::vector<std::string> pattern, that, topic;
@@ -279,28 +419,41 @@ std::string learn(const TNode& n, Eval& ev, Ctx& c, bool to_file) {
           tmpl.children.push_back(frozen(ch, ev, c));
       }
     }
-    if (pattern.empty()) continue;
+    if (pattern.empty() || ev.stopped) continue;
+    // AIML 2.0: what learnf keeps is the category as learned, <eval> parts evaluated and the
+    // rest still AIML, so a reloaded bot answers as this one does.
+    std::string xml;
     if (to_file) {
-      std::string xml = "<category><pattern>" + text::join(pattern) + "</pattern>";
-      if (!that.empty()) xml += "<that>" + text::join(that) + "</that>";
-      xml +=
-          "<template>" + text::collapse(evalAll(tmpl.children, ev, c)) + "</template></category>";
-      ev.bot.learnf_categories.push_back(xml);
+      xml = "<category><pattern>" + patternAiml(pattern) + "</pattern>";
+      if (!that.empty()) xml += "<that>" + patternAiml(that) + "</that>";
+      if (!topic.empty()) xml += "<topic>" + patternAiml(topic) + "</topic>";
+      xml += aimlText(tmpl) + "</category>";
     }
-    ev.bot.addCategory(pattern, that, topic, std::move(tmpl), "<learn>", 0);
-  }
-  if (to_file) {
-    const std::string path = ev.bot.options.learnf_folder + "/learnf.aiml";
-    const std::string tmp = path + ".tmp";
-    {
-      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-      out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<aiml version=\"2.0\">\n";
-      for (const std::string& x : ev.bot.learnf_categories)
-        out << x << "\n";
-      out << "</aiml>\n";
+    const uint64_t id = ev.bot.learnCategory(pattern, that, topic, std::move(tmpl));
+    if (id == 0) {
+      notice(ev, "the bot has learned " + std::to_string(limits.learned_nodes) +
+                     " graph nodes; <learn> refused (limit)");
+      continue;
     }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) notice(ev, "<learnf> could not write " + path);
+    ev.session.learned.push_back(id);
+    while (ev.session.learned.size() > limits.learned_per_session) {
+      ev.bot.forget(ev.session.learned.front());
+      ev.session.learned.pop_front();
+      notice(ev, "this session learned more than " + std::to_string(limits.learned_per_session) +
+                     " categories; the oldest was forgotten (limit)");
+    }
+    if (to_file) {
+      if (ev.bot.learnf_bytes + xml.size() + 1 > limits.learnf_bytes) {
+        notice(ev, "learnf.aiml holds " + std::to_string(limits.learnf_bytes) +
+                       " bytes; the category was learned but not written (limit)");
+        continue;
+      }
+      ev.bot.learnf_bytes += xml.size() + 1;
+      ev.bot.learnf_categories.push_back(std::move(xml));
+      wrote = true;
+    }
   }
+  if (wrote) saveLearnf(ev);
   return "";
 }
 
@@ -321,6 +474,22 @@ std::string oob(const TNode& n, Eval& ev, Ctx& c) {
 std::string eval(const TNode& n, Eval& ev, Ctx& c) {
   Bot::Impl& bot = ev.bot;
   Session& s = ev.session;
+  if (!budgetLeft(ev)) return "";
+  // Templates nest at most Limits::template_depth, but <srai> stacks them: bound the whole
+  // recursion, so even a sanitizer's larger frames fit the stack.
+  if (ev.nesting >= bot.options.limits.eval_depth) {
+    ev.stopped = true;
+    notice(ev, "templates nested deeper than " + std::to_string(bot.options.limits.eval_depth) +
+                   " through <srai>; stopped (limit)");
+    return "";
+  }
+  struct Nested {
+    int& n;
+    explicit Nested(int& count) : n(++count) {}
+    ~Nested() { --n; }
+    Nested(const Nested&) = delete;
+    Nested& operator=(const Nested&) = delete;
+  } nested(ev.nesting);
   switch (n.tag) {
     case Tag::text:
       return n.text;
@@ -352,11 +521,16 @@ std::string eval(const TNode& n, Eval& ev, Ctx& c) {
           c.vars[text::lower(*var)] = value;
         }
       } else if (std::optional<std::string> name = attr(n, "name", ev, c)) {
-        if (text::lower(*name) == "topic") ev.topic.reset();
+        const std::string key = text::lower(*name);
+        if (key == "topic") ev.topic.reset();
         if (value.empty()) {
-          s.predicates.erase(text::lower(*name));
+          s.predicates.erase(key);
+        } else if (s.predicates.size() >= bot.options.limits.predicates &&
+                   s.predicates.count(key) == 0) {
+          notice(ev, "a session holds " + std::to_string(bot.options.limits.predicates) +
+                         " predicates; no new one was set (limit)");
         } else {
-          s.predicates[text::lower(*name)] = value;
+          s.predicates[key] = value;
         }
       }
       return value;
@@ -401,9 +575,9 @@ std::string eval(const TNode& n, Eval& ev, Ctx& c) {
       return out;
     }
     case Tag::normalize:
-      return bot.normal.apply(evalAll(n.children, ev, c));
+      return bot.normal.apply(text::collapse(evalAll(n.children, ev, c)));
     case Tag::denormalize:
-      return bot.denormal.apply(evalAll(n.children, ev, c));
+      return bot.denormal.apply(text::collapse(evalAll(n.children, ev, c)));
     case Tag::first: {
       const auto w = text::words(evalAll(n.children, ev, c));
       return w.empty() ? "NIL" : w[0];
@@ -420,32 +594,8 @@ std::string eval(const TNode& n, Eval& ev, Ctx& c) {
         return formatTime(now, *f, true);
       return formatTime(now, "%A, %B %e, %Y", false);
     }
-    case Tag::interval: {
-      std::string format = attr(n, "format", ev, c).value_or("%B %d, %Y");
-      if (std::optional<std::string> jf = attr(n, "jformat", ev, c))
-        format = strftimeFormat(*jf, true);
-      auto parse = [&](const std::optional<std::string>& v) -> std::optional<std::time_t> {
-        if (!v) return std::nullopt;
-        std::tm tm{};
-        const char* end = strptime(v->c_str(), format.c_str(), &tm);
-        if (end == nullptr) return std::nullopt;
-        tm.tm_isdst = -1;
-        return std::mktime(&tm);
-      };
-      const std::optional<std::time_t> from = parse(attr(n, "from", ev, c));
-      const std::optional<std::time_t> to = parse(attr(n, "to", ev, c));
-      if (!from || !to) return "unknown";
-      const double seconds = std::difftime(*to, *from);
-      const std::string style = attr(n, "style", ev, c).value_or("days");
-      const double unit = style == "years"     ? 365.2425 * 86400
-                          : style == "months"  ? 30.436875 * 86400
-                          : style == "weeks"   ? 7 * 86400.0
-                          : style == "hours"   ? 3600.0
-                          : style == "minutes" ? 60.0
-                          : style == "seconds" ? 1.0
-                                               : 86400.0;
-      return std::to_string(static_cast<long long>(std::floor(seconds / unit)));
-    }
+    case Tag::interval:
+      return interval(n, ev, c);
     case Tag::size:
       return std::to_string(bot.live_categories);
     case Tag::version:
@@ -461,8 +611,9 @@ std::string eval(const TNode& n, Eval& ev, Ctx& c) {
       return i <= s.inputs.size() ? s.inputs[i - 1] : "";
     }
     case Tag::request: {
+      // Program AB: index 1 is the previous request (requests[0] is the one being answered).
       const auto i = static_cast<size_t>(indexAttr(n, ev, c));
-      return i <= s.requests.size() ? s.requests[i - 1] : "";
+      return i < s.requests.size() ? s.requests[i] : "";
     }
     case Tag::response: {
       const auto i = static_cast<size_t>(indexAttr(n, ev, c));
@@ -472,9 +623,11 @@ std::string eval(const TNode& n, Eval& ev, Ctx& c) {
       // index="n,m": the n-th previous reply, its m-th sentence from the end.
       size_t reply = 1, sentence = 1;
       if (std::optional<std::string> idx = attr(n, "index", ev, c)) {
-        std::sscanf(idx->c_str(), "%zu,%zu", &reply, &sentence);
-        reply = std::max<size_t>(reply, 1);
-        sentence = std::max<size_t>(sentence, 1);
+        const std::string v = text::collapse(*idx);
+        const size_t comma = v.find(',');
+        reply = std::max<size_t>(count(text::collapse(v.substr(0, comma))).value_or(1), 1);
+        if (comma != std::string::npos)
+          sentence = std::max<size_t>(count(text::collapse(v.substr(comma + 1))).value_or(1), 1);
       }
       if (reply > s.reply_sentences.size()) return "";
       const auto& sentences = s.reply_sentences[reply - 1];
@@ -515,8 +668,15 @@ std::string eval(const TNode& n, Eval& ev, Ctx& c) {
 
 }  // namespace
 
+void notice(Eval& ev, const std::string& what) {
+  if (std::find(ev.reply.notices.begin(), ev.reply.notices.end(), what) == ev.reply.notices.end()) {
+    ev.reply.notices.push_back(what);
+  }
+}
+
 std::string answer(Eval& ev, const std::string& sentence, int depth) {
   const Limits& limits = ev.bot.options.limits;
+  if (ev.stopped) return "";
   if (depth > limits.srai_depth) {
     notice(ev,
            "<srai> nested deeper than " + std::to_string(limits.srai_depth) + "; stopped (limit)");
@@ -536,8 +696,19 @@ std::string answer(Eval& ev, const std::string& sentence, int depth) {
     }
   }
   if (!ev.topic) ev.topic = text::words(ev.bot.fitWords(predicate(ev, "topic")));
+  if (ev.match_steps >= limits.reply_match_steps) {
+    ev.stopped = true;
+    notice(ev, "answering took more than " + std::to_string(limits.reply_match_steps) +
+                   " matching steps; stopped (limit)");
+    return "";
+  }
+  if (depth > 0 && outOfTime(ev)) return "";  // sentences are bounded by the steps above
   bool too_long = false;
-  const Match m = ev.bot.match(words, *ev.that, *ev.topic, &too_long);
+  size_t steps = 0;
+  const Match m = ev.bot.match(
+      words, *ev.that, *ev.topic,
+      std::min(limits.match_steps, limits.reply_match_steps - ev.match_steps), steps, too_long);
+  ev.match_steps += steps;
   if (too_long) notice(ev, "matching took too many steps; gave up on one sentence (limit)");
   if (m.category < 0) return "";
   Ctx c{m, {}, depth};

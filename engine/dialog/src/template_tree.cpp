@@ -109,10 +109,22 @@ Tag tagOf(std::string_view name) {
   return Tag::unknown;
 }
 
-TNode tree(const pugi::xml_node& n);
+// How deep the tree may still go; a deeper element sets `too_deep` and is left out, so the
+// recursion below never goes past the cap.
+struct Depth {
+  int left;
+  bool too_deep = false;
+};
 
-std::vector<TNode> children(const pugi::xml_node& element, TNode* owner) {
+TNode tree(const pugi::xml_node& n, Depth& depth);
+
+std::vector<TNode> children(const pugi::xml_node& element, TNode* owner, Depth& depth) {
   std::vector<TNode> out;
+  if (depth.left <= 0) {
+    if (element.first_child()) depth.too_deep = true;
+    return out;
+  }
+  --depth.left;
   for (pugi::xml_node c = element.first_child(); c; c = c.next_sibling()) {
     if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
       TNode t;
@@ -132,16 +144,17 @@ std::vector<TNode> children(const pugi::xml_node& element, TNode* owner) {
       Attr a;
       a.name = std::string(name);
       a.dynamic = true;
-      a.nodes = children(c, nullptr);
+      a.nodes = children(c, nullptr, depth);
       owner->attrs.push_back(std::move(a));
       continue;
     }
-    out.push_back(tree(c));
+    out.push_back(tree(c, depth));
   }
+  ++depth.left;
   return out;
 }
 
-TNode tree(const pugi::xml_node& n) {
+TNode tree(const pugi::xml_node& n, Depth& depth) {
   TNode t;
   const std::string_view name = localName(n.name());
   t.tag = tagOf(name);
@@ -149,21 +162,74 @@ TNode tree(const pugi::xml_node& n) {
   for (pugi::xml_attribute a = n.first_attribute(); a; a = a.next_attribute()) {
     t.attrs.push_back(Attr{std::string(localName(a.name())), a.value(), {}, false});
   }
-  t.children = children(n, &t);
+  t.children = children(n, &t, depth);
   return t;
 }
 
 }  // namespace
 
-TNode templateTree(const pugi::xml_node& element) {
-  TNode t;
-  t.tag = Tag::template_;
-  t.children = children(element, &t);
-  return t;
+std::string xmlEscaped(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (char ch : s) {
+    switch (ch) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        // XML 1.0 allows no control characters but tab, newline and return.
+        if (static_cast<unsigned char>(ch) >= 0x20 || ch == '\t' || ch == '\n' || ch == '\r')
+          out += ch;
+    }
+  }
+  return out;
 }
 
-std::vector<TNode> contentTrees(const pugi::xml_node& element) {
-  return children(element, nullptr);
+std::string aimlText(const TNode& n) {
+  if (n.tag == Tag::text) return xmlEscaped(n.text);
+  std::string_view name = n.text;  // unknown and refused elements keep their own names
+  if (n.tag != Tag::unknown && n.tag != Tag::refused) {
+    for (const TagName& t : kTags) {
+      if (t.tag == n.tag) {
+        name = t.name;
+        break;
+      }
+    }
+  }
+  std::string out = "<" + std::string(name);
+  for (const Attr& a : n.attrs) {
+    if (!a.dynamic) out += " " + a.name + "=\"" + xmlEscaped(a.literal) + "\"";
+  }
+  std::string inner;
+  for (const Attr& a : n.attrs) {
+    if (!a.dynamic) continue;
+    inner += "<" + a.name + ">";
+    for (const TNode& ch : a.nodes)
+      inner += aimlText(ch);
+    inner += "</" + a.name + ">";
+  }
+  for (const TNode& ch : n.children)
+    inner += aimlText(ch);
+  if (inner.empty()) return out + "/>";
+  return out + ">" + inner + "</" + std::string(name) + ">";
+}
+
+std::optional<TNode> templateTree(const pugi::xml_node& element, int max_depth) {
+  Depth depth{max_depth};
+  TNode t;
+  t.tag = Tag::template_;
+  t.children = children(element, &t, depth);
+  if (depth.too_deep) return std::nullopt;
+  return t;
 }
 
 }  // namespace toon::dialog

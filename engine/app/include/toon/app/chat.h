@@ -19,9 +19,10 @@
 namespace toon::app {
 
 struct ChatOptions {
-  std::string face;  // .glb/.gltf
-  std::string sets;  // viseme and emotion sets folder
-  std::string bot;   // AIML bot folder
+  std::string face;    // .glb/.gltf
+  std::string sets;    // viseme and emotion sets folder
+  std::string bot;     // AIML bot folder
+  std::string learnf;  // where <learnf> keeps what the bot learns (learnf.aiml); empty: refused
   speech::VoiceOptions voice;
   std::string out_dir = "toonface-out";  // headless: one video per turn here
   std::string log;                       // appends the conversation here; empty: no transcript
