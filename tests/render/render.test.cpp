@@ -15,6 +15,7 @@
 #include "toon/anim/animation.h"
 #include "toon/face/gltf_io.h"
 #include "toon/fap/fap_file.h"
+#include "toon/fap/feature_point.h"
 #include "toon/render/image.h"
 #include "toon/render/offscreen.h"
 #include "toon/render/video.h"
@@ -175,6 +176,120 @@ TEST_CASE("render: the Xface samples make visible motion on both bundled faces")
       CHECK(most > 1000);
     }
   }
+}
+
+namespace {
+
+// The face rendered at width × height with `samples` per pixel.
+std::vector<uint8_t> renderAt(const Scene& s, int width, int height, int samples,
+                              const fap::Frame& frame = {}) {
+  render::RenderOptions o;
+  o.width = width;
+  o.height = height;
+  o.samples = samples;
+  auto r = render::Renderer::create(s.face, s.rig, o);
+  REQUIRE(r.ok());
+  face::Pose pose = face::restPose(s.rig);
+  face::deform(s.rig, frame, pose);
+  r.value()->draw(pose);
+  return r.value()->pixels();
+}
+
+// The root mean square difference of two RGB pictures, 0..1.
+double rmse(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
+  REQUIRE(a.size() == b.size());
+  double sum = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    const double d = (static_cast<double>(a[i]) - static_cast<double>(b[i])) / 255.0;
+    sum += d * d;
+  }
+  return std::sqrt(sum / static_cast<double>(a.size()));
+}
+
+}  // namespace
+
+TEST_CASE("render: a shot is close to a 4x supersampled render of the same frame (anti-aliased)") {
+  for (const char* name : {"pip", "olli"}) {
+    INFO(name);
+    Scene s = scene(name);
+    fap::Frame smile;
+    fap::setValue(smile, fap::Fap::open_jaw, 300);
+    fap::setValue(smile, fap::Fap::raise_l_cornerlip, 200);
+    fap::setValue(smile, fap::Fap::raise_r_cornerlip, 200);
+    constexpr int w = 320, h = 240, k = 4;
+    // The reference: k × k samples per pixel, each a plain render's pixel, averaged.
+    const std::vector<uint8_t> big = renderAt(s, w * k, h * k, 1, smile);
+    std::vector<uint8_t> reference(static_cast<size_t>(w * h * 3));
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        for (int c = 0; c < 3; ++c) {
+          int sum = 0;
+          for (int dy = 0; dy < k; ++dy)
+            for (int dx = 0; dx < k; ++dx)
+              sum += big[static_cast<size_t>(((y * k + dy) * w * k + x * k + dx) * 3 + c)];
+          reference[static_cast<size_t>((y * w + x) * 3 + c)] =
+              static_cast<uint8_t>((sum + k * k / 2) / (k * k));
+        }
+      }
+    }
+    const double aliased = rmse(renderAt(s, w, h, 1, smile), reference);
+    const double smooth = rmse(renderAt(s, w, h, 4, smile), reference);
+    MESSAGE(name << ": RMSE against the supersampled render: " << aliased << " without AA, "
+                 << smooth << " with 4x MSAA");
+    CHECK(smooth < 0.6 * aliased);
+    CHECK(smooth < 0.02);
+  }
+}
+
+TEST_CASE("render: irises and pupils are round at any size") {
+  // A disc drawn by angle: from the pupil's centre its edge is as far in every direction (an
+  // octagon's corners are 8 % farther than its sides). The catch-light sits at the upper left,
+  // so the directions measured avoid it.
+  Scene s = scene("pip");
+  constexpr int w = 1280, h = 960;
+  render::RenderOptions o;
+  o.width = w;
+  o.height = h;
+  auto r = render::Renderer::create(s.face, s.rig, o);
+  REQUIRE(r.ok());
+  face::Pose pose = face::restPose(s.rig);
+  r.value()->draw(pose);
+  const std::vector<uint8_t> px = r.value()->pixels();
+  // Where the left pupil (feature point 3.5) is in the picture.
+  const auto i = fap::featurePointIndex(*fap::featurePointByName("3.5"));
+  REQUIRE(i.has_value());
+  const auto& p = s.face.points.position[static_cast<size_t>(*i)];
+  const glm::vec2 at = r.value()->project(glm::vec3(p[0], p[1], p[2]));
+  auto dark = [&](int x, int y) {
+    if (x < 0 || y < 0 || x >= w || y >= h) return false;
+    const size_t k = static_cast<size_t>((y * w + x) * 3);
+    return px[k] < 16 && px[k + 1] < 16 && px[k + 2] < 20;  // the pupil, not the outline
+  };
+  // The box of the dark pixels around it: the pupil.
+  int x0 = w, x1 = 0, y0 = h, y1 = 0;
+  for (int y = static_cast<int>(at.y) - 60; y < static_cast<int>(at.y) + 60; ++y)
+    for (int x = static_cast<int>(at.x) - 60; x < static_cast<int>(at.x) + 60; ++x)
+      if (dark(x, y)) {
+        x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+      }
+  REQUIRE(x1 - x0 > 20);
+  const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
+  auto radius = [&](double dx, double dy) {
+    const double len = std::hypot(dx, dy);
+    double t = 0;
+    while (t < 100 && dark(static_cast<int>(std::lround(cx + t * dx / len)),
+                           static_cast<int>(std::lround(cy + t * dy / len))))
+      t += 0.25;
+    return t;
+  };
+  const double right = radius(1, 0);
+  MESSAGE("pupil box " << x1 - x0 << " x " << y1 - y0 << ", radii: right " << right << ", down "
+                       << radius(0, 1) << ", down-right " << radius(1, 1) << ", down-left "
+                       << radius(-1, 1) << ", 22.5 deg " << radius(0.924, 0.383));
+  REQUIRE(right > 10);
+  CHECK(std::abs((x1 - x0) - (y1 - y0)) <= 2);
+  for (double d : {radius(0, 1), radius(1, 1), radius(-1, 1), radius(0.924, 0.383)})
+    CHECK(std::abs(d - right) / right < 0.05);
 }
 
 TEST_CASE("render: a contact sheet lays cells out in rows with a label under each") {

@@ -29,7 +29,7 @@ int benchRender(Args& args) {
   BenchReport report("render");
   report.line("bench render: %s, %d frames of visemes and expressions, best of 3 runs\n",
               context.value()->description().c_str(), frames);
-  report.line("  %-9s %8s %8s %8s %8s %8s %10s %8s\n", "size", "fps", "deform", "draw", "readback",
+  report.line("  %-16s %8s %8s %8s %8s %8s %10s %8s\n", "size", "fps", "deform", "draw", "readback",
               "floor", "floor fps", "vs floor");
 
   // A sequence walking through the viseme and emotion sets.
@@ -40,64 +40,77 @@ int benchRender(Args& args) {
                                   : scene->sets.emotions[k / 2 % scene->sets.emotions.size()]);
   }
   using clock = std::chrono::steady_clock;
+  // Each size with 4x multisampling (what every output uses) and without: the cost of the
+  // anti-aliasing as a ratio in the same run.
   for (const auto& [w, h] : {std::pair{640, 480}, std::pair{1280, 720}}) {
-    render::RenderOptions options;
-    options.width = w;
-    options.height = h;
-    auto renderer = render::Renderer::create(scene->face, scene->rig, options);
-    if (!renderer) {
-      std::fprintf(stderr, "%s\n", renderer.error().text().c_str());
-      return 1;
+    double with_aa = 0;
+    for (const int samples : {4, 1}) {
+      render::RenderOptions options;
+      options.width = w;
+      options.height = h;
+      options.samples = samples;
+      auto renderer = render::Renderer::create(scene->face, scene->rig, options);
+      if (!renderer) {
+        std::fprintf(stderr, "%s\n", renderer.error().text().c_str());
+        return 1;
+      }
+      render::Renderer& r = *renderer.value();
+      face::Pose pose = face::restPose(scene->rig);
+      std::vector<uint8_t> rgb;
+      double best = 1e300, t_deform = 0, t_draw = 0, t_read = 0;
+      for (int run = 0; run < 3; ++run) {
+        double d = 0, dr = 0, rd = 0;
+        for (const fap::Frame& f : sequence) {
+          const auto a = clock::now();
+          face::deform(scene->rig, f, pose);
+          const auto b = clock::now();
+          r.draw(pose);
+          r.finish();
+          const auto c = clock::now();
+          r.readPixels(rgb);
+          const auto e = clock::now();
+          d += std::chrono::duration<double>(b - a).count();
+          dr += std::chrono::duration<double>(c - b).count();
+          rd += std::chrono::duration<double>(e - c).count();
+        }
+        if (d + dr + rd < best) {
+          best = d + dr + rd;
+          t_deform = d;
+          t_draw = dr;
+          t_read = rd;
+        }
+      }
+      // The floor: an empty scene's clear and readback, same size.
+      face::Pose empty = pose;
+      for (auto& o : empty.positions)
+        for (auto& p : o)
+          p = glm::vec3(0.0f);
+      const double floor = bestSeconds(3, [&] {
+        for (int i = 0; i < frames; ++i) {
+          r.draw(empty);
+          r.readPixels(rgb);
+        }
+      });
+      keep(rgb);
+      char size[32];
+      std::snprintf(size, sizeof size, "%dx%d %s", w, h, samples > 1 ? "4x AA" : "no AA");
+      report.figure(figureKey(std::string(size) + " fps"), frames / best);
+      report.figure(figureKey(std::string(size) + " deform share"), t_deform / best);
+      report.figure(figureKey(std::string(size) + " draw share"), t_draw / best);
+      report.figure(figureKey(std::string(size) + " readback share"), t_read / best);
+      report.figure(figureKey(std::string(size) + " floor fps"), frames / floor);
+      report.figure(figureKey(std::string(size) + " vs floor"), best / floor);
+      report.line("  %-16s %8.1f %7.0f%% %7.0f%% %7.0f%% %7.1fms %10.1f %8.2f\n", size,
+                  frames / best, 100 * t_deform / best, 100 * t_draw / best, 100 * t_read / best,
+                  1000 * floor / frames, frames / floor, best / floor);
+      if (samples > 1) {
+        with_aa = best;
+      } else {
+        std::snprintf(size, sizeof size, "%dx%d", w, h);
+        report.figure(figureKey(std::string(size) + " aa cost"), with_aa / best);
+        report.line("  %-16s anti-aliasing costs %.2fx a frame without\n", size, with_aa / best);
+      }
     }
-    render::Renderer& r = *renderer.value();
-    face::Pose pose = face::restPose(scene->rig);
-    std::vector<uint8_t> rgb;
-    double best = 1e300, t_deform = 0, t_draw = 0, t_read = 0;
-    for (int run = 0; run < 3; ++run) {
-      double d = 0, dr = 0, rd = 0;
-      for (const fap::Frame& f : sequence) {
-        const auto a = clock::now();
-        face::deform(scene->rig, f, pose);
-        const auto b = clock::now();
-        r.draw(pose);
-        r.finish();
-        const auto c = clock::now();
-        r.readPixels(rgb);
-        const auto e = clock::now();
-        d += std::chrono::duration<double>(b - a).count();
-        dr += std::chrono::duration<double>(c - b).count();
-        rd += std::chrono::duration<double>(e - c).count();
-      }
-      if (d + dr + rd < best) {
-        best = d + dr + rd;
-        t_deform = d;
-        t_draw = dr;
-        t_read = rd;
-      }
-    }
-    // The floor: an empty scene's clear and readback, same size.
-    face::Pose empty = pose;
-    for (auto& o : empty.positions)
-      for (auto& p : o)
-        p = glm::vec3(0.0f);
-    const double floor = bestSeconds(3, [&] {
-      for (int i = 0; i < frames; ++i) {
-        r.draw(empty);
-        r.readPixels(rgb);
-      }
-    });
-    keep(rgb);
-    char size[16];
-    std::snprintf(size, sizeof size, "%dx%d", w, h);
-    report.figure(figureKey(std::string(size) + " fps"), frames / best);
-    report.figure(figureKey(std::string(size) + " deform share"), t_deform / best);
-    report.figure(figureKey(std::string(size) + " draw share"), t_draw / best);
-    report.figure(figureKey(std::string(size) + " readback share"), t_read / best);
-    report.figure(figureKey(std::string(size) + " floor fps"), frames / floor);
-    report.figure(figureKey(std::string(size) + " vs floor"), best / floor);
-    report.line("  %-9s %8.1f %7.0f%% %7.0f%% %7.0f%% %7.1fms %10.1f %8.2f\n", size, frames / best,
-                100 * t_deform / best, 100 * t_draw / best, 100 * t_read / best,
-                1000 * floor / frames, frames / floor, best / floor);
   }
   report.line(
       "  (fps: deformation + draw + readback per frame; floor: clearing and reading back an empty\n"

@@ -175,9 +175,11 @@ struct Renderer::Gl {
   // The framebuffers' colour and depth storage at a size.
   void allocate(int width, int height) {
     glBindRenderbuffer(GL_RENDERBUFFER, color);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+    // (0, not 1, for none: a driver may round 1 up to its smallest multisampled count)
+    const int n = samples > 1 ? samples : 0;
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_RGBA8, width, height);
     glBindRenderbuffer(GL_RENDERBUFFER, depth);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_DEPTH_COMPONENT24, width, height);
     glBindRenderbuffer(GL_RENDERBUFFER, resolved_color);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
   }
