@@ -156,14 +156,15 @@ toon_build() {
   cd "$here"
 }
 
-# Measured on a 2-core machine of the kind CI uses (README, "First run"): toonface alone about 2.5
-# minutes, the whole release build with the tests about 4, the sanitizer build about 7.
+# Measured on a 2-core machine of the kind CI uses (README, "What the first run costs"): toonface
+# alone 2.5 minutes idle and 7 with the other core busy, the whole release build with the tests
+# 4 to 10, the sanitizer build 10 to 25. The estimate says the middle of each.
 toon_build_minutes() {
   local minutes
   case "$1:${2:+t}" in
-    release:t) minutes=3 ;;
-    asan:*) minutes=7 ;;
-    *) minutes=4 ;;
+    release:t) minutes=4 ;;
+    asan:*) minutes=15 ;;
+    *) minutes=6 ;;
   esac
   # Scaled for the cores there are (the numbers above are for 2).
   echo $(((minutes * 2 + $(nproc) - 1) / $(nproc)))
