@@ -22,6 +22,7 @@ layout(location = 2) in vec2 uv;
 uniform mat4 view_proj;
 uniform float outline;  // pixels: the hull's back faces pushed out this far on screen
 uniform vec2 viewport;  // pixels
+uniform vec3 eye_point;  // the camera's position
 out vec3 v_normal;
 out vec3 v_position;
 out vec2 v_uv;
@@ -36,7 +37,10 @@ void main() {
     vec4 n = view_proj * vec4(position + normal * 0.01, 1.0);
     vec2 dir = n.xy / n.w - c.xy / c.w;
     float len = length(dir);
-    if (len > 1e-9) c.xy += dir / len * (2.0 * outline / viewport) * c.w;
+    // Scaled by how far the normal lies across the view (1 at the silhouette, 0 facing the
+    // camera), so faces seen head-on are not thrown about by a direction that is nearly zero.
+    float across = length(cross(normalize(normal), normalize(eye_point - position)));
+    if (len > 1e-9) c.xy += dir / len * (2.0 * outline * across / viewport) * c.w;
   }
   gl_Position = c;
 }
@@ -160,10 +164,10 @@ struct Renderer::Gl {
   // Drawn into `fbo` (multisampled where samples > 1), resolved into `resolved` for readback.
   GLuint fbo = 0, color = 0, depth = 0, resolved = 0, resolved_color = 0;
   int samples = 1;
-  GLint u_view_proj = -1, u_outline = -1, u_viewport = -1, u_color = -1, u_light = -1, u_bands = -1,
-        u_flat = -1, u_camera = -1, u_gloss = -1, u_tex = -1, u_textured = -1, u_eye = -1,
-        u_eye_centre = -1, u_eye_axis = -1, u_eye_angles = -1, u_iris_color = -1,
-        u_pupil_color = -1, u_white_color = -1;
+  GLint u_view_proj = -1, u_outline = -1, u_viewport = -1, u_eye_point = -1, u_color = -1,
+        u_light = -1, u_bands = -1, u_flat = -1, u_camera = -1, u_gloss = -1, u_tex = -1,
+        u_textured = -1, u_eye = -1, u_eye_centre = -1, u_eye_axis = -1, u_eye_angles = -1,
+        u_iris_color = -1, u_pupil_color = -1, u_white_color = -1;
   std::vector<Mesh> meshes;
   std::vector<GLuint> textures;  // per face image, 0 where no material uses it
   glm::mat4 view_proj{1.0f};
@@ -249,6 +253,11 @@ std::optional<Renderer::Gl::Eye> eyeOf(const face::Face& face, const face::Objec
   return eye;
 }
 
+bool isLid(face::ObjectKind k) {
+  return k == face::ObjectKind::lid_upper_l || k == face::ObjectKind::lid_upper_r ||
+         k == face::ObjectKind::lid_lower_l || k == face::ObjectKind::lid_lower_r;
+}
+
 // An orthonormal frame of three points (columns).
 glm::mat3 frameOf(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
   const glm::vec3 e1 = glm::normalize(b - a);
@@ -297,6 +306,7 @@ fap::Result<std::unique_ptr<Renderer>> Renderer::create(const face::Face& face,
   g.u_view_proj = glGetUniformLocation(g.program, "view_proj");
   g.u_outline = glGetUniformLocation(g.program, "outline");
   g.u_viewport = glGetUniformLocation(g.program, "viewport");
+  g.u_eye_point = glGetUniformLocation(g.program, "eye_point");
   g.u_eye = glGetUniformLocation(g.program, "eye");
   g.u_eye_centre = glGetUniformLocation(g.program, "eye_centre");
   g.u_eye_axis = glGetUniformLocation(g.program, "eye_axis");
@@ -372,7 +382,8 @@ fap::Result<std::unique_ptr<Renderer>> Renderer::create(const face::Face& face,
     m.vertices = o.rest.size();
     m.outline = obj.kind != face::ObjectKind::mouth_cavity &&
                 obj.kind != face::ObjectKind::teeth_upper &&
-                obj.kind != face::ObjectKind::teeth_lower && obj.kind != face::ObjectKind::tongue;
+                obj.kind != face::ObjectKind::teeth_lower && obj.kind != face::ObjectKind::tongue &&
+                !isLid(obj.kind);
     m.gloss = obj.kind == face::ObjectKind::eyeball_l || obj.kind == face::ObjectKind::eyeball_r;
     glGenVertexArrays(1, &m.vao);
     glBindVertexArray(m.vao);
@@ -472,6 +483,7 @@ void Renderer::draw(const face::Pose& pose) {
   glUniformMatrix4fv(g.u_view_proj, 1, GL_FALSE, glm::value_ptr(g.view_proj));
   glUniform3fv(g.u_light, 1, glm::value_ptr(g.light));
   glUniform3fv(g.u_camera, 1, glm::value_ptr(g.camera));
+  glUniform3fv(g.u_eye_point, 1, glm::value_ptr(g.camera));
   glUniform1i(g.u_gloss, 0);
   glUniform1i(g.u_tex, 0);
   glUniform1i(g.u_textured, 0);
