@@ -21,4 +21,10 @@ set -e
 [ $rc -eq 1 ] || fail "--check exits 1 on errors"
 grep -q 'broken.aiml:3: not well-formed' "$work/check" || fail "file:line of the error: $(cat "$work/check")"
 grep -q '1 categories' "$work/check" || fail "the rest still loads"
+# A bot's reply cannot drive the terminal: escape sequences and other controls print as spaces.
+mkdir -p "$work/esc/aiml"
+printf '<aiml><category><pattern>*</pattern><template>red&#x1b;[31m title&#x1b;]0;pwned&#x7;&#xc2;&#x9b; end</template></category></aiml>' >"$work/esc/aiml/esc.aiml"
+echo hi | "$toonface" bot --bot "$work/esc" >"$work/esc.out" 2>/dev/null
+! grep -q $'\x1b\|\x07' "$work/esc.out" || fail "control characters reach the terminal: $(od -c "$work/esc.out" | head -3)"
+grep -q 'red \[31m title' "$work/esc.out" || fail "the rest of the reply prints: $(cat "$work/esc.out")"
 echo "cli bot: all passed"

@@ -44,6 +44,11 @@ for log in /nonexistent/talk.txt "$work" /proc/version; do
   grep -q "$log: " err || fail "chat --log $log: $(cat err)"
 done
 
+# A voice that is not installed is said once per conversation, not every turn.
+printf 'hello\nhow are you\n' | "$T" chat --headless --voice xx-nowhere --size 48x36 --out chat >out 2>err ||
+  fail "chat with a missing voice: $(tail -2 err)"
+[ "$(grep -c "voice 'xx-nowhere' is not installed" err)" -eq 1 ] || fail "the voice notice: $(grep -c voice err) times"
+
 # Outputs by name: unknown extensions are refused with the list, before any work; a folder only
 # for a name ending in / or an existing folder.
 for name in x.glb x.json x.webm noext; do

@@ -16,8 +16,11 @@ namespace toon::cli {
 int benchRender(Args& args) {
   const SceneArgs scene_args = takeSceneArgs(args);
   const std::optional<int64_t> frames_opt = args.integer("--frames", 1, 100000, 60);
+  const std::optional<int64_t> samples_opt = args.integer("--samples", 2, 16, 4);
   if (!args.finish()) return 2;
+  if (!samples_opt) return 2;
   const int frames = static_cast<int>(*frames_opt);
+  const int aa_samples = static_cast<int>(*samples_opt);
   if (frames < 1) return usageError(args, "--frames must be at least 1");
   std::optional<app::Scene> scene = loadSceneOrSay(scene_args);
   if (!scene) return 1;
@@ -44,7 +47,7 @@ int benchRender(Args& args) {
   // anti-aliasing as a ratio in the same run.
   for (const auto& [w, h] : {std::pair{640, 480}, std::pair{1280, 720}}) {
     double with_aa = 0;
-    for (const int samples : {4, 1}) {
+    for (const int samples : {aa_samples, 1}) {
       render::RenderOptions options;
       options.width = w;
       options.height = h;
@@ -93,7 +96,11 @@ int benchRender(Args& args) {
       });
       keep(rgb);
       char size[32];
-      std::snprintf(size, sizeof size, "%dx%d %s", w, h, samples > 1 ? "4x AA" : "no AA");
+      if (samples > 1) {
+        std::snprintf(size, sizeof size, "%dx%d %dx AA", w, h, samples);
+      } else {
+        std::snprintf(size, sizeof size, "%dx%d no AA", w, h);
+      }
       report.figure(figureKey(std::string(size) + " fps"), frames / best);
       report.figure(figureKey(std::string(size) + " deform share"), t_deform / best);
       report.figure(figureKey(std::string(size) + " draw share"), t_draw / best);

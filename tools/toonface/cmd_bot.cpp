@@ -7,6 +7,7 @@
 #include "command.h"
 #include "data_dir.h"
 #include "json.h"
+#include "toon/app/chat.h"
 #include "toon/dialog/bot.h"
 
 namespace toon::cli {
@@ -108,7 +109,7 @@ int run(Args& args) {
     if (reply.mood)
       std::fprintf(stderr, "[mood: %s %.2f]\n", reply.mood->emotion.c_str(),
                    static_cast<double>(reply.mood->intensity));
-    std::printf("%s\n", reply.text.c_str());
+    std::printf("%s\n", app::printable(reply.text).c_str());
     std::fflush(stdout);
   }
   return 0;

@@ -64,6 +64,25 @@ std::string now(bool for_file_name) {
 
 }  // namespace
 
+std::string printable(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x20 || c == 0x7f) {
+      out += ' ';
+    } else if (c == 0xC2 && i + 1 < text.size() &&
+               static_cast<unsigned char>(text[i + 1]) >= 0x80 &&
+               static_cast<unsigned char>(text[i + 1]) <= 0x9F) {
+      out += ' ';  // a C1 control (U+0080..U+009F), CSI among them
+      ++i;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
 std::string sanitizeInput(std::string_view line, std::string& notice, size_t max_bytes) {
   std::string out;
   bool replaced = false, cut = false;
@@ -143,7 +162,8 @@ fap::Result<Turn> Conversation::respond(const std::string& line) {
   const dialog::Reply reply = responder_->reply(line);
   turn.bot_ms = msSince(start);
   turn.reply = reply.text.empty() ? "Hmm." : reply.text;
-  turn.notices = reply.notices;
+  for (const std::string& n : reply.notices)
+    if (said_.insert(n).second) turn.notices.push_back(n);
   if (reply.mood) {
     turn.mood = fap::expressionByName(reply.mood->emotion);
     turn.mood_intensity = reply.mood->intensity;
@@ -159,7 +179,10 @@ fap::Result<Turn> Conversation::respond(const std::string& line) {
                       });
   if (!spoken) return spoken.error();
   turn.spoken = std::move(spoken.value());
-  if (!turn.spoken.utterance.notice.empty()) turn.notices.push_back(turn.spoken.utterance.notice);
+  // (a voice that is not installed would say so every turn)
+  if (const std::string& n = turn.spoken.utterance.notice; !n.empty() && said_.insert(n).second) {
+    turn.notices.push_back(n);
+  }
   turn.ready_ms = msSince(start);
   return turn;
 }
@@ -212,7 +235,8 @@ fap::Status chatHeadless(Conversation& c, std::istream& in, std::FILE* out) {
     }
     for (const std::string& n : turn.value().notices)
       std::fprintf(stderr, "toonface chat: %s\n", n.c_str());
-    std::fprintf(out, "%s: %s\n", c.botName().c_str(), turn.value().reply.c_str());
+    std::fprintf(out, "%s: %s\n", printable(c.botName()).c_str(),
+                 printable(turn.value().reply).c_str());
     std::fflush(out);
     c.log(turn.value());
     // The turn as a video: a moment of rest, the speech with its mood, a moment of rest, idle

@@ -8,6 +8,7 @@
 #include <istream>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,10 @@ struct ChatOptions {
 // spaces, runs of spaces one, and at most `max_bytes` are kept (at a character boundary). `notice`
 // says what was changed, or stays empty.
 std::string sanitizeInput(std::string_view line, std::string& notice, size_t max_bytes = 1000);
+
+// A reply made safe to print on a terminal: control characters (C0, DEL and C1, escape sequences
+// among them) become spaces, so a bot cannot move the cursor, recolour or retitle the screen.
+std::string printable(std::string_view text);
 
 struct Turn {
   int number = 0;
@@ -71,7 +76,8 @@ class Conversation {
   ChatOptions options_;
   Scene scene_;
   std::unique_ptr<dialog::Responder> responder_;
-  bool log_failed_ = false;  // the notice that the transcript cannot be written, once
+  bool log_failed_ = false;     // the notice that the transcript cannot be written, once
+  std::set<std::string> said_;  // notices already given: each is said once per conversation
   int turns_ = 0;
 };
 
