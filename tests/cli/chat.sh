@@ -16,7 +16,7 @@ long=$(printf 'blah %.0s' $(seq 1 600))
 printf 'hello\n\nmy name is Ada\n%s\n\xff\xfe\x01 what is your name?\nwhat is my name?\nquit\nnot reached\n' \
   "$long" | env -u DISPLAY "$toonface" chat --seed 7 --size 160x120 --log talk.log >out 2>err ||
   fail "chat failed: $(cat err)"
-head -1 err | grep >/dev/null 'no display; headless' || fail "the first line does not say headless: $(head -1 err)"
+head -1 err | grep >/dev/null 'headless (no display)' || fail "the first line does not say headless: $(head -1 err)"
 grep -q 'an empty line' err || fail "no notice for the empty line"
 grep -q 'cut to its first 1000 bytes' err || fail "no notice for the long line"
 grep -q 'not text were left out' err || fail "no notice for the junk"
@@ -50,7 +50,9 @@ after = [d for k, d in enumerate(diff, 1) if k / fps > start + speech + 0.15]
 moving, resting, most = sum(talking) / len(talking), sum(after) / len(after), max(after)
 print(f"  mouth change per frame (mean grey levels): {moving:.2f} while speaking, {resting:.2f} "
       f"after (at most {most:.2f})")
-sys.exit(0 if moving > 2 and resting < moving / 3 else 1)
+# (idle head motion goes on after the speech; anti-aliased edges show its sub-pixel steps, which
+# aliased ones hid, so the rest is measured against 2.5 times less, not 3)
+sys.exit(0 if moving > 2 and resting < moving / 2.5 else 1)
 PY
   # The FAP stream beside the video: the mouth FAPs move while speaking and hold still after.
   "$toonface" fap convert "${path%.mp4}.fap" mouth.expr >/dev/null

@@ -54,15 +54,15 @@ int run(Args& args) {
 
   const bool headless = headless_flag || !render::displayAvailable();
   if (headless) {
-    std::fprintf(stderr,
-                 "toonface chat: %s; headless: type a line and press Enter, replies are printed "
-                 "and each turn is written as a video into %s/ (quit or Ctrl-D ends)\n",
-                 headless_flag ? "--headless" : "no display", o.out_dir.c_str());
+    notice(args, std::string("headless") + (headless_flag ? "" : " (no display)") +
+                     ": type a line and press Enter; replies are printed and each turn is written "
+                     "as a video and a .fap into " +
+                     o.out_dir + "/ (quit or Ctrl-D ends)");
   }
   std::vector<std::string> notices;
   auto conversation = app::Conversation::open(o, notices);
   for (const std::string& n : notices)
-    std::fprintf(stderr, "toonface chat: %s\n", n.c_str());
+    notice(args, n);
   if (!conversation) {
     std::fprintf(stderr, "%s\n", conversation.error().text().c_str());
     if (conversation.error().file == o.face) {
