@@ -80,8 +80,8 @@ grep -q 'unknown picture format' err || fail "shot -o x.bmp: $(cat err)"
 "$T" fap convert "$samples/xface_joy.fap" - >joy.expr.txt
 [ "$(grep -vc '^#' joy.expr.txt)" -ge 108 ] || fail "fap convert X.fap - writes expression lines"
 "$T" fap convert "$samples/xface_joy.fap" - | "$T" fap convert - - >back.fap
-head -1 back.fap | grep -q '^2.1 .* 25 108$' || fail "fap convert - - turns expression lines into .fap: $(head -1 back.fap)"
-"$T" fap info - <back.fap | grep -q '^frames:    108' || fail "fap info - reads standard input"
+head -1 back.fap | grep >/dev/null '^2.1 .* 25 108$' || fail "fap convert - - turns expression lines into .fap: $(head -1 back.fap)"
+"$T" fap info - <back.fap | grep >/dev/null '^frames:    108' || fail "fap info - reads standard input"
 "$T" fap convert - - --to expr <back.fap | "$T" fap check - >out || fail "fap check -"
 grep -q '^-: ok (108 frames)' out || fail "fap check -: $(cat out)"
 

@@ -10,7 +10,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 
 commands=$("$toonface" --help | awk '/^commands:/ {on = 1; next} on && /^  [a-z]/ {print $1}')
 [ "$(wc -w <<<"$commands")" -ge 12 ] || fail "toonface --help lists $(wc -w <<<"$commands") commands"
-"$toonface" --help | grep -q -- '--quiet' || fail "toonface --help names the options every command takes"
+"$toonface" --help | grep >/dev/null -- '--quiet' || fail "toonface --help names the options every command takes"
 [ "$("$toonface" -V)" = "$("$toonface" --version)" ] || fail "-V is --version"
 
 # The options a source file takes.

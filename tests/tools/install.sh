@@ -130,10 +130,10 @@ grep -q '^tools/run: installing 2 Debian packages from tools/packages.txt (7 pac
   fail "says what it installs and how big: $err"
 grep -q 'update' "$fake/log" || fail "stale lists: apt-get update first"
 grep -q '^apt-get install -y -q --no-install-recommends beta gamma \[' "$fake/log" || fail "installs exactly the missing: $(cat "$fake/log")"
-grep -v 'stdin=/dev/null' "$fake/log" | grep -q apt-get && fail "apt-get must not read the chat's stdin: $(cat "$fake/log")"
-grep -- '--print-uris' "$fake/log" | grep -q sudo && fail "planning needs no root"
-ls "$TMPDIR"/toonface-apt.* 2>/dev/null | grep -q . && fail "a successful install leaves its apt log behind"
-grep -v 'frontend=noninteractive' "$fake/log" | grep -q apt-get && fail "apt-get must be non-interactive"
+grep -v 'stdin=/dev/null' "$fake/log" | grep >/dev/null apt-get && fail "apt-get must not read the chat's stdin: $(cat "$fake/log")"
+grep -- '--print-uris' "$fake/log" | grep >/dev/null sudo && fail "planning needs no root"
+ls "$TMPDIR"/toonface-apt.* 2>/dev/null | grep >/dev/null . && fail "a successful install leaves its apt log behind"
+grep -v 'frontend=noninteractive' "$fake/log" | grep >/dev/null apt-get && fail "apt-get must be non-interactive"
 
 # 3. The main job with no arguments: the first line says how it runs, then the chat starts.
 reset "alpha ii " "beta ii " "gamma ii " "delta ii "
