@@ -22,7 +22,7 @@ layout(location = 2) in vec2 uv;
 uniform mat4 view_proj;
 uniform float outline;  // pixels: the hull's back faces pushed out this far on screen
 uniform vec2 viewport;  // pixels
-uniform vec3 eye_point;  // the camera's position
+uniform vec3 camera;  // its position (the fragment shader's too)
 out vec3 v_normal;
 out vec3 v_position;
 out vec2 v_uv;
@@ -39,7 +39,7 @@ void main() {
     float len = length(dir);
     // Scaled by how far the normal lies across the view (1 at the silhouette, 0 facing the
     // camera), so faces seen head-on are not thrown about by a direction that is nearly zero.
-    float across = length(cross(normalize(normal), normalize(eye_point - position)));
+    float across = length(cross(normalize(normal), normalize(camera - position)));
     if (len > 1e-9) c.xy += dir / len * (2.0 * outline * across / viewport) * c.w;
   }
   gl_Position = c;
@@ -146,11 +146,12 @@ struct Renderer::Gl {
   // An eyeball drawn analytically: its rest geometry, and three of its vertices whose posed
   // positions give its rigid motion each frame.
   struct Eye {
-    glm::vec3 centre{0.0f}, axis{0, 0, 1};  // at rest
-    float iris = 0, pupil = 0;              // angular radii, rad
-    glm::vec3 iris_color{0.3f}, pupil_color{0.02f}, white_color{0.97f};
+    // The centre and the axis in the frame of three of its vertices (frameOf), fixed at load:
+    // each frame they follow those vertices' posed positions.
     std::array<uint32_t, 3> ref{};  // rig vertices
-    std::array<glm::vec3, 3> ref_rest{};
+    glm::vec3 centre{0.0f}, axis{0, 0, 1};
+    float iris = 0, pupil = 0;  // angular radii, rad
+    glm::vec3 iris_color{0.3f}, pupil_color{0.02f}, white_color{0.97f};
   };
   struct Mesh {
     GLuint vao = 0, positions = 0, normals = 0, uvs = 0, indices = 0;
@@ -164,10 +165,10 @@ struct Renderer::Gl {
   // Drawn into `fbo` (multisampled where samples > 1), resolved into `resolved` for readback.
   GLuint fbo = 0, color = 0, depth = 0, resolved = 0, resolved_color = 0;
   int samples = 1;
-  GLint u_view_proj = -1, u_outline = -1, u_viewport = -1, u_eye_point = -1, u_color = -1,
-        u_light = -1, u_bands = -1, u_flat = -1, u_camera = -1, u_gloss = -1, u_tex = -1,
-        u_textured = -1, u_eye = -1, u_eye_centre = -1, u_eye_axis = -1, u_eye_angles = -1,
-        u_iris_color = -1, u_pupil_color = -1, u_white_color = -1;
+  GLint u_view_proj = -1, u_outline = -1, u_viewport = -1, u_color = -1, u_light = -1, u_bands = -1,
+        u_flat = -1, u_camera = -1, u_gloss = -1, u_tex = -1, u_textured = -1, u_eye = -1,
+        u_eye_centre = -1, u_eye_axis = -1, u_eye_angles = -1, u_iris_color = -1,
+        u_pupil_color = -1, u_white_color = -1;
   std::vector<Mesh> meshes;
   std::vector<GLuint> textures;  // per face image, 0 where no material uses it
   glm::mat4 view_proj{1.0f};
@@ -190,6 +191,13 @@ struct Renderer::Gl {
 };
 
 namespace {
+
+// An orthonormal frame of three points (columns).
+glm::mat3 frameOf(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+  const glm::vec3 e1 = glm::normalize(b - a);
+  const glm::vec3 e2 = glm::normalize(glm::cross(e1, c - a));
+  return glm::mat3(e1, e2, glm::cross(e2, e1));
+}
 
 // The analytic eye of an eyeball whose materials name its iris and pupil ("iris", "pupil" in the
 // name); nullopt where it has none (then its mesh colours show as they are).
@@ -248,8 +256,12 @@ std::optional<Renderer::Gl::Eye> eyeOf(const face::Face& face, const face::Objec
         eye.ref[r] = v;
       }
     }
-    eye.ref_rest[r] = o.rest[eye.ref[r]];
   }
+  // The centre and the axis as the reference vertices see them.
+  const glm::vec3& a = o.rest[eye.ref[0]];
+  const glm::mat3 to_ref = glm::transpose(frameOf(a, o.rest[eye.ref[1]], o.rest[eye.ref[2]]));
+  eye.centre = to_ref * (eye.centre - a);
+  eye.axis = to_ref * eye.axis;
   return eye;
 }
 
@@ -258,23 +270,14 @@ bool isLid(face::ObjectKind k) {
          k == face::ObjectKind::lid_lower_l || k == face::ObjectKind::lid_lower_r;
 }
 
-// An orthonormal frame of three points (columns).
-glm::mat3 frameOf(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
-  const glm::vec3 e1 = glm::normalize(b - a);
-  const glm::vec3 e2 = glm::normalize(glm::cross(e1, c - a));
-  return glm::mat3(e1, e2, glm::cross(e2, e1));
-}
-
 // The eye's centre and axis where the pose has moved it (rigidly, with the head and its gaze),
 // into the shader.
 void setEye(const Renderer::Gl& g, const Renderer::Gl::Eye& eye,
             const std::vector<glm::vec3>& positions) {
   const glm::vec3& a = positions[eye.ref[0]];
-  const glm::mat3 rotation =
-      frameOf(a, positions[eye.ref[1]], positions[eye.ref[2]]) *
-      glm::transpose(frameOf(eye.ref_rest[0], eye.ref_rest[1], eye.ref_rest[2]));
-  const glm::vec3 centre = a + rotation * (eye.centre - eye.ref_rest[0]);
-  const glm::vec3 axis = glm::normalize(rotation * eye.axis);
+  const glm::mat3 frame = frameOf(a, positions[eye.ref[1]], positions[eye.ref[2]]);
+  const glm::vec3 centre = a + frame * eye.centre;
+  const glm::vec3 axis = glm::normalize(frame * eye.axis);
   glUniform1i(g.u_eye, 1);
   glUniform3fv(g.u_eye_centre, 1, glm::value_ptr(centre));
   glUniform3fv(g.u_eye_axis, 1, glm::value_ptr(axis));
@@ -306,7 +309,6 @@ fap::Result<std::unique_ptr<Renderer>> Renderer::create(const face::Face& face,
   g.u_view_proj = glGetUniformLocation(g.program, "view_proj");
   g.u_outline = glGetUniformLocation(g.program, "outline");
   g.u_viewport = glGetUniformLocation(g.program, "viewport");
-  g.u_eye_point = glGetUniformLocation(g.program, "eye_point");
   g.u_eye = glGetUniformLocation(g.program, "eye");
   g.u_eye_centre = glGetUniformLocation(g.program, "eye_centre");
   g.u_eye_axis = glGetUniformLocation(g.program, "eye_axis");
@@ -483,7 +485,6 @@ void Renderer::draw(const face::Pose& pose) {
   glUniformMatrix4fv(g.u_view_proj, 1, GL_FALSE, glm::value_ptr(g.view_proj));
   glUniform3fv(g.u_light, 1, glm::value_ptr(g.light));
   glUniform3fv(g.u_camera, 1, glm::value_ptr(g.camera));
-  glUniform3fv(g.u_eye_point, 1, glm::value_ptr(g.camera));
   glUniform1i(g.u_gloss, 0);
   glUniform1i(g.u_tex, 0);
   glUniform1i(g.u_textured, 0);
