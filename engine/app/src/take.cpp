@@ -46,10 +46,7 @@ fap::Result<TakeResult> writeTake(const Take& take, const std::string& path) {
   OfflineJob job;
   job.duration = take.duration;
   job.fps = take.fps;
-  // A folder's name without its trailing slashes (the sinks put files inside and beside it).
   job.out = path;
-  while (job.out.size() > 1 && job.out.back() == '/')
-    job.out.pop_back();
   job.sound = take.sound;
   job.render = take.render;
   job.label = take.label;
