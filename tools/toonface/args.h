@@ -29,7 +29,8 @@ class Args {
   // VALUE is missing.
   std::optional<std::string> option(std::string_view name);
   // --name as a finite number in [lo, hi]: `fallback` where absent; nullopt, with an error
-  // recorded, where it is not a number (nan and inf included) or out of range.
+  // recorded, where it is not a number (nan and inf included) or out of range — so once finish()
+  // returned true, every number() and integer() taken before it holds a value.
   std::optional<double> number(std::string_view name, double lo, double hi, double fallback);
   // --name as a whole number in [lo, hi], the same way.
   std::optional<int64_t> integer(std::string_view name, int64_t lo, int64_t hi, int64_t fallback);

@@ -20,7 +20,6 @@ int benchDeform(Args& args) {
     faces.push_back(*f);
   if (!args.finish()) return 2;
   const int frames = static_cast<int>(*frames_opt);
-  if (frames < 1) return usageError(args, "--frames must be at least 1");
   if (faces.empty()) faces = bundledFacePaths();
 
   BenchReport report("deform");

@@ -53,9 +53,6 @@ int benchFap(Args& args) {
   if (!args.finish()) return 2;
   const double mb = *mb_opt;
   const int runs = static_cast<int>(*runs_opt);
-  if (!(mb > 0.0) || mb > 4096.0 || runs < 1) {
-    return usageError(args, "--mb must be 0..4096 and --runs at least 1");
-  }
 
   const std::string text = generatedText(static_cast<size_t>(mb * 1e6));
   const char* tmpdir = std::getenv("TMPDIR");

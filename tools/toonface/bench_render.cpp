@@ -18,10 +18,8 @@ int benchRender(Args& args) {
   const std::optional<int64_t> frames_opt = args.integer("--frames", 1, 100000, 60);
   const std::optional<int64_t> samples_opt = args.integer("--samples", 2, 16, 4);
   if (!args.finish()) return 2;
-  if (!samples_opt) return 2;
   const int frames = static_cast<int>(*frames_opt);
   const int aa_samples = static_cast<int>(*samples_opt);
-  if (frames < 1) return usageError(args, "--frames must be at least 1");
   std::optional<app::Scene> scene = loadSceneOrSay(scene_args);
   if (!scene) return 1;
   auto context = render::OffscreenContext::create();

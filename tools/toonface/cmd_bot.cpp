@@ -81,7 +81,7 @@ int run(Args& args) {
   const std::optional<std::string> learnf = args.option("--learnf");
   const std::optional<int64_t> seed = args.integer("--seed", 0, UINT32_MAX, 0);
   std::vector<std::string> rest = args.rest();
-  if (!args.finish() || !seed) return 2;
+  if (!args.finish()) return 2;
   if (checking) {
     if (dir) rest.push_back(*dir);
     if (rest.empty()) rest.push_back(bundledBotPath());

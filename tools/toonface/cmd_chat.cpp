@@ -44,9 +44,7 @@ int run(Args& args) {
   const bool headless_flag = args.flag("--headless");
   o.null_audio = args.flag("--null-audio");
   if (!args.finish()) return 2;
-  if (!fps) return usageError(args, "--fps must be a number above 0 and at most 1000");
   o.fps = *fps;
-  if (!seed) return 2;
   o.seed = static_cast<uint32_t>(*seed);
   o.render.width = 480;
   o.render.height = 360;

@@ -180,7 +180,6 @@ int convert(Args& args) {
   std::optional<std::string> in = args.shift();
   std::optional<std::string> out = args.shift();
   if (!args.finish()) return 2;
-  if (!fps) return usageError(args, "--fps must be a number above 0 and at most 1000");
   if (!in || !out) return usageError(args, "needs IN and OUT (see --help)");
   StreamFormat out_format = streamFormat(*out);
   if (to) {

@@ -45,13 +45,11 @@ int run(Args& args) {
   const bool idle = args.flag("--idle");
   const std::optional<std::string> file = args.shift();
   if (!args.finish()) return 2;
-  if (!hold) return 2;
   if (out) {
     if (auto format = app::takeFormat(*out); !format)
       return usageError(args, format.error().text());
   }
   if (!file) return usageError(args, "needs a FILE to play (see --help)");
-  if (!fps_option) return usageError(args, "--fps must be a number above 0 and at most 1000");
   render::RenderOptions options;
   if (!applySize(args, scene_args, options)) return 2;
   const double hold_s = *hold;

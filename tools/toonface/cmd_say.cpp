@@ -54,8 +54,6 @@ int say(Args& args) {
   const std::optional<std::string> text = args.shift();
   if (!args.finish()) return 2;
   if (!text) return usageError(args, "needs the TEXT to say (see --help)");
-  if (!fps) return usageError(args, "--fps must be a number above 0 and at most 1000");
-  if (!rate || !pitch || !volume) return 2;
   voice.rate = static_cast<int>(*rate);
   voice.pitch = static_cast<int>(*pitch);
   voice.volume = static_cast<int>(*volume);

@@ -2,7 +2,6 @@
 #include "scene_arg.h"
 
 #include <cstdio>
-#include <cstdlib>
 
 #include "data_dir.h"
 
@@ -45,12 +44,7 @@ bool applySize(const Args& args, const SceneArgs& scene_args, render::RenderOpti
 }
 
 std::optional<double> fpsOption(Args& args) {
-  std::optional<std::string> text = args.option("--fps");
-  if (!text) return 25.0;
-  char* end = nullptr;
-  const double fps = std::strtod(text->c_str(), &end);
-  if (end == text->c_str() || *end != '\0' || !(fps > 0.0) || fps > 1000.0) return std::nullopt;
-  return fps;
+  return args.number("--fps", 0.001, 1000.0, 25.0);
 }
 
 std::optional<app::Scene> loadSceneOrSay(const SceneArgs& scene_args) {

@@ -26,7 +26,8 @@ SceneArgs takeSceneArgs(Args& args);
 // and returns false on a bad value.
 bool applySize(const Args& args, const SceneArgs& scene_args, render::RenderOptions& options);
 
-// Takes --fps: 25 where absent, nullopt where it is not a number in (0, 1000].
+// Takes --fps (Args::number): 25 where absent, nullopt (an error for finish()) where it is not a
+// number in 0.001..1000.
 std::optional<double> fpsOption(Args& args);
 
 // Loads the scene, or prints the reason (and where the bundled faces are) and returns nullopt.
