@@ -37,6 +37,26 @@ void printError(const fap::Error& e) {
   std::fprintf(stderr, "%s\n", e.text().c_str());
 }
 
+// The visemes or expressions (a table with .name) a stream shows, index 0 (sil, neutral) left out:
+// " NAME (N frames)" each as text (" none" for none), or "NAME": N pairs as JSON.
+template <size_t N, class Table>
+void printShown(const std::array<size_t, N>& frames, const Table& table, bool json) {
+  const char* sep = "";
+  bool any = false;
+  for (size_t i = 1; i < N; ++i) {
+    if (frames[i] == 0) continue;
+    const std::string_view name = table[i].name;
+    if (json) {
+      std::printf("%s%s: %zu", sep, jsonString(name).c_str(), frames[i]);
+    } else {
+      std::printf(" %.*s (%zu frames)", static_cast<int>(name.size()), name.data(), frames[i]);
+    }
+    sep = ", ";
+    any = true;
+  }
+  if (!json && !any) std::printf(" none");
+}
+
 // fap info as text.
 void printInfo(const std::string& path, const LoadedStream& loaded, const fap::StreamStats& st) {
   const fap::Stream& s = loaded.stream;
@@ -61,25 +81,10 @@ void printInfo(const std::string& path, const LoadedStream& loaded, const fap::S
                 st.faps[i].min, st.faps[i].max, st.faps[i].frames);
   }
   std::printf("visemes:  ");
-  bool any = false;
-  for (size_t v = 1; v < fap::kVisemeCount; ++v) {
-    if (st.viseme_frames[v] == 0) continue;
-    const auto name = fap::visemeTable()[v].name;
-    std::printf(" %.*s (%zu frames)", static_cast<int>(name.size()), name.data(),
-                st.viseme_frames[v]);
-    any = true;
-  }
-  std::printf("%s\n", any ? "" : " none");
-  std::printf("expressions:");
-  any = false;
-  for (size_t e = 1; e < fap::kExpressionCount; ++e) {
-    if (st.expression_frames[e] == 0) continue;
-    const auto name = fap::expressionTable()[e].name;
-    std::printf(" %.*s (%zu frames)", static_cast<int>(name.size()), name.data(),
-                st.expression_frames[e]);
-    any = true;
-  }
-  std::printf("%s\n", any ? "" : " none");
+  printShown(st.viseme_frames, fap::visemeTable(), false);
+  std::printf("\nexpressions:");
+  printShown(st.expression_frames, fap::expressionTable(), false);
+  std::printf("\n");
 }
 
 // fap info as one JSON object.
@@ -106,21 +111,9 @@ void printInfoJson(const std::string& path, const LoadedStream& loaded,
     sep = ",";
   }
   std::printf("],\n \"visemes\": {");
-  sep = "";
-  for (size_t v = 1; v < fap::kVisemeCount; ++v) {
-    if (st.viseme_frames[v] == 0) continue;
-    std::printf("%s%s: %zu", sep, jsonString(fap::visemeTable()[v].name).c_str(),
-                st.viseme_frames[v]);
-    sep = ", ";
-  }
+  printShown(st.viseme_frames, fap::visemeTable(), true);
   std::printf("},\n \"expressions\": {");
-  sep = "";
-  for (size_t e = 1; e < fap::kExpressionCount; ++e) {
-    if (st.expression_frames[e] == 0) continue;
-    std::printf("%s%s: %zu", sep, jsonString(fap::expressionTable()[e].name).c_str(),
-                st.expression_frames[e]);
-    sep = ", ";
-  }
+  printShown(st.expression_frames, fap::expressionTable(), true);
   std::printf("}}\n");
 }
 

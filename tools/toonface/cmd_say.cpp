@@ -63,10 +63,11 @@ int say(Args& args) {
     if (!mood)
       return usageError(args, "--mood must be one of joy sadness anger fear disgust surprise");
   }
+  std::optional<app::TakeFormat> format;
   if (out) {
-    if (auto format = app::takeFormat(*out); !format) {
-      return usageError(args, format.error().text());
-    }
+    auto f = app::takeFormat(*out);
+    if (!f) return usageError(args, f.error().text());
+    format = f.value();
   }
   render::RenderOptions options;
   if (!applySize(args, scene_args, options)) return 2;
@@ -88,7 +89,7 @@ int say(Args& args) {
   // The sound alone needs no face.
   std::optional<app::Scene> scene;
   anim::Animator animator;
-  if (!out || app::takeFormat(*out).value() != app::TakeFormat::wav) {
+  if (format != app::TakeFormat::wav) {
     scene = loadSceneOrSay(scene_args);
     if (!scene) return 1;
     animator = app::animatorFor(*scene);

@@ -77,10 +77,8 @@ bool save(const std::string& path, const render::Image& image) {
 // A usage error where -o is missing or names no picture format; 0 where it is fine.
 int checkOut(const Args& args, const std::optional<std::string>& out) {
   if (!out) return usageError(args, "needs -o OUT.png, OUT.jpg or - (see --help)");
-  if (render::imageFormat(*out) == render::ImageFormat::unknown) {
-    return usageError(args, *out +
-                                ": unknown picture format: give a .png or .jpg name, or - for "
-                                "PNG on standard output");
+  if (auto format = render::imageFormat(*out); !format) {
+    return usageError(args, format.error().text());
   }
   return 0;
 }

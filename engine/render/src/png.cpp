@@ -29,30 +29,28 @@ fap::Status writePng(const std::string& path, int width, int height,
   return writeImage(path, Image{width, height, rgb});
 }
 
-ImageFormat imageFormat(const std::string& path) {
+fap::Result<ImageFormat> imageFormat(const std::string& path) {
   if (path == "-") return ImageFormat::png;
   const size_t dot = path.find_last_of('.');
   const size_t slash = path.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) {
-    return ImageFormat::unknown;
+  std::string ext;
+  if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) {
+    ext = path.substr(dot + 1);
   }
-  std::string ext = path.substr(dot + 1);
   for (char& c : ext)
     c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (ext == "png") return ImageFormat::png;
   if (ext == "jpg" || ext == "jpeg") return ImageFormat::jpeg;
-  return ImageFormat::unknown;
+  return fap::Error{path, 0, 0,
+                    "unknown picture format: give a .png or .jpg name, or - for PNG on standard "
+                    "output"};
 }
 
 fap::Status writeImage(const std::string& path, const Image& image) {
-  const ImageFormat format = imageFormat(path);
-  if (format == ImageFormat::unknown) {
-    return fap::Error{path, 0, 0,
-                      "unknown picture format: give a .png or .jpg name, or - for PNG "
-                      "on standard output"};
-  }
+  const auto format = imageFormat(path);
+  if (!format) return format.error();
   std::string bytes;
-  const int ok = format == ImageFormat::png
+  const int ok = format.value() == ImageFormat::png
                      ? stbi_write_png_to_func(appendTo, &bytes, image.width, image.height, 3,
                                               image.rgb.data(), image.width * 3)
                      : stbi_write_jpg_to_func(appendTo, &bytes, image.width, image.height, 3,

@@ -18,16 +18,16 @@ struct Image {
 };
 
 enum class ImageFormat {
-  png,      // .png, and "-" (standard output)
-  jpeg,     // .jpg or .jpeg
-  unknown,  // any other name
+  png,   // .png, and "-" (standard output)
+  jpeg,  // .jpg or .jpeg
 };
 
-// The format a picture written to `path` gets, by its extension (case-insensitive).
-ImageFormat imageFormat(const std::string& path);
+// The format a picture written to `path` gets, by its extension (case-insensitive); any other
+// name is an error naming the supported ones.
+fap::Result<ImageFormat> imageFormat(const std::string& path);
 
-// Writes the picture as PNG or JPEG by the extension of `path` (atomically), or as PNG to standard
-// output where `path` is "-"; any other extension is an error naming the supported ones.
+// Writes the picture as PNG or JPEG by the extension of `path` (imageFormat; atomically), or as
+// PNG to standard output where `path` is "-".
 fap::Status writeImage(const std::string& path, const Image& image);
 
 // Draws ASCII text with its top-left corner at (x, y), each font pixel `scale` pixels wide, clipped
