@@ -498,11 +498,12 @@ LoadReport Bot::load(const std::string& path) {
   }
   std::sort(aiml.begin(), aiml.end());
   std::sort(side.begin(), side.end());
-  // Room for the graph, from the AIML's size (ALICE: about 100 bytes a category); the files'
-  // sizes are capped above, so this reserves a bounded amount.
+  // Room for the graph, from the AIML's size (ALICE's 11.5 MB: 99,500 categories, 612,000 nodes,
+  // 400,000 edges), so that the node array is not moved while it grows; the files' sizes are
+  // capped above, so this reserves a bounded amount.
   impl_->edges.reserve(impl_->edges.size() + aiml_bytes / 25);
   impl_->word_ids.reserve(impl_->word_ids.size() + aiml_bytes / 250);
-  impl_->nodes.reserve(impl_->nodes.size() + aiml_bytes / 25);
+  impl_->nodes.reserve(impl_->nodes.size() + aiml_bytes / 16);
   impl_->categories.reserve(impl_->categories.size() + aiml_bytes / 100);
   // Side files first: patterns read bot properties and sets.
   for (const std::string& f : side)

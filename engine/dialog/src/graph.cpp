@@ -61,14 +61,19 @@ uint32_t Bot::Impl::leafOf(const std::vector<std::string>& pattern,
       }
       if (t.rfind("<set>", 0) == 0) {
         const auto s = static_cast<uint32_t>(setIndex(t.substr(5)));
-        const auto& sv = nodes[node].sets;
-        auto it = std::find_if(sv.begin(), sv.end(), [&](const auto& e) { return e.first == s; });
-        if (it != sv.end()) {
-          node = it->second;
+        uint32_t prev = 0, e = nodes[node].set_edges;  // 1 + indices into set_edges
+        while (e != 0 && set_edges[e - 1].set != s) {
+          prev = e;
+          e = set_edges[e - 1].next;
+        }
+        if (e != 0) {
+          node = set_edges[e - 1].child;
         } else {
           const auto fresh = static_cast<uint32_t>(nodes.size());
-          nodes.emplace_back();
-          nodes[node].sets.emplace_back(s, fresh);
+          set_edges.push_back({s, fresh, 0});
+          const auto added = static_cast<uint32_t>(set_edges.size());
+          (prev == 0 ? nodes[node].set_edges : set_edges[prev - 1].next) = added;
+          nodes.emplace_back();  // may move the nodes: index again below
           node = fresh;
         }
         continue;
@@ -237,7 +242,8 @@ struct Matcher {
     }
     // 5. <set>: the longest phrase of the set first
     if (word_here) {
-      for (const auto& [set_index, child] : n.sets) {
+      for (uint32_t e = n.set_edges; e != 0; e = bot.set_edges[e - 1].next) {
+        const uint32_t set_index = bot.set_edges[e - 1].set, child = bot.set_edges[e - 1].child;
         auto it = bot.sets.find(bot.set_names[set_index]);
         const size_t limit = part_end[pos];
         const bool number = bot.set_names[set_index] == "number";

@@ -111,10 +111,19 @@ inline constexpr uint32_t kTopicWord = 1;  // the <TOPIC> marker
 inline constexpr uint32_t kNoWord = 0xffffffff;
 inline constexpr uint32_t kPriorityBit = 0x80000000;  // $WORD edges
 
+// A graph node: 24 bytes, so that ALICE's 600,000 nodes stay in 15 MB; its <set> children (rare)
+// are a list in Impl::set_edges.
 struct GNode {
   uint32_t hash = 0, under = 0, caret = 0, star = 0;  // wildcard children, 0 = none
   int32_t category = -1;
-  std::vector<std::pair<uint32_t, uint32_t>> sets;  // set index → child
+  uint32_t set_edges = 0;  // 1 + index of its first SetEdge, 0 = none
+};
+
+// A node's child by a <set> in the pattern, in a list in the order the patterns came.
+struct SetEdge {
+  uint32_t set = 0;    // into Impl::set_names
+  uint32_t child = 0;  // graph node
+  uint32_t next = 0;   // 1 + index of the node's next SetEdge, 0 = the last
 };
 
 struct Category {
@@ -156,6 +165,7 @@ struct Bot::Impl {
   std::mt19937 rng;
   // graph
   std::vector<GNode> nodes{1};
+  std::vector<SetEdge> set_edges;
   FlatMap edges;          // (node << 32 | word) → child
   WordTable word_ids{2};  // ids 0 and 1 are the <THAT> and <TOPIC> markers
   std::vector<Category> categories;
