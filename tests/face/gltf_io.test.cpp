@@ -99,7 +99,7 @@ TEST_CASE("loadFace: the bundled faces have every object kind they need and all 
       vertices += o.positions.size();
     const bool dense = lf.name == "olli";
     CHECK(vertices > (dense ? 25000u : 8000u));
-    CHECK(vertices < (dense ? 35000u : 16000u));
+    CHECK(vertices < (dense ? 40000u : 19000u));
   }
 }
 

@@ -387,6 +387,7 @@ Face makeFace(const Params& q) {
 
   // --- eyes: eyeball (white, iris, pupil), upper and lower lids --------------------------------
   const float d = q.detail;
+  constexpr int kRoundSteps = 24;  // around an eyeball, and along a lid from corner to corner
   auto res = [&](float n) { return std::max(3, static_cast<int>(std::lround(n * d))); };
   for (int side = 0; side < 2; ++side) {
     const float sx = side == 0 ? 1.0f : -1.0f;
@@ -399,18 +400,22 @@ Face makeFace(const Params& q) {
       return c + r * vec3(std::sin(a) * std::cos(b2), std::sin(a) * std::sin(b2), std::cos(a));
     };
     {
+      // Around the axis in as many steps as the lids' margins take from corner to corner (24 or
+      // more: no facet shows at 1280x960), so the ball's silhouette is as round as they are (the
+      // renderer finds the sphere itself for the iris, the pupil and the shading).
+      const int around = std::max(res(8), kRoundSteps);
       Builder b;
       b.grid(
-          res(8), res(3), [&](float u, float v) { return ball(v * q.pupil_angle, u * 2 * kPi); },
+          around, res(3), [&](float u, float v) { return ball(v * q.pupil_angle, u * 2 * kPi); },
           m_pupil, true);
       b.grid(
-          res(8), res(3),
+          around, res(3),
           [&](float u, float v) {
             return ball(q.pupil_angle + v * (q.iris_angle - q.pupil_angle), u * 2 * kPi);
           },
           m_iris, true);
       b.grid(
-          res(8), res(8),
+          around, res(8),
           [&](float u, float v) {
             return ball(q.iris_angle + v * (kPi - q.iris_angle), u * 2 * kPi);
           },
@@ -448,7 +453,7 @@ Face makeFace(const Params& q) {
       // a lid turns as a cap and its chords must stay outside the eyeball.
       const int rows = res(12), nv = 2 * rows + 2;
       b.grid(
-          res(10), nv,
+          std::max(res(10), kRoundSteps), nv,
           [&](float u, float v) {
             const float k = u * kPi;
             const int j = static_cast<int>(std::lround(v * static_cast<float>(nv)));

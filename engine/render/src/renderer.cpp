@@ -80,6 +80,7 @@ uniform vec3 camera;
 #endif
 #ifdef EYE
 uniform vec3 eye_centre;
+uniform float eye_radius;
 uniform vec3 eye_axis;
 uniform vec2 eye_angles;  // iris, pupil: angular radii (rad)
 uniform vec3 iris_color;
@@ -94,8 +95,17 @@ float tone(float d) {
   return min(step_ / bands, 1.0);
 }
 void main() {
+  vec3 surface = v_position;
 #ifdef EYE
-  vec3 n = normalize(v_position - eye_centre);
+  // Where the camera's ray through this fragment of the ball's mesh meets the true sphere: the
+  // mesh's flat facets lie inside it, so the ray always does. The iris, the pupil and the shading
+  // are then round however coarse the mesh is and however big the eye is drawn.
+  vec3 ray = normalize(v_position - camera);
+  vec3 oc = camera - eye_centre;
+  float b = dot(oc, ray);
+  float h = b * b - (dot(oc, oc) - eye_radius * eye_radius);
+  surface = camera + ray * (-b - sqrt(max(h, 0.0)));
+  vec3 n = normalize(surface - eye_centre);
   float a = acos(clamp(dot(n, eye_axis), -1.0, 1.0));
   float w = max(fwidth(a), 1e-4);
   float in_iris = 1.0 - smoothstep(eye_angles.x - w, eye_angles.x + w, a);
@@ -114,8 +124,8 @@ void main() {
 #endif
   vec3 lit = base * mix(0.72, 1.0, tone(max(dot(n, light), 0.0)));
 #ifdef GLOSS
-  vec3 h = normalize(light + normalize(camera - v_position));
-  float g = dot(n, h);
+  vec3 half_way = normalize(light + normalize(camera - surface));
+  float g = dot(n, half_way);
   float wg = max(fwidth(g), 1e-4);
   lit = mix(lit, vec3(1.0), smoothstep(0.985 - wg, 0.985 + wg, g));
 #endif
@@ -165,8 +175,8 @@ struct Renderer::Gl {
   struct Program {
     GLuint id = 0;
     GLint view_proj = -1, outline = -1, viewport = -1, camera = -1, color = -1, light = -1,
-          bands = -1, tex = -1, eye_centre = -1, eye_axis = -1, eye_angles = -1, iris_color = -1,
-          pupil_color = -1;
+          bands = -1, tex = -1, eye_centre = -1, eye_radius = -1, eye_axis = -1, eye_angles = -1,
+          iris_color = -1, pupil_color = -1;
   };
   struct Part {
     uint32_t first, count;
@@ -180,6 +190,7 @@ struct Renderer::Gl {
     // each frame they follow those vertices' posed positions.
     std::array<uint32_t, 3> ref{};  // rig vertices
     glm::vec3 centre{0.0f}, axis{0, 0, 1};
+    float radius = 0;           // the sphere's, in face units: its vertices' mean distance
     float iris = 0, pupil = 0;  // angular radii, rad
     glm::vec3 iris_color{0.3f}, pupil_color{0.02f}, white_color{0.97f};
   };
@@ -266,6 +277,7 @@ fap::Result<Renderer::Gl::Program> program(const char* vertex, const char* fragm
   p.bands = at("bands");
   p.tex = at("tex");
   p.eye_centre = at("eye_centre");
+  p.eye_radius = at("eye_radius");
   p.eye_axis = at("eye_axis");
   p.eye_angles = at("eye_angles");
   p.iris_color = at("iris_color");
@@ -308,6 +320,8 @@ std::optional<Renderer::Gl::Eye> eyeOf(const face::Face& face, const face::Objec
     hi = glm::max(hi, p);
   }
   eye.centre = 0.5f * (lo + hi);
+  for (const glm::vec3& p : o.rest)
+    eye.radius += glm::length(p - eye.centre) / static_cast<float>(o.rest.size());
   glm::vec3 front(0.0f);
   for (uint32_t v : pupil)
     front += o.rest[v];
@@ -360,6 +374,7 @@ void setEye(const Renderer::Gl::Program& p, const Renderer::Gl::Eye& eye,
   const glm::vec3 centre = a + frame * eye.centre;
   const glm::vec3 axis = glm::normalize(frame * eye.axis);
   glUniform3fv(p.eye_centre, 1, glm::value_ptr(centre));
+  glUniform1f(p.eye_radius, eye.radius);
   glUniform3fv(p.eye_axis, 1, glm::value_ptr(axis));
   glUniform2f(p.eye_angles, eye.iris, eye.pupil);
   glUniform3fv(p.iris_color, 1, glm::value_ptr(eye.iris_color));
