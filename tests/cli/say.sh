@@ -98,6 +98,7 @@ set +e
 "$toonface" say "hi" --intensity 2 --out "$work/x.wav" 2>"$work/e4"; rc4=$?
 "$toonface" say "hi" --articulation -1 --out "$work/x.wav" 2>"$work/e5"; rc5=$?
 "$toonface" say 2>"$work/e1"; rc1=$?
+"$toonface" say "  " --out "$work/blank.mp4" 2>"$work/e6"; rc6=$?
 "$toonface" say "hi" --rate 9 2>"$work/e2"; rc2=$?
 "$toonface" say "hi" --face "$work/none.glb" --out "$work/n.mp4" 2>"$work/e3"; rc3=$?
 set -e
@@ -106,4 +107,6 @@ set -e
 [ $rc3 -eq 1 ] && grep -q 'none.glb' "$work/e3" || fail "missing face: $(cat "$work/e3")"
 [ $rc4 -eq 2 ] && grep -q 'intensity' "$work/e4" || fail "intensity out of range: $(cat "$work/e4")"
 [ $rc5 -eq 2 ] && grep -q 'articulation' "$work/e5" || fail "articulation out of range: $(cat "$work/e5")"
+[ $rc6 -eq 2 ] && grep -q 'nothing to say' "$work/e6" && [ ! -e "$work/blank.mp4" ] ||
+  fail "blank text: $(cat "$work/e6")"
 echo "say: ok"

@@ -62,6 +62,8 @@ int say(Args& args) {
   const std::optional<std::string> text = args.shift();
   if (!args.finish()) return 2;
   if (!text) return usageError(args, "needs the TEXT to say (see --help)");
+  if (text->find_first_not_of(" \t\r\n") == std::string::npos)
+    return usageError(args, "the TEXT is empty: nothing to say");
   voice.rate = static_cast<int>(*rate);
   voice.pitch = static_cast<int>(*pitch);
   voice.volume = static_cast<int>(*volume);
