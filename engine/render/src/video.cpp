@@ -11,10 +11,14 @@
 
 #include <cerrno>
 #include <climits>
+#include <condition_variable>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <mutex>
+#include <optional>
 #include <sstream>
+#include <thread>
 
 #include "temp_folder.h"
 #include "toon/render/renderer.h"
@@ -192,6 +196,9 @@ class FfmpegSink final : public FrameSink {
     s->temp_->setChild(s->pid_);
     s->pipe_ = in[1];
     s->err_ = err[0];
+    // Room in the pipe for a whole frame where the system allows it (Linux: up to 1 MiB unless
+    // raised), so that ffmpeg reads the next frame while it encodes this one.
+    ::fcntl(s->pipe_, F_SETPIPE_SZ, static_cast<int>(std::min<size_t>(s->bytes_, 1u << 20)));
     ::fcntl(s->err_, F_SETFL, ::fcntl(s->err_, F_GETFL) | O_NONBLOCK);
     // A dying ffmpeg must give us an error on write, not kill us with SIGPIPE.
     ::signal(SIGPIPE, SIG_IGN);
@@ -322,6 +329,72 @@ class PngFolderSink final : public FrameSink {
   VideoFormat format_;
 };
 
+// Hands frames to a thread that writes them into the sink it wraps, so that the next frame is
+// drawn while this one is piped to ffmpeg (which takes a frame only as fast as it encodes) or
+// encoded as PNG. At most kSlots frames wait; their buffers are reused, so after the first frames
+// nothing is allocated. The thread's first error comes back from the next write or from finish.
+class QueuedSink final : public FrameSink {
+ public:
+  explicit QueuedSink(std::unique_ptr<FrameSink> inner)
+      : inner_(std::move(inner)), worker_([this] { run(); }) {}
+
+  ~QueuedSink() override {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    changed_.notify_all();
+    worker_.join();
+  }
+
+  fap::Status write(const std::vector<uint8_t>& rgb) override {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [&] { return queued_ < kSlots || error_; });
+    if (error_) return *error_;
+    slots_[(head_ + queued_) % kSlots].assign(rgb.begin(), rgb.end());
+    ++queued_;
+    changed_.notify_all();
+    return fap::Ok{};
+  }
+
+  fap::Result<std::string> finish() override {
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      changed_.wait(lock, [&] { return queued_ == 0 || error_; });
+      if (error_) return *error_;
+    }
+    return inner_->finish();  // the thread waits for frames that will not come
+  }
+
+ private:
+  static constexpr size_t kSlots = 2;
+
+  void run() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      changed_.wait(lock, [&] { return stop_ || (queued_ > 0 && !error_); });
+      if (stop_) return;  // frames still waiting belong to an abandoned video
+      const std::vector<uint8_t>& frame = slots_[head_];
+      lock.unlock();  // the slot stays ours until queued_ drops
+      fap::Status s = inner_->write(frame);
+      lock.lock();
+      if (!s) error_ = s.error();
+      head_ = (head_ + 1) % kSlots;
+      --queued_;
+      changed_.notify_all();
+    }
+  }
+
+  std::unique_ptr<FrameSink> inner_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<uint8_t> slots_[kSlots];
+  size_t head_ = 0, queued_ = 0;  // the oldest waiting frame's slot; how many wait
+  std::optional<fap::Error> error_;
+  bool stop_ = false;
+  std::thread worker_;  // last: it starts once the rest is ready
+};
+
 }  // namespace
 
 bool ffmpegAvailable() {
@@ -341,13 +414,18 @@ bool isVideoPath(const std::string& path) {
 
 fap::Result<std::unique_ptr<FrameSink>> FrameSink::open(const std::string& path,
                                                         const VideoFormat& format) {
-  if (!isVideoPath(path)) return PngFolderSink::open(path, format);
+  auto queued =
+      [](fap::Result<std::unique_ptr<FrameSink>> sink) -> fap::Result<std::unique_ptr<FrameSink>> {
+    if (!sink) return sink.error();
+    return std::unique_ptr<FrameSink>(std::make_unique<QueuedSink>(std::move(sink.value())));
+  };
+  if (!isVideoPath(path)) return queued(PngFolderSink::open(path, format));
   if (!ffmpegAvailable()) {
     return fap::Error{path, 0, 0,
                       "ffmpeg is not installed (Debian package ffmpeg); give a folder instead of "
                       "a video file to get PNG frames and a WAV"};
   }
-  return FfmpegSink::open(path, format);
+  return queued(FfmpegSink::open(path, format));
 }
 
 namespace {

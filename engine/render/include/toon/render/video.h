@@ -32,7 +32,9 @@ struct VideoFormat {
 // (frame_00000.png, …; audio.wav beside them). A video is made in a private temporary folder
 // beside its path (".NAME.tmp-XXXXXX", removed at the end, when the sink is dropped unfinished, and
 // on SIGINT, SIGTERM or SIGHUP) and renamed over the path by finish(); until then an old file there
-// stays as it was. Errors from ffmpeg carry the last lines it wrote to stderr.
+// stays as it was. Errors from ffmpeg carry the last lines it wrote to stderr. Frames are handed to
+// a thread of the sink's own that pipes or encodes them while the next one is drawn (two wait at
+// most), so an error may come back one or two frames late, or from finish().
 class FrameSink {
  public:
   // Opens the sink; a video path without ffmpeg fails naming the Debian package.
