@@ -244,6 +244,7 @@ ACTION_UNITS = {
     10: ("upper lip raiser", dict(top=3.5 * MM)),
     12: ("lip corner puller", dict(corners=6 * MM, wide=5.5 * MM)),
     15: ("lip corner depressor", dict(corners=-5 * MM, wide=-0.5 * MM)),
+    17: ("chin raiser", dict(bottom=-2.6 * MM, round_=1.0 * MM, corners=-3 * MM)),
     20: ("lip stretcher", dict(wide=5 * MM, corners=-1 * MM)),
     23: ("lip tightener", dict(top=-0.9 * MM, bottom=-0.9 * MM, wide=-1.5 * MM)),
     25: ("lips part", dict(jaw=2 * MM, top=1.5 * MM, bottom=2 * MM)),
@@ -259,7 +260,7 @@ CARTOON = 1.3
 EMOTIONS = {
     "joy": {6: 1.0, 12: 1.0, 25: 0.8},  # + 25: the open smile cartoons draw
     "sadness": {1: 1.4, 4: 0.4, 15: 1.0},
-    "anger": {4: 1.2, 5: 0.6, 7: 0.8, 23: 1.0},
+    "anger": {4: 1.2, 5: 0.6, 7: 0.8, 17: 0.8, 23: 1.0},  # EMFACS' 4+5+7+17+23: the pout
     "fear": {1: 1.0, 2: 0.8, 4: 0.5, 5: 1.0, 20: 0.9, 26: 0.5},
     "disgust": {9: 1.0, 10: 1.0, 15: 0.8},
     "surprise": {1: 0.65, 2: 0.65, 5: 1.0, 26: 1.15},  # brows under the hair; olli's jaw (518) reaches 569

@@ -154,6 +154,13 @@ TEST_CASE("action units: each moves its feature points the way FACS says, on bot
       CHECK(at(d, 8, 4).y < -kSmall);
     }
     {
+      INFO(std::string(name) << ": AU17 pushes the lower lip (8.2) up and the corners down");
+      const auto d = au(17);
+      CHECK(at(d, 8, 2).y > kSmall);
+      CHECK(at(d, 8, 3).y < -kSmall);
+      CHECK(at(d, 8, 4).y < -kSmall);
+    }
+    {
       INFO(std::string(name) << ": AU20 stretches the lip corners sideways");
       const auto d = au(20);
       CHECK(at(d, 8, 3).x > kSmall);
