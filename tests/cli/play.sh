@@ -43,6 +43,11 @@ grep -q 'no display; rendering to toonface-out/open.mp4' "$work/err" || fail "he
 # shot and sheet.
 "$toonface" shot --expr "$work/open.expr" --size 80x60 -o "$work/shot.png" | grep >/dev/null '80x60' || fail "shot"
 "$toonface" sheet --size 64x64 -o "$work/sheet.png" | grep >/dev/null '384x' || fail "sheet is 6 cells wide"
+# a bundled face by its name, and a file of that name first where there is one
+"$toonface" shot --face olli --size 40x30 -o "$work/olli.png" | grep >/dev/null '40x30' || fail "--face olli"
+(cd "$work" && printf 'junk' >bo && ! "$toonface" shot --face bo --size 40x30 -o bo.png 2>"$work/ebo") ||
+  fail "a file named bo beside was not taken first"
+grep >/dev/null '^bo: ' "$work/ebo" || fail "the file bo is not named: $(cat "$work/ebo")"
 "$toonface" shot --background 203040 --size 32x32 -o "$work/bg.png" >/dev/null
 corner=$(ffmpeg -nostdin -v error -i "$work/bg.png" -f rawvideo -pix_fmt rgb24 - | head -c 3 | od -An -tx1 | tr -d ' ')
 [ "$corner" = 203040 ] || fail "--background 203040 gave a corner of $corner"

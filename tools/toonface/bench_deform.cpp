@@ -17,7 +17,7 @@ int benchDeform(Args& args) {
   const std::optional<int64_t> frames_opt = args.integer("--frames", 1, 1000000, 300);
   std::vector<std::string> faces;
   while (std::optional<std::string> f = args.option("--face"))
-    faces.push_back(*f);
+    faces.push_back(facePathOf(*f));
   if (!args.finish()) return 2;
   const int frames = static_cast<int>(*frames_opt);
   if (faces.empty()) faces = bundledFacePaths();

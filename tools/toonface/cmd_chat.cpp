@@ -89,7 +89,8 @@ int run(Args& args) {
   if (!conversation) {
     std::fprintf(stderr, "%s\n", conversation.error().text().c_str());
     if (conversation.error().file == o.face) {
-      std::fprintf(stderr, "(the bundled faces: toonface face list; they live in %s)\n",
+      std::fprintf(stderr,
+                   "(the bundled faces, by name or path: toonface face list; they live in %s)\n",
                    (dataDir() + "/faces/models").c_str());
     }
     return 1;

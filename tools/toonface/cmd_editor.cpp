@@ -43,7 +43,7 @@ int run(Args& args) {
   }
   auto editor = app::Editor::open(scene_args.face, scene_args.sets);
   if (!editor) {
-    std::fprintf(stderr, "%s\n(the bundled faces: toonface face list)\n",
+    std::fprintf(stderr, "%s\n(the bundled faces, by name or path: toonface face list)\n",
                  editor.error().text().c_str());
     return 1;
   }

@@ -32,7 +32,8 @@ constexpr std::string_view kHelp =
 int convert(Args& args) {
   const std::string templates =
       args.option("--templates").value_or(dataDir() + "/expressions/templates/generic");
-  const std::optional<std::string> face_path = args.option("--face");
+  std::optional<std::string> face_path = args.option("--face");
+  if (face_path) face_path = facePathOf(*face_path);
   std::optional<std::string> out = outOption(args);
   const std::optional<std::string> sheet = args.option("--sheet");
   const std::optional<std::string> morphs = args.option("--morphs");

@@ -16,6 +16,15 @@ std::vector<std::string> bundledFacePaths() {
           dataDir() + "/faces/models/bo.glb"};
 }
 
+std::string facePathOf(const std::string& arg) {
+  std::error_code ec;
+  if (arg.find('/') != std::string::npos || std::filesystem::exists(arg, ec)) return arg;
+  for (const std::string& path : bundledFacePaths()) {
+    if (std::filesystem::path(path).stem() == arg) return path;
+  }
+  return arg;
+}
+
 std::string bundledSetsPath(const std::string& face_path) {
   if (!face_path.empty()) {
     const std::string own =

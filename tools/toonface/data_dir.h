@@ -14,6 +14,10 @@ std::string dataDir();
 // The bundled faces, pip first.
 std::vector<std::string> bundledFacePaths();
 
+// What a --face argument names: a bundled face by its name ("pip", "olli", "bo") unless a file of
+// that name is there, else the path as given.
+std::string facePathOf(const std::string& arg);
+
 // The viseme and emotion FAP sets (visemes.expr, emotions.expr) for a face: those retargeted onto
 // it from the PDE templates (expressions/sets/NAME for NAME.glb) where they exist, else the
 // hand-made generic ones.

@@ -41,7 +41,10 @@ constexpr std::string_view kGlobalHelp =
     "  --json                  info, check and bench print one JSON document instead of text\n"
     "  --                      ends the options: every word after it is an argument\n"
     "  -                       standard input or output where a command reads or writes a file\n"
-    "  -V, --version           the version\n";
+    "  -V, --version           the version\n"
+    "\n"
+    "--face F, wherever a command takes it: a glTF face (.glb or .gltf), or a bundled face by\n"
+    "its name: pip, olli or bo (toonface face list).\n";
 
 // Takes the options every command shares out of the words (before `--`); false, with a message,
 // on a bad value.

@@ -9,7 +9,7 @@ namespace toon::cli {
 
 SceneArgs takeSceneArgs(Args& args) {
   SceneArgs s;
-  s.face = args.option("--face").value_or(bundledFacePaths()[0]);
+  s.face = facePathOf(args.option("--face").value_or(bundledFacePaths()[0]));
   s.sets = args.option("--sets").value_or(bundledSetsPath(s.face));
   s.size = args.option("--size");
   s.background = args.option("--background");
@@ -52,7 +52,7 @@ std::optional<app::Scene> loadSceneOrSay(const SceneArgs& scene_args) {
   if (!scene) {
     std::fprintf(stderr, "%s\n", scene.error().text().c_str());
     if (scene.error().file == scene_args.face) {
-      std::fprintf(stderr, "(the bundled faces: toonface face list)\n");
+      std::fprintf(stderr, "(the bundled faces, by name or path: toonface face list)\n");
     }
     return std::nullopt;
   }
