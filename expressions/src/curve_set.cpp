@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "toon/expr/curve_set.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -254,9 +255,13 @@ std::string curveSetText(const CurveSet& set) {
     }
   }
   for (const Patch& p : set.patches) {
-    std::snprintf(buf, sizeof buf, " a %.6f rows %d curves %d %d %d %d\n", p.a, p.rows, p.curves[0],
+    // a, in the shortest fixed notation that reads back as the same double (a layout value: the
+    // same set must come back; at most 10, so at most about 330 digits for the smallest).
+    char a[400];
+    const auto end = std::to_chars(a, a + sizeof a, p.a, std::chars_format::fixed).ptr;
+    std::snprintf(buf, sizeof buf, " rows %d curves %d %d %d %d\n", p.rows, p.curves[0],
                   p.curves[1], p.curves[2], p.curves[3]);
-    out += "patch " + p.name + " region " + p.region + buf;
+    out += "patch " + p.name + " region " + p.region + " a " + std::string(a, end) + buf;
   }
   for (const Landmark& l : set.landmarks) {
     out += "landmark " + fap::featurePointName(l.point) + " curve " + std::to_string(l.curve) +

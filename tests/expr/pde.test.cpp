@@ -169,6 +169,16 @@ TEST_CASE(
   REQUIRE(again.ok());
   CHECK(expr::sameLayout(again.value(), set));
   CHECK(glm::length(again.value().curves[5].points[7] - set.curves[5].points[7]) < 1e-8);
+  // a patch's a comes back as the same double, however many digits it takes (written with 6
+  // decimals, 0.01111…17 came back different and 0.0000001 as 0, which the reader refuses)
+  for (double a : {0.0111111111111111117, 1e-7, 1e-300, 10.0}) {
+    INFO(a);
+    expr::CurveSet small = set;
+    small.patches[0].a = a;
+    auto back = expr::parseCurveSet(expr::curveSetText(small), "again.curves");
+    REQUIRE(back.ok());
+    CHECK(back.value().patches[0].a == a);
+  }
   auto expect = [](std::string_view text, int line, std::string_view what) {
     auto r = expr::parseCurveSet(text, "bad.curves");
     REQUIRE_FALSE(r.ok());

@@ -56,7 +56,8 @@ struct CurveSet {
 fap::Result<CurveSet> parseCurveSet(std::string_view text, std::string_view file);
 fap::Result<CurveSet> readCurveSet(const std::string& path);
 
-// The text of a curve set: parseCurveSet(curveSetText(s)) == s to the written precision.
+// The text of a curve set: parseCurveSet(curveSetText(s)) gives back s — its layout (samples,
+// patches with their a, landmarks) exactly, its points to 9 decimals.
 std::string curveSetText(const CurveSet& set);
 
 // Whether two sets have the same patch table and curves of the same ids, kinds and sizes (an
