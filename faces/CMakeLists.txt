@@ -12,6 +12,8 @@ toon_module(face SOURCES
   src/face.cpp
   src/face_check.cpp
   src/face_edit.cpp
+  src/face_fit.cpp
+  src/face_prepare.cpp
   src/feature_triangles.cpp
   src/gltf_io.cpp
   src/json_depth.cpp

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "toon/face/face_prepare.h"
 #include "toon/face/feature_triangles.h"
 
 namespace toon::face {
@@ -240,8 +241,8 @@ std::vector<ProjectedTriangle> projected(const Rig& rig, std::span<const Feature
   return out;
 }
 
-// Eyes: the centre and radius of each eyeball object's bounding sphere (or a sphere of the iris
-// diameter behind the pupil where the face has no eyeball object).
+// Eyes: the centre and radius of each eyeball object's bounding sphere (or, where the face has no
+// eyeball object, the sphere through the pupil and the eye's corners: eyeSphereWithoutEyeball).
 void bindEyes(const Face& face, Rig& rig) {
   for (int side = 0; side < 2; ++side) {
     const std::optional<int> eye =
@@ -249,8 +250,7 @@ void bindEyes(const Face& face, Rig& rig) {
     EyeRig& e = rig.eyes[static_cast<size_t>(side)];
     e.pupil_centre = rigPoint(rig, side == 0 ? FeaturePointId{3, 5} : FeaturePointId{3, 6});
     if (!eye) {
-      e.centre = e.pupil_centre - glm::vec3(0, 0, 0.5f * static_cast<float>(rig.units.irisd0));
-      e.radius = 0.5f * static_cast<float>(rig.units.irisd0);
+      eyeSphereWithoutEyeball(face, rig.units, side, e.centre, e.radius);
       continue;
     }
     const Object& obj = face.objects[static_cast<size_t>(*eye)];
