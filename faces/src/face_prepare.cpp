@@ -15,8 +15,12 @@ glm::vec3 point(const Face& face, FeaturePointId id) {
   return pointPosition(face, id);
 }
 
-bool cutKind(ObjectKind k) {
-  return k == ObjectKind::skin || k == ObjectKind::mouth;
+// The objects whose edges may fuse the lips: a mouth object (both lips in one), and the skin
+// where the face has no separate lip objects (skin behind lip objects stays hidden behind them).
+bool cutKind(const Face& face, ObjectKind k) {
+  if (k == ObjectKind::mouth) return true;
+  return k == ObjectKind::skin &&
+         !(findObject(face, ObjectKind::lip_upper) && findObject(face, ObjectKind::lip_lower));
 }
 
 // The mouth's span in the projection: between the lip corners 8.3 and 8.4.
@@ -29,6 +33,18 @@ MouthSpan mouthSpan(const Rig& rig) {
   const float a = rig.projection(rig.points[rigPointIndex({8, 3})]).x;
   const float b = rig.projection(rig.points[rigPointIndex({8, 4})]).x;
   return {std::min(a, b), std::max(a, b)};
+}
+
+// The mouth line's height at x of the projection (x within the line's span).
+float lineHeight(const Rig& rig, float x) {
+  const std::vector<glm::vec2>& line = rig.mouth_line;
+  for (size_t i = 0; i + 1 < line.size(); ++i) {
+    if (x <= line[i + 1].x) {
+      const float t = line[i + 1].x > line[i].x ? (x - line[i].x) / (line[i + 1].x - line[i].x) : 0;
+      return line[i].y + t * (line[i + 1].y - line[i].y);
+    }
+  }
+  return line.empty() ? 0.0f : line.back().y;
 }
 
 bool below(const Rig& rig, const glm::vec3& p) {
@@ -63,6 +79,9 @@ struct Cut {
 std::map<EdgeKey, float> lipEdges(const Object& o, const Rig& rig, const MouthSpan& span,
                                   const std::vector<uint8_t>& side) {
   std::map<EdgeKey, float> out;
+  // A side change away from the line is the projection's seam (under the chin, at the back), not
+  // a crossing.
+  const float tolerance = 0.05f * static_cast<float>(rig.units.es0);
   for (size_t t = 0; t + 2 < o.indices.size(); t += 3) {
     for (int k = 0; k < 3; ++k) {
       uint32_t a = o.indices[t + static_cast<size_t>(k)];
@@ -72,7 +91,8 @@ std::map<EdgeKey, float> lipEdges(const Object& o, const Rig& rig, const MouthSp
       if (out.count({a, b})) continue;
       const float s = crossing(rig, o.positions[a], o.positions[b]);
       const glm::vec3 p = o.positions[a] + s * (o.positions[b] - o.positions[a]);
-      if (span.contains(rig.projection(p).x)) out[{a, b}] = s;
+      const glm::vec2 q = rig.projection(p);
+      if (span.contains(q.x) && std::fabs(q.y - lineHeight(rig, q.x)) < tolerance) out[{a, b}] = s;
     }
   }
   return out;
@@ -299,7 +319,7 @@ size_t fusedLipEdges(const Face& face, const Rig& rig) {
   const MouthSpan span = mouthSpan(rig);
   size_t n = 0;
   for (const Object& o : face.objects) {
-    if (cutKind(o.kind)) n += lipEdges(o, rig, span, sides(o, rig)).size();
+    if (cutKind(face, o.kind)) n += lipEdges(o, rig, span, sides(o, rig)).size();
   }
   return n;
 }
@@ -334,7 +354,7 @@ fap::Result<Face> preparedFace(const Face& face, const PrepareOptions& options,
     const MouthSpan span = mouthSpan(rig.value());
     const float gap = 1e-3f * static_cast<float>(u.es0);
     for (Object& o : out.objects) {
-      if (!cutKind(o.kind)) continue;
+      if (!cutKind(face, o.kind)) continue;
       const size_t n = cutObject(o, rig.value(), span, gap);
       r.cut_edges += n;
       r.cut_vertices += 2 * n;

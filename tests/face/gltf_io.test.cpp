@@ -176,13 +176,39 @@ TEST_CASE("loadFace rejects malformed glTF with the file and what is wrong") {
   CHECK(missing.error().text().find("/no/such/face.glb") == 0);
 }
 
-TEST_CASE("checkFace: a face without feature points says what to add") {
+TEST_CASE("checkFace: a face without feature points says what to add, all of them at once") {
   Face f = test::bundledFaces()[0].face;
-  f.points.present.reset(static_cast<size_t>(*fap::featurePointIndex({2, 1})));
+  for (fap::FeaturePointId id : {fap::FeaturePointId{2, 1}, {3, 5}, {6, 1}})
+    f.points.present.reset(static_cast<size_t>(*fap::featurePointIndex(id)));
   const FaceReport r = checkFace(f);
   CHECK_FALSE(r.animatable());
-  REQUIRE_FALSE(r.problems.empty());
-  CHECK(r.problems[0].find("fp.2.1") != std::string::npos);
+  REQUIRE(r.problems.size() == 1);
+  CHECK(r.problems[0].find("2 required feature points missing: 2.1 3.5") != std::string::npos);
+  CHECK(r.problems[0].find("fp.G.I") != std::string::npos);
+  REQUIRE(r.missing_points.size() == 3);
+  CHECK(r.missing_points[0].required);
+  CHECK(r.missing_points[1].role.find("ES0") != std::string::npos);
+  CHECK_FALSE(r.missing_points[2].required);  // 6.1, the tongue tip
+}
+
+TEST_CASE("checkFace: the bundled faces have everything, so no warnings, and without lids one") {
+  for (const auto& b : test::bundledFaces()) {
+    const FaceReport r = checkFace(b.face);
+    CHECK(r.animatable());
+    CHECK(r.warnings.empty());
+    CHECK(r.fused_lip_edges == 0);
+  }
+  Face f = test::bundledFaces()[0].face;
+  for (Object& o : f.objects) {
+    if (o.kind == ObjectKind::lid_upper_l || o.kind == ObjectKind::lid_upper_r ||
+        o.kind == ObjectKind::lid_lower_l || o.kind == ObjectKind::lid_lower_r) {
+      o.kind = ObjectKind::extra;
+    }
+  }
+  const FaceReport r = checkFace(f);
+  CHECK(r.animatable());
+  REQUIRE(r.warnings.size() == 1);
+  CHECK(r.warnings[0].find("cannot blink") != std::string::npos);
 }
 
 TEST_CASE("editedFace refuses a move that is not finite or longer than the face") {
