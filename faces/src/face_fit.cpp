@@ -150,7 +150,7 @@ std::optional<glm::vec3> straightAhead(const Object& o, const glm::vec3& p, floa
     if (wb < 0 || wc < 0 || wb + wc > 1) continue;
     const float z = a.z + wb * (b.z - a.z) + wc * (c.z - a.z);
     if (std::fabs(z - p.z) > reach) continue;
-    if (!best || std::fabs(z - p.z) < std::fabs(best->z - p.z)) best = glm::vec3(p.x, p.y, z);
+    if (!best || z > best->z) best = glm::vec3(p.x, p.y, z);
   }
   return best;
 }
@@ -204,10 +204,18 @@ fap::Result<PointTemplate> pointTemplate(std::span<const Face* const> faces) {
       }
     }
     const std::optional<int> skin = findObject(*f, ObjectKind::skin);
-    if (skin) {
-      const Bounds b = bounds(f->objects[static_cast<size_t>(*skin)]);
-      t.skin_lo += m.inverse(b.lo) / static_cast<float>(faces.size());
-      t.skin_hi += m.inverse(b.hi) / static_cast<float>(faces.size());
+    if (!skin) return fap::Error{f->name, 0, 0, "no skin: a template face needs one"};
+    const Bounds b = bounds(f->objects[static_cast<size_t>(*skin)]);
+    t.skin_lo += m.inverse(b.lo) / static_cast<float>(faces.size());
+    t.skin_hi += m.inverse(b.hi) / static_cast<float>(faces.size());
+    for (int i = 0; i < kN; ++i) {
+      const int obj = f->point_object[static_cast<size_t>(i)];
+      const Bounds ob = obj >= 0 ? bounds(f->objects[static_cast<size_t>(obj)]) : b;
+      const float n = static_cast<float>(faces.size());
+      t.in_object[static_cast<size_t>(i)] +=
+          (at(*f, i) - ob.lo) / glm::max(ob.hi - ob.lo, glm::vec3(1e-6f)) / n;
+      t.in_skin[static_cast<size_t>(i)] +=
+          (at(*f, i) - b.lo) / glm::max(b.hi - b.lo, glm::vec3(1e-6f)) / n;
     }
   }
   for (int i = 0; i < kN; ++i) {
@@ -311,18 +319,39 @@ fap::Result<Face> fittedFace(const Face& face, const PointTemplate& tmpl,
     const ObjectKind k = tmpl.kind[static_cast<size_t>(i)];
     const std::optional<int> o = findObject(face, k);
     owner[static_cast<size_t>(i)] = o ? *o : (fallsBackToSkin(k) ? *skin_i : -1);
+    // Ear points on the head beside the ear: ear objects differ more than where they attach.
+    if (fap::featurePointAt(i).group == 10) owner[static_cast<size_t>(i)] = *skin_i;
   }
   const float reach = 0.5f * m.s.x;
   auto snap = [&](int i, glm::vec3 p) {
     const int o = owner[static_cast<size_t>(i)];
     if (o < 0 || !tmpl.on_surface[static_cast<size_t>(i)]) return p;
     const Object& obj = face.objects[static_cast<size_t>(o)];
-    if (std::optional<glm::vec3> q = straightAhead(obj, p, reach)) return *q;
+    if (tmpl.in_skin[static_cast<size_t>(i)].z > 0.6f) {
+      // On the front: straight ahead, else the closest point.
+      if (std::optional<glm::vec3> q = straightAhead(obj, p, reach)) return *q;
+    }
     return closestOnObject(obj, p);
   };
+  // Where each point starts: within its own object's bounds where the face has that object;
+  // within the skin's for the points far from the anchors; else by the anchors' map.
+  auto within = [](const Bounds& b, const glm::vec3& u) { return b.lo + u * (b.hi - b.lo); };
   std::array<glm::vec3, kN> p{};
-  for (int i = 0; i < kN; ++i)
-    p[static_cast<size_t>(i)] = snap(i, m(tmpl.position[static_cast<size_t>(i)]));
+  for (int i = 0; i < kN; ++i) {
+    const ObjectKind k = tmpl.kind[static_cast<size_t>(i)];
+    const std::optional<int> own = findObject(face, k);
+    const int group = fap::featurePointAt(i).group;
+    glm::vec3 e = m(tmpl.position[static_cast<size_t>(i)]);
+    // The head pivot, the ears and the hairline and head by the skin's bounds: ear objects and
+    // hair vary too much (a bear's ears sit on top, its ear points on the side).
+    if (group == 7 || group == 10 || group == 11) {
+      e = within(sb, tmpl.in_skin[static_cast<size_t>(i)]);
+    } else if (own && k != ObjectKind::skin) {
+      e = within(bounds(face.objects[static_cast<size_t>(*own)]),
+                 tmpl.in_object[static_cast<size_t>(i)]);
+    }
+    p[static_cast<size_t>(i)] = snap(i, e);
+  }
   for (int i = 0; i < kN; ++i) {
     if (found[static_cast<size_t>(i)]) p[static_cast<size_t>(i)] = *found[static_cast<size_t>(i)];
     if (hinted[static_cast<size_t>(i)]) p[static_cast<size_t>(i)] = *hinted[static_cast<size_t>(i)];

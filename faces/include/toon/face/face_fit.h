@@ -24,6 +24,10 @@ struct PointTemplate {
   std::array<bool, fap::kFeaturePointCount> on_surface{};     // on its object's surface
   std::array<int, fap::kFeaturePointCount> mirror{};          // its mirror image (itself: midline)
   glm::vec3 skin_lo{0.0f}, skin_hi{0.0f};                     // the skin's bounds, anchor frame
+  // Each point within the bounds of its object (0..1 per axis; the skin's for skin points) and
+  // within the skin's bounds.
+  std::array<glm::vec3, fap::kFeaturePointCount> in_object{};
+  std::array<glm::vec3, fap::kFeaturePointCount> in_skin{};
 };
 
 // The layout of the given faces (each needs the five anchors and every point), their mean after
@@ -40,12 +44,16 @@ struct FitReport {
   std::vector<std::string> anchors;  // how each anchor was found: "hint", "eyeball", "nose tip"…
 };
 
-// The 84 feature points proposed for a face: the template mapped onto it by a per-axis scale and
-// offset fitted to the hints (with none, to the skin's bounds, then to the pupils found on the
-// eyeballs and the nose tip found as the skin's foremost point near the midline), each point put
-// on its object's surface (straight ahead where a ray along -Z meets it, else the closest point),
-// the nose tip snapped to the foremost point near it, and mirror pairs made symmetric about the
-// midline; hints are kept as given. Fails where the face has no skin or a hint is not finite.
+// The 84 feature points proposed for a face: each point of an object the face has (eyes, lids,
+// brows, nose, lips, ears, teeth, tongue, hair) placed at its template place within the object's
+// bounds (region matching); the skin's points mapped by a per-axis scale and offset fitted to the
+// hints (with none, to the skin's bounds, then to the pupils found on the eyeballs and the nose
+// tip found as the skin's foremost point near the midline), those far from the anchors (head
+// pivot, ears, hairline and the back of the head) within the skin's bounds; each point put on its
+// object's surface (ear points on the skin beside the ear; on the front, the foremost point
+// straight ahead along -Z, else the closest point), the nose tip snapped to the foremost point near
+// it, and mirror pairs made symmetric about the midline; hints are kept as given. Fails where the
+// face has no skin or a hint is not finite.
 fap::Result<Face> fittedFace(const Face& face, const PointTemplate& tmpl,
                              std::span<const PointHint> hints, FitReport* report = nullptr);
 
