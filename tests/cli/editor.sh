@@ -51,6 +51,31 @@ frames=$(ffprobe -v error -select_streams v:0 -count_frames -show_entries stream
 [ "$frames" = 62 ] || [ "$frames" = 63 ] || fail "the editor's video has $frames frames, not 2.5 s × 25"
 "$toonface" face check chin.glb | grep >/dev/null 'ok, can be animated' || fail "chin.glb does not check"
 
+# The face tab's proposal: the nose tip moved 4 mm up, the other points proposed from the anchors
+# (face fit's layout), saved; the nose's other points followed, the anchors stayed.
+cat >propose.txt <<'S'
+move-point 9.3 0 0.004 0
+propose-points
+tab face
+screenshot propose.png
+save-face proposed.glb
+quit
+S
+"$toonface" editor --script propose.txt 2>err || fail "the proposal session failed: $(cat err)"
+"$toonface" face check --points proposed.glb >proposed.txt || fail "proposed.glb does not check"
+"$toonface" face check --points "$("$toonface" face list | head -1)" >pip.txt ||
+  fail "pip's points"
+python3 - <<'PY' || fail "the proposal did not follow the moved nose tip"
+def points(f):
+    return {w[1]: [float(v) for v in w[3:]] for w in (l.split() for l in open(f))
+            if len(w) == 6 and w[0] == "fp"}
+a, b = points("pip.txt"), points("proposed.txt")
+assert abs(b["9.3"][1] - a["9.3"][1] - 0.004) < 1e-5, (a["9.3"], b["9.3"])
+assert all(abs(x - y) < 1e-6 for x, y in zip(a["3.5"], b["3.5"])), (a["3.5"], b["3.5"])
+moved = [k for k in a if k != "9.3" and max(abs(x - y) for x, y in zip(a[k], b[k])) > 1e-4]
+assert len(moved) > 20, moved
+PY
+
 # The screenshot: the panel on the left, the face (skin tones) on the right.
 [ -s shot.png ] || fail "no screenshot"
 ffmpeg -nostdin -v error -i shot.png -f rawvideo -pix_fmt rgb24 shot.rgb

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "command.h"
+#include "data_dir.h"
 #include "scene_arg.h"
 #include "toon/app/editor_window.h"
 #include "toon/app/player.h"
@@ -16,7 +17,8 @@ constexpr std::string_view kHelp =
     "      a window (needs a display; xvfb-run works) with the face (pip) and three editors:\n"
     "      FAP editor: a button per facial object, sliders for its FAPs, the viseme and\n"
     "        expression libraries applied or blended, expressions saved and loaded as 68-value\n"
-    "        lines; face editor: click a feature point, move it, FAPU update, save a new glTF;\n"
+    "        lines; face editor: click a feature point, move it, FAPU update, propose the\n"
+    "        other points from the five anchors (as face fit --hint), save a new glTF;\n"
     "      animation editor: keys at fractional times, play, scrub, interpolation, .anim files,\n"
     "        render to video. Undo/redo (Ctrl+Z/Ctrl+Y); quitting with unsaved work asks first.\n"
     "      --script FILE runs editor commands, one a frame (docs/editor.md), and exits.\n";
@@ -47,6 +49,8 @@ int run(Args& args) {
                  editor.error().text().c_str());
     return 1;
   }
+  // The face tab proposes points from the bundled faces' layout where it can be read.
+  if (auto t = bundledPointTemplate(); t) editor.value().setPointTemplate(std::move(t.value()));
   if (fap::Status s = app::editInWindow(editor.value(), script); !s) {
     std::fprintf(stderr, "%s: %s\n", args.program().c_str(), s.error().text().c_str());
     return 1;

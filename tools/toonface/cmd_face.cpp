@@ -285,21 +285,6 @@ int prepare(Args& args) {
   return 0;
 }
 
-// The point layout of the bundled faces but `except` (a path; "" for none).
-fap::Result<face::PointTemplate> bundledTemplate(const std::string& except) {
-  std::vector<face::Face> faces;
-  for (const std::string& p : bundledFacePaths()) {
-    if (p == except) continue;
-    auto f = face::loadFace(p);
-    if (!f) return f.error();
-    faces.push_back(std::move(f.value()));
-  }
-  std::vector<const face::Face*> ptrs;
-  for (const face::Face& f : faces)
-    ptrs.push_back(&f);
-  return face::pointTemplate(ptrs);
-}
-
 // face fit --report: each bundled face's points found from the others' layout, error per group.
 int fitReport() {
   const std::vector<std::string> paths = bundledFacePaths();
@@ -312,7 +297,7 @@ int fitReport() {
       std::fprintf(stderr, "%s\n", truth.error().text().c_str());
       return 1;
     }
-    auto tmpl = bundledTemplate(path);
+    auto tmpl = bundledPointTemplate(path);
     if (!tmpl) {
       std::fprintf(stderr, "%s\n", tmpl.error().text().c_str());
       return 1;
@@ -393,7 +378,7 @@ int fit(Args& args) {
     std::fprintf(stderr, "%s\n", face.error().text().c_str());
     return 1;
   }
-  auto tmpl = bundledTemplate("");
+  auto tmpl = bundledPointTemplate("");
   if (!tmpl) {
     std::fprintf(stderr, "%s\n", tmpl.error().text().c_str());
     return 1;

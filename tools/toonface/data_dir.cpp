@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "toon/face/gltf_io.h"
+
 namespace toon::cli {
 
 std::string dataDir() {
@@ -24,6 +26,20 @@ std::string bundledSetsPath(const std::string& face_path) {
     if (std::filesystem::exists(own + "/visemes.expr", ec)) return own;
   }
   return dataDir() + "/expressions/sets/generic";
+}
+
+fap::Result<face::PointTemplate> bundledPointTemplate(const std::string& except) {
+  std::vector<face::Face> faces;
+  for (const std::string& p : bundledFacePaths()) {
+    if (p == except) continue;
+    auto f = face::loadFace(p);
+    if (!f) return f.error();
+    faces.push_back(std::move(f.value()));
+  }
+  std::vector<const face::Face*> ptrs;
+  for (const face::Face& f : faces)
+    ptrs.push_back(&f);
+  return face::pointTemplate(ptrs);
 }
 
 std::string bundledBotPath() {

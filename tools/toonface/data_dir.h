@@ -5,6 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "toon/face/face_fit.h"
+#include "toon/fap/result.h"
+
 namespace toon::cli {
 
 // The folder holding faces/models/: $TOONFACE_DATA if set, else the source tree the binary was
@@ -18,6 +21,10 @@ std::vector<std::string> bundledFacePaths();
 // it from the PDE templates (expressions/sets/NAME for NAME.glb) where they exist, else the
 // hand-made generic ones.
 std::string bundledSetsPath(const std::string& face_path = "");
+
+// The point layout `face fit` proposes from: the bundled faces' but `except` (a path; "" for
+// none).
+fap::Result<face::PointTemplate> bundledPointTemplate(const std::string& except = "");
 
 // The bundled bot's folder.
 std::string bundledBotPath();

@@ -80,7 +80,7 @@ std::vector<std::string> Editor::unsaved() const {
   std::vector<std::string> out;
   if (doc_.expression != saved_expression_.expression) out.emplace_back("expression");
   if (doc_.animation != saved_animation_.animation) out.emplace_back("animation");
-  if (doc_.moves != saved_face_.moves) out.emplace_back("face");
+  if (doc_.moves != saved_face_.moves || proposed_) out.emplace_back("face");
   return out;
 }
 
@@ -128,6 +128,25 @@ fap::Status Editor::movePoint(fap::FeaturePointId point, glm::vec3 offset) {
   } else {
     it->offset = offset;
   }
+  return rebuildFace();
+}
+
+fap::Status Editor::proposePoints() {
+  if (!template_) return base::plainError("no point layout to propose points from");
+  std::vector<face::PointHint> hints;
+  for (fap::FeaturePointId id : face::kFitAnchors) {
+    if (face::hasPoint(scene_.face, id))
+      hints.push_back({id, face::pointPosition(scene_.face, id)});
+  }
+  auto fitted = face::fittedFace(scene_.face, *template_, hints);
+  if (!fitted) return fitted.error();
+  auto rig = face::buildRig(fitted.value());
+  if (!rig) return rig.error();
+  original_ = std::move(fitted.value());
+  doc_.moves.clear();
+  undo_.clear();
+  redo_.clear();
+  proposed_ = true;
   return rebuildFace();
 }
 
@@ -226,6 +245,7 @@ fap::Status Editor::loadAnimation(const std::string& path) {
 fap::Status Editor::saveFace(const std::string& path) {
   if (fap::Status s = face::saveFace(path, scene_.face); !s) return s;
   saved_face_.moves = doc_.moves;
+  proposed_ = false;
   return fap::Ok{};
 }
 
@@ -327,6 +347,10 @@ std::optional<fap::Status> faceCommand(const ScriptLine& l, Editor& e, EditorVie
     return l.wrap(e.movePoint(*p, off));
   }
   if (l.command == "save-face" && l.need(1)) return l.wrap(e.saveFace(l.args[0]));
+  if (l.command == "propose-points" && l.need(0)) {
+    view.tab = 1;
+    return l.wrap(e.proposePoints());
+  }
   return std::nullopt;
 }
 

@@ -106,6 +106,14 @@ struct Ui {
         say(e.movePoint(id, mm / 1000.0f), "moved " + fap::featurePointName(id));
       if (ImGui::IsItemActivated()) e.checkpoint();
     }
+    if (e.canPropose()) {
+      heading("Proposal (face fit)");
+      ImGui::TextWrapped(
+          "Place the pupils (3.5, 3.6), the nose tip (9.3) and the lip corners (8.3, 8.4), then "
+          "propose the other points from them; move any that are off.");
+      if (ImGui::Button("Propose the other points"))
+        say(e.proposePoints(), "proposed the other 79 points from the five anchors");
+    }
     const fap::FapUnits& u = e.scene().rig.units;
     heading("FAPU (mm)");
     ImGui::Text("IRISD0 %.2f  ES0 %.2f  ENS0 %.2f", u.irisd0 * 1000, u.es0 * 1000, u.ens0 * 1000);

@@ -13,6 +13,7 @@
 #include "toon/anim/animation.h"
 #include "toon/app/scene.h"
 #include "toon/face/face_edit.h"
+#include "toon/face/face_fit.h"
 
 namespace toon::app {
 
@@ -51,6 +52,13 @@ class Editor {
   // Moves a feature point to its loaded position + offset (metres); the face and its FAPU follow.
   fap::Status movePoint(fap::FeaturePointId point, glm::vec3 offset);
   glm::vec3 pointOffset(fap::FeaturePointId point) const;
+  // The layout `face fit` proposes points from (the bundled faces'); without it no proposal.
+  void setPointTemplate(face::PointTemplate t) { template_ = std::move(t); }
+  bool canPropose() const { return template_.has_value(); }
+  // Proposes every feature point but the five anchors (3.5, 3.6, 9.3, 8.3, 8.4), which stay where
+  // they are now, as `face fit --hint` does: the proposal becomes the face the moves start from
+  // (undo does not reach behind it), for the user to adjust.
+  fap::Status proposePoints();
   const Scene& scene() const { return scene_; }
   // Bumped whenever the face's geometry changes (the window re-uploads it).
   int faceVersion() const { return face_version_; }
@@ -91,6 +99,8 @@ class Editor {
   std::vector<EditorSnapshot> undo_, redo_;
   std::vector<int> editable_objects_;
   int face_version_ = 0;
+  std::optional<face::PointTemplate> template_;
+  bool proposed_ = false;  // the points were proposed since the last save
 };
 
 // What the window shows, which a script can set as a user's clicks would.
