@@ -18,7 +18,7 @@ constexpr std::string_view kHelp =
     "      FAP editor: a button per facial object, sliders for its FAPs, the viseme and\n"
     "        expression libraries applied or blended, expressions saved and loaded as 68-value\n"
     "        lines; face editor: click a feature point, move it, FAPU update, propose the\n"
-    "        other points from the five anchors (as face fit --hint), save a new glTF;\n"
+    "        other points from the five anchors (as face fit does from hints), save a new glTF;\n"
     "      animation editor: keys at fractional times, play, scrub, interpolation, .anim files,\n"
     "        render to video. Undo/redo (Ctrl+Z/Ctrl+Y); quitting with unsaved work asks first.\n"
     "      --script FILE runs editor commands, one a frame (docs/editor.md), and exits.\n";
