@@ -199,11 +199,11 @@ void addObject(Face& f, Object o) {
 Object cavity(const Face& face, const fap::FapUnits& u, int material) {
   const float mw = static_cast<float>(u.mw0), mns = static_cast<float>(u.mns0);
   const glm::vec3 mid = 0.5f * (point(face, {8, 1}) + point(face, {8, 2}));
-  glm::vec3 r(0.65f * mw, std::max(0.9f * mns, 0.45f * mw), 0.5f * mw);
-  glm::vec3 c = mid + glm::vec3(0, -0.25f * r.y, -0.45f * mw);
+  glm::vec3 r(0.65f * mw, std::max(0.9f * mns, 0.45f * mw), 0.45f * mw);
+  glm::vec3 c = mid + glm::vec3(0, -0.15f * r.y, -0.55f * mw);  // its front behind the lips
   // Keep its bottom above the chin (its far side would show below a chin it passed).
   if (hasPoint(face, {2, 1})) {
-    const float floor = point(face, {2, 1}).y + 0.25f * (mid.y - point(face, {2, 1}).y);
+    const float floor = point(face, {2, 1}).y + 0.4f * (mid.y - point(face, {2, 1}).y);
     if (c.y - r.y < floor) {
       const float top = c.y + r.y;
       r.y = 0.5f * (top - floor);

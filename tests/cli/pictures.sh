@@ -11,7 +11,7 @@ trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 "$src/tools/pictures" "$toonface" "$work" >"$work/out" || fail "tools/pictures: $(cat "$work/out")"
-for name in sheet-pip.png sheet-olli.png sheet-bo.png talk-strip.png talk.gif; do
+for name in sheet-pip.png sheet-olli.png sheet-bo.png talk-strip.png talk.gif prepare.png; do
   [ -s "$work/$name" ] || fail "tools/pictures made no $name"
   [ -s "$src/docs/pictures/$name" ] || fail "docs/pictures/$name is not committed"
   grep >/dev/null "docs/pictures/$name" "$src/README.md" || fail "README.md does not show $name"
@@ -31,7 +31,8 @@ def frames(path):
                           "-pix_fmt", "rgb24", "-"], capture_output=True, check=True).stdout
     return (int(probe[0]), int(probe[1])), raw
 bad = False
-for name in ["sheet-pip.png", "sheet-olli.png", "sheet-bo.png", "talk-strip.png", "talk.gif"]:
+for name in ["sheet-pip.png", "sheet-olli.png", "sheet-bo.png", "talk-strip.png", "talk.gif",
+             "prepare.png"]:
     (size_a, a), (size_b, b) = frames(f"{made}/{name}"), frames(f"{kept}/{name}")
     if size_a != size_b or len(a) != len(b):
         print(f"{name}: {size_a} x {len(a)} bytes made, {size_b} x {len(b)} committed")
