@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "toon/face/face_prepare.h"
 
+#include "toon/face/gltf_io.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -409,6 +411,14 @@ fap::Result<Face> preparedFace(const Face& face, const PrepareOptions& options,
     if (r.added_lids > 0) {
       r.notes.push_back("added " + std::to_string(r.added_lids) +
                         " lids made of the skin over the eyes (lid.upper.L … lid.lower.R)");
+    }
+  }
+  for (const Object& o : out.objects) {
+    if (o.positions.size() > kMaxObjectVertices || o.indices.size() > kMaxObjectIndices) {
+      return fap::Error{face.name, 0, 0,
+                        "object '" + o.name + "' would have " + std::to_string(o.positions.size()) +
+                            " vertices once prepared; a face is read with at most " +
+                            std::to_string(kMaxObjectVertices) + " per object"};
     }
   }
   if (fap::Result<Rig> again = buildRig(out); !again) return again.error();

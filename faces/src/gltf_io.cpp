@@ -25,8 +25,8 @@ namespace {
 using fap::Error;
 
 // No face needs more; beyond these a file is corrupt or hostile.
-constexpr size_t kMaxVertices = 4'000'000;
-constexpr size_t kMaxIndices = 24'000'000;
+constexpr size_t kMaxVertices = kMaxObjectVertices;
+constexpr size_t kMaxIndices = kMaxObjectIndices;
 constexpr size_t kMaxNodes = 100'000;
 // A node hierarchy deeper than this is not a face (and would overflow the stack of a recursive
 // walk); JSON deeper than kMaxJsonDepth is refused before tinygltf's recursive parse sees it.

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -9,6 +10,10 @@
 #include "toon/fap/result.h"
 
 namespace toon::face {
+
+// The reader's caps on one object (docs/formats.md); what toonface writes stays within them.
+inline constexpr size_t kMaxObjectVertices = 4'000'000;
+inline constexpr size_t kMaxObjectIndices = 24'000'000;
 
 // Reads a face from a .glb or .gltf file: the default scene's nodes, their meshes (triangle
 // primitives with POSITION, optional NORMAL and TEXCOORD_0), materials (base colour and texture)
