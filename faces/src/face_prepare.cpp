@@ -315,6 +315,30 @@ Object skinLid(const Object& skin, const EyeFrame& e, bool upper, ObjectKind kin
   return o;
 }
 
+// A row of teeth: a strip curved like a dental arch, facing forward, between heights top and
+// bottom, its middle at depth z.
+Object teethRow(bool upper, float top, float bottom, float z, float half_width, int material) {
+  Object o;
+  o.kind = upper ? ObjectKind::teeth_upper : ObjectKind::teeth_lower;
+  o.name = std::string(objectKindName(o.kind));
+  constexpr int kAlong = 24;
+  for (int i = 0; i <= kAlong; ++i) {
+    const float s = -1.0f + 2.0f * static_cast<float>(i) / kAlong;
+    const float x = s * half_width, dz = -0.9f * half_width * s * s;
+    const glm::vec3 n = glm::normalize(glm::vec3(1.8f * s, 0.0f, 1.0f));
+    for (float y : {bottom, top}) {
+      o.positions.push_back({x, y, z + dz});
+      o.normals.push_back(n);
+    }
+  }
+  for (uint32_t i = 0; i < kAlong; ++i) {
+    const uint32_t a = 2 * i, b = a + 2, c = a + 3, d = a + 1;  // bottom-left, bottom-right, …
+    o.indices.insert(o.indices.end(), {a, b, c, a, c, d});
+  }
+  o.submeshes = {{0, 0, material}};
+  return o;
+}
+
 }  // namespace
 
 size_t fusedLipEdges(const Face& face, const Rig& rig) {
@@ -412,6 +436,24 @@ fap::Result<Face> preparedFace(const Face& face, const PrepareOptions& options,
       r.notes.push_back("added " + std::to_string(r.added_lids) +
                         " lids made of the skin over the eyes (lid.upper.L … lid.lower.R)");
     }
+  }
+  const bool has_teeth =
+      findObject(out, ObjectKind::teeth_upper) || findObject(out, ObjectKind::teeth_lower);
+  const bool teeth_points = hasPoint(out, {9, 8}) && hasPoint(out, {9, 9}) &&
+                            hasPoint(out, {9, 10}) && hasPoint(out, {9, 11});
+  if (options.add_teeth && !has_teeth && teeth_points) {
+    const int m = addMaterial(out, "teeth", {0.93f, 0.91f, 0.85f});
+    const float half = 0.375f * static_cast<float>(u.mw0);  // 0.75 MW0 wide
+    const glm::vec3 p8 = point(out, {9, 8}), p9 = point(out, {9, 9}), p10 = point(out, {9, 10}),
+                    p11 = point(out, {9, 11});
+    addObject(out, teethRow(true, std::max(p8.y, p10.y), std::min(p8.y, p10.y),
+                            std::max(p8.z, p10.z), half, m));
+    addObject(out, teethRow(false, std::max(p9.y, p11.y), std::min(p9.y, p11.y),
+                            std::max(p9.z, p11.z), half, m));
+    r.added_teeth = true;
+    r.notes.push_back("added upper and lower teeth (teeth.upper, teeth.lower) between 9.8-9.11");
+  } else if (options.add_teeth && !has_teeth) {
+    r.notes.push_back("no teeth added: the face lacks the teeth points 9.8-9.11");
   }
   for (const Object& o : out.objects) {
     if (o.positions.size() > kMaxObjectVertices || o.indices.size() > kMaxObjectIndices) {

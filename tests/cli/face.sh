@@ -64,6 +64,11 @@ grep >/dev/null 'cut the lip line: [0-9]* edges' "$work/prep" || fail "prepare c
 grep >/dev/null 'added 4 lids' "$work/prep" || fail "prepare adds lids"
 "$toonface" face check "$work/prepared.glb" >"$work/check2" || fail "the prepared face checks"
 if grep 'lips fused\|no eyelids\|no mouth cavity' "$work/check2"; then fail "prepare left a warning"; fi
+"$toonface" face prepare "$work/scan.glb" -o "$work/teeth.glb" --teeth --no-lids >"$work/prep2" ||
+  fail "prepare --teeth"
+grep >/dev/null 'added upper and lower teeth' "$work/prep2" || fail "prepare --teeth adds teeth"
+if grep 'no teeth' "$work/prep2"; then fail "prepare --teeth left the teeth warning"; fi
+grep >/dev/null 'no eyelids' "$work/prep2" || fail "--no-lids added lids"
 
 # Dark red pixels (the mouth's inside) around the mouth of a 400x400 shot, and pixels that differ
 # between two PNGs.

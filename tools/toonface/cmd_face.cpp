@@ -26,10 +26,11 @@ constexpr std::string_view kHelp =
     "      lips fused or no mouth cavity: no open mouth; no eyeballs: no gaze; no teeth or\n"
     "      tongue); exit 0 with warnings, 1 where a face cannot be animated (the bundled faces\n"
     "      when no FILE is given). --points lists each point's object and position\n"
-    "  toonface face prepare IN -o OUT [--keep-lips] [--no-cavity] [--no-lids]\n"
+    "  toonface face prepare IN -o OUT [--keep-lips] [--no-cavity] [--no-lids] [--teeth]\n"
     "      makes a head that was not built for toonface (a scan: lips fused, no lids) speak:\n"
     "      cuts the lip line along the mouth's feature points, adds a mouth cavity and lids\n"
-    "      over the eyes where there are none, checks the result and writes it\n"
+    "      over the eyes where there are none (--teeth: teeth too, between 9.8-9.11), checks\n"
+    "      the result and writes it\n"
     "  toonface face fit IN -o OUT [--hint FP=X,Y,Z ...]\n"
     "      proposes the 84 feature points on a head mesh from the bundled faces' layout, fitted\n"
     "      to the hints (e.g. 3.5, 3.6 the pupils, 9.3 the nose tip, 8.3, 8.4 the lip corners;\n"
@@ -254,6 +255,7 @@ int prepare(Args& args) {
   options.cut_lips = !args.flag("--keep-lips");
   options.add_cavity = !args.flag("--no-cavity");
   options.add_lids = !args.flag("--no-lids");
+  options.add_teeth = args.flag("--teeth");
   std::optional<std::string> out = outOption(args);
   std::optional<std::string> in = args.shift();
   if (!args.finish()) return 2;

@@ -21,6 +21,7 @@ struct PrepareOptions {
   bool cut_lips = true;    // cut the lip line where the lips are fused
   bool add_cavity = true;  // add a mouth cavity where there is none
   bool add_lids = true;    // add eyelids where there are none
+  bool add_teeth = false;  // add upper and lower teeth where there are none (needs 9.8–9.11)
 };
 
 struct PrepareReport {
@@ -28,6 +29,7 @@ struct PrepareReport {
   size_t cut_vertices = 0;         // vertices added along the cut (two per cut edge)
   bool added_cavity = false;       // a mouth.cavity object was added
   int added_lids = 0;              // lid objects added (0, 2 or 4)
+  bool added_teeth = false;        // teeth.upper and teeth.lower were added
   std::vector<std::string> notes;  // one line per change, for the CLI
 };
 
@@ -38,7 +40,9 @@ struct PrepareReport {
 // red; (3) where there are no lids, upper and lower lids for each eye: lunes on the sphere through
 // the pupil and the eye's corners (3.7/3.11, 3.8/3.12), their margins great circles through the
 // pupil's lid points (3.1–3.4) as docs/faces.md asks of lids, in the skin's colour. Fails where
-// the face has no rig (missing feature points), saying what to add.
+// the face has no rig (missing feature points), saying what to add. (4) With add_teeth, where
+// the face has none and has the teeth points 9.8–9.11, a curved row of upper and of lower teeth
+// behind the lips between those heights, 0.75 × MW0 wide.
 fap::Result<Face> preparedFace(const Face& face, const PrepareOptions& options,
                                PrepareReport* report = nullptr);
 
