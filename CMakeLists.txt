@@ -28,6 +28,7 @@ add_subdirectory(engine/audio)
 if(NOT TOON_FUZZ)
   add_subdirectory(engine/render)
   add_subdirectory(engine/app)
+  add_subdirectory(engine/web)
 endif()
 if(TOON_FUZZ)
   # The fuzz build (preset "fuzz", clang) holds the libraries and the libFuzzer targets only.

@@ -17,6 +17,8 @@ add_executable(toonface
   toonface/cmd_face.cpp
   toonface/cmd_play.cpp
   toonface/cmd_say.cpp
+  toonface/cmd_serve.cpp
+  toonface/bench_serve.cpp
   toonface/cmd_shot.cpp
   toonface/cmd_visemes.cpp
   toonface/scene_arg.cpp
@@ -24,9 +26,12 @@ add_executable(toonface
   toonface/load_stream.cpp)
 find_package(Eigen3 CONFIG QUIET)
 toon_require("Eigen (the blendshape baseline of bench deform)" "libeigen3-dev" Eigen3_FOUND)
-target_link_libraries(toonface PRIVATE toon::fap toon::face toon::dialog toon::render toon::app toon::expr Eigen3::Eigen
+target_link_libraries(toonface PRIVATE toon::fap toon::face toon::dialog toon::render toon::app toon::web toon::expr Eigen3::Eigen
   toon_options)
-target_compile_definitions(toonface PRIVATE TOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Where serve finds the WebAssembly build's output (below the data folder) and the command that
+# makes it.
+target_compile_definitions(toonface PRIVATE TOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TOON_WASM_DIR="build-wasm/web" TOON_WASM_BUILD="cmake --preset wasm && cmake --build build-wasm")
 
 # The generator of the bundled faces (faces/models/*.glb).
 add_executable(facegen facegen/facegen.cpp)

@@ -68,5 +68,6 @@ int benchDialog(Args& args);
 int benchRender(Args& args);
 int benchSpeech(Args& args);
 int benchChat(Args& args);
+int benchServe(Args& args);
 
 }  // namespace toon::cli

@@ -27,7 +27,13 @@ constexpr std::string_view kHelp =
     "  toonface bench chat [--rounds N] [--face F] [--device]\n"
     "      a scripted conversation (16 lines, N rounds: 3): ms from Enter to the bot's reply, the\n"
     "      first audio sample and the first mouth motion, beside espeak-ng's own first audio\n"
-    "      (into the null sink; --device: the sound device, its buffer included)\n";
+    "      (into the null sink; --device: the sound device, its buffer included)\n"
+    "  toonface bench serve [--clients N] [--turns N]\n"
+    "      the load test of toonface serve on loopback: N clients (20) at once, each a\n"
+    "      conversation of N turns (10) that listens to each reply before the next line: ms from\n"
+    "      a line sent to its reply, first audio and first FAP frame (p50, p95) beside one client\n"
+    "      alone, every reply checked whole; then the same clients with no pause between turns;\n"
+    "      the FAP stream's kbit/s at 25 fps and the process's memory\n";
 
 int run(Args& args) {
   return runVerb(args,
@@ -36,7 +42,8 @@ int run(Args& args) {
                   {"dialog", benchDialog},
                   {"render", benchRender},
                   {"speech", benchSpeech},
-                  {"chat", benchChat}},
+                  {"chat", benchChat},
+                  {"serve", benchServe}},
                  kHelp);
 }
 

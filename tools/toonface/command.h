@@ -27,5 +27,6 @@ const Command& editorCommand();
 const Command& chatCommand();
 const Command& sayCommand();
 const Command& voicesCommand();
+const Command& serveCommand();
 
 }  // namespace toon::cli

@@ -12,11 +12,12 @@ namespace {
 
 using toon::cli::Command;
 
-std::array<const Command*, 12> allCommands() {
-  return {&toon::cli::chatCommand(),    &toon::cli::sayCommand(),    &toon::cli::voicesCommand(),
-          &toon::cli::playCommand(),    &toon::cli::shotCommand(),   &toon::cli::sheetCommand(),
-          &toon::cli::fapCommand(),     &toon::cli::faceCommand(),   &toon::cli::botCommand(),
-          &toon::cli::visemesCommand(), &toon::cli::editorCommand(), &toon::cli::benchCommand()};
+std::array<const Command*, 13> allCommands() {
+  return {&toon::cli::chatCommand(),   &toon::cli::serveCommand(),   &toon::cli::sayCommand(),
+          &toon::cli::voicesCommand(), &toon::cli::playCommand(),    &toon::cli::shotCommand(),
+          &toon::cli::sheetCommand(),  &toon::cli::fapCommand(),     &toon::cli::faceCommand(),
+          &toon::cli::botCommand(),    &toon::cli::visemesCommand(), &toon::cli::editorCommand(),
+          &toon::cli::benchCommand()};
 }
 
 void printUsage() {

@@ -1,0 +1,29 @@
+# engine/web — `toonface serve`: the HTTP + WebSocket server (civetweb), sessions, the streaming
+# protocol; the chat page it serves is embedded from engine/web/page at build time.
+# (Debian's civetweb CMake package names a /usr/bin/civetweb the -dev package lacks: the library
+# and header are found directly.)
+find_path(TOON_CIVETWEB_INCLUDE civetweb.h)
+find_library(TOON_CIVETWEB_LIB civetweb)
+set(TOON_CIVETWEB_FOUND FALSE)
+if(TOON_CIVETWEB_INCLUDE AND TOON_CIVETWEB_LIB)
+  set(TOON_CIVETWEB_FOUND TRUE)
+endif()
+toon_require("civetweb (toonface serve's HTTP and WebSocket server)" "libcivetweb-dev" TOON_CIVETWEB_FOUND)
+toon_module(web SOURCES
+  src/protocol.cpp
+  src/server.cpp
+  src/turn.cpp
+  src/client.cpp
+  PUBLIC_DEPS toon::app toon::dialog toon::speech toon::lipsync toon::anim
+  PRIVATE_DEPS ${TOON_CIVETWEB_LIB})
+target_include_directories(toon_web SYSTEM PRIVATE ${TOON_CIVETWEB_INCLUDE})
+
+set(TOON_PAGE_FILES ${CMAKE_CURRENT_BINARY_DIR}/page_files.cpp)
+add_custom_target(toon_page_files
+  COMMAND ${CMAKE_COMMAND} -DPAGE=${PROJECT_SOURCE_DIR}/engine/web/page -DOUT=${TOON_PAGE_FILES}
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_page.cmake
+  BYPRODUCTS ${TOON_PAGE_FILES}
+  COMMENT "Bundling the chat page (three.js) where engine/web/page/node_modules is")
+target_sources(toon_web PRIVATE ${TOON_PAGE_FILES})
+add_dependencies(toon_web toon_page_files)
+set_source_files_properties(${TOON_PAGE_FILES} PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
