@@ -5,6 +5,7 @@
 toon_module(base SOURCES
   src/atomic_file.cpp
   src/bounded_file.cpp
+  src/float_chars.cpp
   src/json_string.cpp
   src/notices.cpp
   src/result.cpp

@@ -8,6 +8,7 @@ add_executable(toon_tests
   main.cpp
   base/atomic_file.test.cpp
   base/bounded_file.test.cpp
+  base/float_chars.test.cpp
   base/text_reader.test.cpp
   base/utf8.test.cpp
   fap/expression_lines.test.cpp

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "toon/base/float_chars.h"
+
 namespace toon::base::text {
 
 namespace {
@@ -118,8 +120,7 @@ std::optional<int64_t> parseInteger(std::string_view token) {
 std::optional<double> parseNumber(std::string_view token) {
   if (token.empty()) return std::nullopt;
   double v = 0;
-  auto [p, ec] =
-      std::from_chars(token.data(), token.data() + token.size(), v, std::chars_format::fixed);
+  auto [p, ec] = fromCharsFixed(token.data(), token.data() + token.size(), v);
   if (ec != std::errc() || p != token.data() + token.size() || !std::isfinite(v)) {
     return std::nullopt;
   }

@@ -14,6 +14,7 @@
 #include "fast_scan.h"
 #include "toon/base/atomic_file.h"
 #include "toon/base/bounded_file.h"
+#include "toon/base/float_chars.h"
 #include "toon/base/text_reader.h"
 
 namespace toon::fap {
@@ -377,9 +378,7 @@ std::string fapText(const Stream& stream) {
   out += name.empty() ? std::string("toonface") : name;
   out += ' ';
   // Fixed notation: the reader takes no exponents, and the shortest fixed form reads back exactly.
-  char buf[400];
-  auto [p, ec] = std::to_chars(buf, buf + sizeof buf, stream.fps, std::chars_format::fixed);
-  out.append(buf, p);
+  base::appendFixed(out, stream.fps);
   out += ' ';
   appendInt(out, static_cast<int64_t>(stream.frames.size()));
   out += '\n';

@@ -9,6 +9,7 @@
 
 #include "toon/base/atomic_file.h"
 #include "toon/base/bounded_file.h"
+#include "toon/base/float_chars.h"
 #include "toon/base/text_reader.h"
 
 namespace toon::anim {
@@ -241,10 +242,10 @@ fap::Result<Animation> readAnimation(const std::string& path) {
 
 std::string animationText(const Animation& a) {
   // Fixed notation, which the reader takes and which reads back exactly.
-  char buf[400];
-  auto num = [&](double v) {
-    auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
-    return std::string(buf, p);
+  auto num = [](double v) {
+    std::string text;
+    base::appendFixed(text, v);
+    return text;
   };
   std::string out = "# toonface animation (docs/animation.md)\n";
   out += "duration " + num(a.duration) + "\n";
