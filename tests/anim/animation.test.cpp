@@ -266,3 +266,62 @@ TEST_CASE("sample: the Xface samples move both bundled faces visibly") {
     CHECK(most > 0.002);  // at least 2 mm of motion somewhere on the face
   }
 }
+
+TEST_CASE("sample(TimedTrack): a stream's interpolation between frames at their own times") {
+  anim::TimedTrack track;
+  CHECK(fap::isNeutral(anim::sample(track, 1.0)));
+  fap::Frame a, b;
+  fap::setValue(a, Fap::open_jaw, 100);
+  fap::setValue(a, Fap::raise_b_midlip, -7);
+  a.viseme.select1 = 3;
+  a.mask.set(0);
+  fap::setValue(b, Fap::open_jaw, 301);
+  fap::setValue(b, Fap::raise_b_midlip, 7);
+  b.viseme.select1 = 9;
+  b.mask.set(0);
+  REQUIRE(anim::append(track, 2.0, a));
+  REQUIRE(anim::append(track, 2.5, b));
+  CHECK(anim::sample(track, 0.0) == track.frames[0]);
+  CHECK(anim::sample(track, 9.0) == track.frames[1]);
+  const fap::Frame mid = anim::sample(track, 2.25);
+  CHECK(fap::value(mid, Fap::open_jaw) == 201);  // 200.5 rounds away from zero, as a stream's
+  CHECK(fap::value(mid, Fap::raise_b_midlip) == 0);
+  CHECK(mid.viseme.select1 == 3);  // the high-level FAPs are the earlier frame's
+  // The same frames as a 2 fps stream sample alike: one interpolation for both.
+  fap::Stream stream;
+  stream.fps = 2.0;
+  stream.frames = track.frames;
+  for (double t : {0.0, 0.1, 0.25, 0.4, 0.5, 0.7})
+    CHECK(anim::sample(stream, t) == anim::sample(track, 2.0 + t));
+}
+
+TEST_CASE("append(TimedTrack): unsent FAPs hold, times out of order or not finite are refused") {
+  anim::TimedTrack track;
+  fap::Frame first;
+  fap::setValue(first, Fap::open_jaw, 400);
+  fap::setValue(first, Fap::stretch_l_cornerlip, 50);
+  first.viseme.select1 = 4;
+  first.mask.set(0);
+  REQUIRE(anim::append(track, 0.0, first));
+  fap::Frame jaw;  // only open_jaw sent, and a value behind an unset mask bit that must not show
+  fap::setValue(jaw, Fap::open_jaw, 100);
+  jaw.values[fap::fapIndex(Fap::stretch_l_cornerlip)] = 999;
+  REQUIRE(anim::append(track, 0.04, jaw));
+  const fap::Frame& held = track.frames.back();
+  CHECK(fap::value(held, Fap::open_jaw) == 100);
+  CHECK(fap::value(held, Fap::stretch_l_cornerlip) == 50);
+  CHECK(held.viseme.select1 == 4);
+  CHECK(held.mask == jaw.mask);
+  CHECK(anim::append(track, 0.04, jaw));  // the same time again is taken
+  CHECK_FALSE(anim::append(track, 0.039, jaw));
+  CHECK_FALSE(anim::append(track, std::nan(""), jaw));
+  CHECK_FALSE(anim::append(track, INFINITY, jaw));
+  CHECK(track.frames.size() == 3);
+  // The frame before a time that samples need is kept; the ones before it go.
+  anim::dropBefore(track, 0.02);
+  CHECK(track.times.size() == 3);
+  anim::dropBefore(track, 0.05);
+  REQUIRE(track.times.size() == 1);
+  CHECK(track.times[0] == 0.04);
+  CHECK(fap::value(anim::sample(track, 0.05), Fap::open_jaw) == 100);
+}

@@ -33,6 +33,16 @@ int32_t rounded(double v) {
   return static_cast<int32_t>(std::lround(v));
 }
 
+// Frame a with its low-level values moved a fraction s (0..1) of the way to frame b's, rounded:
+// how a stream's frames and a timed track's are interpolated.
+fap::Frame between(const fap::Frame& a, const fap::Frame& b, double s) {
+  fap::Frame out = a;
+  for (size_t f = 2; f < fap::kFapCount; ++f) {
+    out.values[f] = rounded(a.values[f] + s * (static_cast<double>(b.values[f]) - a.values[f]));
+  }
+  return out;
+}
+
 }  // namespace
 
 fap::Frame sample(const Animation& a, double seconds) {
@@ -85,14 +95,42 @@ fap::Frame sample(const fap::Stream& stream, double seconds) {
   const double x = std::max(0.0, seconds) * stream.fps;
   const auto k = static_cast<size_t>(std::floor(x));
   if (k + 1 >= stream.frames.size()) return stream.frames.back();
-  const double s = x - static_cast<double>(k);
-  const fap::Frame& a = stream.frames[k];
-  const fap::Frame& b = stream.frames[k + 1];
-  fap::Frame out = a;
-  for (size_t f = 2; f < fap::kFapCount; ++f) {
-    out.values[f] = rounded(a.values[f] + s * (static_cast<double>(b.values[f]) - a.values[f]));
+  return between(stream.frames[k], stream.frames[k + 1], x - static_cast<double>(k));
+}
+
+fap::Frame sample(const TimedTrack& track, double seconds) {
+  if (track.frames.empty()) return fap::Frame{};
+  // times[k] <= seconds < times[k + 1]
+  const auto next = std::upper_bound(track.times.begin(), track.times.end(), seconds);
+  if (next == track.times.begin()) return track.frames.front();
+  if (next == track.times.end()) return track.frames.back();
+  const auto k = static_cast<size_t>(next - track.times.begin()) - 1;
+  const double s = (seconds - track.times[k]) / (track.times[k + 1] - track.times[k]);
+  return between(track.frames[k], track.frames[k + 1], s);
+}
+
+bool append(TimedTrack& track, double seconds, const fap::Frame& sent) {
+  if (!std::isfinite(seconds) || (!track.times.empty() && seconds < track.times.back()))
+    return false;
+  fap::Frame frame = track.frames.empty() ? fap::Frame{} : track.frames.back();
+  frame.mask = sent.mask;
+  for (size_t f = 0; f < fap::kFapCount; ++f) {
+    if (sent.mask[f]) frame.values[f] = sent.values[f];
   }
-  return out;
+  if (sent.mask[0]) frame.viseme = sent.viseme;
+  if (sent.mask[1]) frame.expression = sent.expression;
+  track.times.push_back(seconds);
+  track.frames.push_back(frame);
+  return true;
+}
+
+void dropBefore(TimedTrack& track, double seconds) {
+  const auto next = std::upper_bound(track.times.begin(), track.times.end(), seconds);
+  if (next == track.times.begin()) return;
+  const auto keep = static_cast<size_t>(next - track.times.begin()) - 1;  // the last at or before
+  const auto drop = static_cast<std::ptrdiff_t>(keep);
+  track.times.erase(track.times.begin(), track.times.begin() + drop);
+  track.frames.erase(track.frames.begin(), track.frames.begin() + drop);
 }
 
 namespace {

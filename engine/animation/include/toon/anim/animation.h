@@ -43,6 +43,29 @@ fap::Frame sample(const Animation& animation, double seconds);
 // high-level FAPs and the mask are frame k's. Before the start: frame 0; after the end: the last.
 fap::Frame sample(const fap::Stream& stream, double seconds);
 
+// Frames at their own times on a clock, as a live connection sends them (the web page's FAP
+// track on its audio clock): times in seconds, not decreasing; every frame holds every FAP
+// (append fills the ones a frame did not send).
+struct TimedTrack {
+  std::vector<double> times;
+  std::vector<fap::Frame> frames;  // frames[k] is shown from times[k]
+};
+
+// The frame of a timed track at `seconds`, interpolated as a stream's: between frames k and k + 1
+// the low-level values are interpolated linearly and rounded; the high-level FAPs and the mask
+// are frame k's. Before the first frame: the first; after the last: the last; empty: neutral.
+fap::Frame sample(const TimedTrack& track, double seconds);
+
+// Appends `sent` at `seconds`: a FAP whose mask bit is clear takes the previous frame's value
+// (the neutral 0 before the first), as a .fap reader fills unsent FAPs. Refused (false, nothing
+// appended) where `seconds` is not finite or lies before the last frame's time. Allocates only
+// when the vectors outgrow their capacity.
+bool append(TimedTrack& track, double seconds, const fap::Frame& sent);
+
+// Drops the frames no sample at `seconds` or later needs: all before the last frame at or before
+// `seconds`. Allocates nothing.
+void dropBefore(TimedTrack& track, double seconds);
+
 // Finds the expression lines a .anim names: (path relative to the .anim's folder) → lines.
 using ExpressionResolver =
     std::function<fap::Result<std::vector<fap::ExpressionLine>>(const std::string& path)>;
