@@ -5,10 +5,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
-
-const kBands = 3;          // tone bands, as the desktop renderer's default
-const kOutlinePx = 2.2;    // outline width in pixels of a 480-pixel-high picture
-const kNoOutline = /^(mouth\.cavity|teeth\.|tongue|lid\.)/i;  // drawn without outlines, as on desktop
+import { celLook, celStage, frameCamera, nameOf, outlineUniforms, resizeOutlines } from './cel_look.js';
 
 // What the page exposes for its tests: state, both clocks, where the mouth is on screen.
 const api = { ready: false, playing: false, plays: 0, error: null };
@@ -22,69 +19,6 @@ function bytesOf(id) {
   return out;
 }
 
-// The desktop renderer's tones as three.js's toon gradient (read at dot(n, light) × 0.5 + 0.5):
-// q = min(floor(max(d, 0) × bands + 0.35) / bands, 1), the colour × mix(0.72, 1, q).
-function toonGradient(bands) {
-  const n = 64;
-  const data = new Uint8Array(n * 4);
-  for (let i = 0; i < n; ++i) {
-    const d = Math.max((i + 0.5) / n * 2 - 1, 0);
-    const q = Math.min(Math.floor(d * bands + 0.35) / bands, 1);
-    const v = Math.round(255 * (0.72 + 0.28 * q));
-    data.set([v, v, v, 255], i * 4);
-  }
-  const t = new THREE.DataTexture(data, n, 1, THREE.RGBAFormat);
-  t.minFilter = t.magFilter = THREE.NearestFilter;
-  t.needsUpdate = true;
-  return t;
-}
-
-// The outline pass: back faces pushed out along the normal as it appears on screen, a constant
-// number of pixels wide, drawn dark; morph targets apply as on the mesh itself.
-function outlineMaterial(uniforms) {
-  const m = new THREE.MeshBasicMaterial({ color: 0x1c1c24, side: THREE.BackSide });
-  m.onBeforeCompile = (shader) => {
-    shader.uniforms.outlinePx = uniforms.outlinePx;
-    shader.uniforms.viewport = uniforms.viewport;
-    shader.vertexShader = 'uniform float outlinePx;\nuniform vec2 viewport;\n' +
-      shader.vertexShader.replace('#include <project_vertex>', `#include <project_vertex>
-      {
-        vec4 toonN = projectionMatrix * modelViewMatrix * vec4(transformed + normal * 0.01, 1.0);
-        vec2 toonDir = toonN.xy / toonN.w - gl_Position.xy / gl_Position.w;
-        float toonLen = length(toonDir);
-        if (toonLen > 1e-9) gl_Position.xy += toonDir / toonLen * (2.0 * outlinePx / viewport) * gl_Position.w;
-      }`);
-  };
-  return m;
-}
-
-// A node's name as the glTF file spells it (three.js drops the dots from object names); a
-// primitive of a node with several is named by its node.
-function nameOf(o) {
-  const own = o.userData.name || '';
-  return own || (o.parent && o.parent.userData.name) || o.name;
-}
-
-function celLook(root, uniforms) {
-  const gradient = toonGradient(kBands);
-  const meshes = [];
-  root.traverse((o) => { if (o.isMesh) meshes.push(o); });
-  for (const mesh of meshes) {
-    const toon = (m) => new THREE.MeshToonMaterial({
-      color: m.color, map: m.map || null, gradientMap: gradient, name: m.name,
-    });
-    mesh.material = Array.isArray(mesh.material) ? mesh.material.map(toon) : toon(mesh.material);
-    if (kNoOutline.test(nameOf(mesh))) continue;
-    const hull = new THREE.Mesh(mesh.geometry, outlineMaterial(uniforms));
-    hull.name = mesh.name + '.outline';
-    if (mesh.morphTargetInfluences) {
-      hull.morphTargetInfluences = mesh.morphTargetInfluences;  // the same array: the same pose
-      hull.morphTargetDictionary = mesh.morphTargetDictionary;
-    }
-    mesh.add(hull);
-  }
-}
-
 function main() {
   const take = JSON.parse(document.getElementById('toon-take').textContent);
   const stage = document.getElementById('stage');
@@ -92,18 +26,12 @@ function main() {
   const audio = document.getElementById('toon-audio');
   const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
   renderer.setPixelRatio(window.devicePixelRatio || 1);
-  // The face's colours are written as they are, as the desktop renderer writes them.
-  renderer.outputColorSpace = THREE.LinearSRGBColorSpace;
   stage.appendChild(renderer.domElement);
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(...take.background);
   const camera = new THREE.PerspectiveCamera(30, 4 / 3, 0.01, 100);
-  // One light from above left in front, as the desktop renderer's; π undoes three's Lambert 1/π,
-  // so the colour × the gradient's tone is what shows.
-  const light = new THREE.DirectionalLight(0xffffff, Math.PI);
-  light.position.set(-0.35, 0.55, 1.0);
-  scene.add(light);
-  const uniforms = { outlinePx: { value: kOutlinePx }, viewport: { value: new THREE.Vector2(640, 480) } };
+  celStage(THREE, renderer, scene);
+  const uniforms = outlineUniforms(THREE);
   let mixer = null, action = null, clip = null, face = null, lips = [];
 
   function resize() {
@@ -111,8 +39,7 @@ function main() {
     renderer.setSize(w, h, false);
     camera.aspect = w / h;
     camera.updateProjectionMatrix();
-    uniforms.viewport.value.set(w, h);
-    uniforms.outlinePx.value = kOutlinePx * h / 480;
+    resizeOutlines(uniforms, w, h);
     if (api.frameCamera) api.frameCamera();
   }
   window.addEventListener('resize', resize);
@@ -184,7 +111,7 @@ function main() {
   new GLTFLoader().parse(bytesOf('toon-glb').buffer, '', (gltf) => {
     face = gltf.scene;
     scene.add(face);
-    celLook(face, uniforms);
+    celLook(THREE, face, uniforms);
     face.traverse((o) => { if (o.isMesh && /^lip\./.test(nameOf(o))) lips.push(o); });
     // Frame the face's bounds as the desktop camera does (30° field of view, from the front).
     // (from the rest positions: three.js's own bounds would stretch over every morph target)
@@ -197,17 +124,7 @@ function main() {
       g.computeBoundingBox();
       box.union(g.boundingBox.clone().applyMatrix4(o.matrixWorld));
     });
-    const centre = box.getCenter(new THREE.Vector3());
-    const radius = box.getSize(new THREE.Vector3()).length() / 2;
-    api.frameCamera = () => {
-      const fit = Math.max(1, 1 / camera.aspect);
-      const distance = 0.82 * radius * fit / Math.tan(THREE.MathUtils.degToRad(15));
-      camera.position.set(centre.x, centre.y, centre.z + distance);
-      camera.lookAt(centre);
-      camera.near = distance * 0.1;
-      camera.far = distance + radius * 4;
-      camera.updateProjectionMatrix();
-    };
+    api.frameCamera = () => frameCamera(THREE, camera, box);
     clip = gltf.animations[0];
     mixer = new THREE.AnimationMixer(face);
     action = mixer.clipAction(clip);
