@@ -14,7 +14,21 @@ option(TOON_WERROR "Treat warnings as errors" ON)
 option(TOON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TOON_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
+option(TOON_WASM "The WebAssembly build (preset wasm, emscripten): base, fap, faces, the animator's sampling and the page's module" OFF)
+
 include(cmake/toon.cmake)
+
+if(TOON_WASM)
+  # The page's module (engine/web/wasm): the same deformation as the desktop's, compiled with
+  # emscripten; glm, tinygltf and nlohmann-json are the host's Debian headers (cmake/wasm.cmake).
+  include(cmake/wasm.cmake)
+  add_subdirectory(base)
+  add_subdirectory(fap)
+  add_subdirectory(faces)
+  add_subdirectory(engine/animation)
+  add_subdirectory(engine/web/wasm)
+  return()
+endif()
 
 add_subdirectory(base)
 add_subdirectory(fap)

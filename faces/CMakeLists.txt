@@ -1,11 +1,13 @@
 # faces/ — the face model: facial objects, feature points, glTF load/save, FAPU, the rig (feature-point
 # triangles bound per vertex) and per-frame deformation. Bundled faces live in models/.
-find_package(glm CONFIG QUIET)
-toon_require("GLM" "libglm-dev" glm_FOUND)
-find_package(TinyGLTF CONFIG QUIET)
-toon_require("tinygltf" "libtinygltf-dev" TinyGLTF_FOUND)
-find_path(TOON_NLOHMANN_JSON nlohmann/json.hpp)
-toon_require("nlohmann-json (tinygltf includes it)" "nlohmann-json3-dev" TOON_NLOHMANN_JSON)
+if(NOT TOON_WASM)  # (the WebAssembly build makes both targets from the headers: cmake/wasm.cmake)
+  find_package(glm CONFIG QUIET)
+  toon_require("GLM" "libglm-dev" glm_FOUND)
+  find_package(TinyGLTF CONFIG QUIET)
+  toon_require("tinygltf" "libtinygltf-dev" TinyGLTF_FOUND)
+  find_path(TOON_NLOHMANN_JSON nlohmann/json.hpp)
+  toon_require("nlohmann-json (tinygltf includes it)" "nlohmann-json3-dev" TOON_NLOHMANN_JSON)
+endif()
 
 toon_module(face SOURCES
   src/deform.cpp

@@ -16,7 +16,7 @@ mkdir -p "$TMPDIR"
 # A copy of the scripts in a checkout of their own, with a built "toonface" that says where it ran.
 root=$work/ws/toonface
 mkdir -p "$root/tools/lib" "$root/build/bin" "$work/ws/shared/mpeg4-samples" "$work/ws/shared/corpora/aiml"
-cp "$checkout/tools/run" "$checkout/tools/test" "$root/tools/"
+cp "$checkout/tools/run" "$checkout/tools/test" "$checkout/tools/web-build" "$root/tools/"
 cp "$checkout/tools/lib/common.sh" "$root/tools/lib/"
 printf '# test list\nalpha\nbeta  # a comment\n\ngamma\ndelta\n' >"$root/tools/packages.txt"
 printf '# web list\nweb1\n' >"$root/tools/packages-web.txt"
@@ -72,6 +72,8 @@ cat >"$fake/bin/cmake" <<'EOT'
 echo "cmake $*" >>"$FAKE/log"
 [ -z "${FAKE_BUILD_FAILS:-}" ] || { echo "error: something.cpp:1: does not compile"; exit 1; }
 EOT
+# emscripten's compiler driver, there (Debian's package installed) until a case takes it away.
+printf '#!/bin/sh\necho "emcc $*" >>"$FAKE/log"\n' >"$fake/bin/emcc"
 cat >"$fake/bin/ctest" <<'EOT'
 #!/bin/sh
 echo "ctest $*" >>"$FAKE/log"
@@ -194,6 +196,30 @@ run test
 [ "$rc" -eq 0 ] || fail "tools/test: exit $rc: $err"
 grep -q '^cmake --build --preset release -- ' "$fake/log" || fail "tools/test builds all"
 grep -q '^ctest --preset release' "$fake/log" || fail "tools/test runs ctest"
+grep -q '^cmake --build --preset wasm -- ' "$fake/log" || fail "tools/test builds the WebAssembly module: $(cat "$fake/log")"
+[ "$(grep -n '^cmake --build --preset wasm' "$fake/log" | cut -d: -f1)" -lt "$(grep -n '^ctest' "$fake/log" | cut -d: -f1)" ] || fail "the WebAssembly module is built before the tests that load it"
+run run --help
+grep -q 'preset wasm' "$fake/log" && fail "tools/run builds the WebAssembly module: $(cat "$fake/log")"
+
+# 9b. tools/web-build builds only the WebAssembly module (configured the first time, as the others)
+#     and needs emscripten, which it never installs: without it, one line says what to do.
+mkdir -p "$root/build-wasm"
+run web-build
+[ "$rc" -eq 0 ] || fail "tools/web-build: exit $rc: $err"
+grep -q '^cmake --preset wasm$' "$fake/log" || fail "tools/web-build configures the first time: $(cat "$fake/log")"
+grep -q '^cmake --build --preset wasm -- ' "$fake/log" || fail "tools/web-build builds the wasm preset: $(cat "$fake/log")"
+grep -q '^apt-get' "$fake/log" && fail "tools/web-build installs packages: $(cat "$fake/log")"
+grep -q 'built build-wasm/web/toonface_face.js' <<<"$err" || fail "tools/web-build says what it built: $err"
+: >"$root/build-wasm/build.ninja"
+run web-build extra
+fails_clearly "web-build extra" web-build "takes no arguments"
+[ "$rc" -eq 2 ] || fail "tools/web-build with an argument is bad usage: exit $rc, not 2"
+mv "$fake/bin/emcc" "$fake/emcc.away"
+run web-build
+fails_clearly "no emscripten" web-build "emscripten is missing .*apt-get install emscripten"
+run test
+fails_clearly "no emscripten" test "emscripten is missing .*apt-get install emscripten"
+mv "$fake/emcc.away" "$fake/bin/emcc"
 
 # 10. The first build says so, with its time, and configures once.
 rm "$root/build/build.ninja"
@@ -233,7 +259,7 @@ grep -q '^apt-get install -y -q --no-install-recommends web1 \[' "$fake/log" || 
 grep -q 'from tools/packages.txt and tools/packages-web.txt' <<<"$err" || fail "names both lists: $err"
 grep -q "^npm ci --ignore-scripts --no-audit --no-fund \[in $root/engine/web/page\] \[skip=1\]" "$fake/log" || fail "tools/test runs npm ci in engine/web/page: $(cat "$fake/log")"
 grep -q '^tools/test: installing the web player.s npm packages' <<<"$err" || fail "npm ci is announced: $err"
-[ "$(grep -n '^npm' "$fake/log" | cut -d: -f1)" -lt "$(grep -n '^cmake --build' "$fake/log" | cut -d: -f1)" ] || fail "npm ci comes before the build (which embeds the player)"
+[ "$(grep -n '^npm' "$fake/log" | cut -d: -f1)" -lt "$(grep -m1 -n '^cmake --build' "$fake/log" | cut -d: -f1)" ] || fail "npm ci comes before the build (which embeds the player)"
 run test
 grep -q '^npm' "$fake/log" && fail "npm ci again although the lock has not changed"
 [ "$rc" -eq 0 ] || fail "web: second tools/test: exit $rc"

@@ -194,14 +194,26 @@ toon_build() {
   cd "$here"
 }
 
+# toon_build_wasm: the page's WebAssembly module (preset wasm, Debian's emscripten) into
+# build-wasm/web/, configured once and built incrementally like the others. The presets give emcc
+# NODE_PATH=/usr/share/nodejs, where Debian's emscripten finds its node packages when the node on
+# PATH is not Debian's (NodeSource's).
+toon_build_wasm() {
+  command -v emcc >/dev/null 2>&1 ||
+    toon_fail "emscripten is missing (tools/packages-web.txt names it; the WebAssembly module needs it): install it: apt-get install emscripten, or run tools/test, which does"
+  toon_build wasm
+}
+
 # Measured on a 2-core machine of the kind CI uses (README, "What the first run costs"): toonface
 # alone 2.5 minutes idle and 7 with the other core busy, the whole release build with the tests
-# 4 to 10, the sanitizer build 10 to 25. The estimate says the middle of each.
+# 4 to 10, the sanitizer build 10 to 25, the WebAssembly module about 3 (2.7 with the other core
+# busy). The estimate says the middle of each.
 toon_build_minutes() {
   local minutes
   case "$1:${2:+t}" in
     release:t) minutes=4 ;;
     asan:*) minutes=15 ;;
+    wasm:*) minutes=3 ;;
     *) minutes=6 ;;
   esac
   # Scaled for the cores there are (the numbers above are for 2).

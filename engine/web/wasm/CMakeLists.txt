@@ -1,0 +1,19 @@
+# engine/web/wasm — the page's WebAssembly module (preset wasm): fap/, faces/ and the animator's
+# sampling as the desktop builds them, behind an embind class (src/bindings.cpp). Output: an ES
+# module and its .wasm in build-wasm/web/ (toonface_face.js, toonface_face.wasm), what
+# `toonface serve` ships and engine/web/page/src/live_face.js loads.
+add_executable(toonface_face src/web_face.cpp src/bindings.cpp)
+target_include_directories(toonface_face PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(toonface_face PRIVATE toon::face toon::anim toon::fap toon::base toon_options)
+set_target_properties(toonface_face PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/web
+  SUFFIX ".js")
+# An ES module for browsers (web and worker: the page may deform off its main thread), a factory
+# named createToonfaceFace; memory grows only while a face loads.
+target_link_options(toonface_face PRIVATE
+  --bind
+  -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createToonfaceFace
+  -sENVIRONMENT=web,worker
+  -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=16MB
+  -sFILESYSTEM=0
+  -sDYNAMIC_EXECUTION=0)
