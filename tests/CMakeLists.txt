@@ -134,3 +134,13 @@ add_test(NAME web.browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web/browser.sh
   $<TARGET_FILE:toonface> ${PROJECT_SOURCE_DIR})
 set_tests_properties(web.gltf web.browser PROPERTIES TIMEOUT 600 ENVIRONMENT
   "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+
+# The page's WebAssembly module (build-wasm, made by tools/web-build) against the native
+# deformation of the same face and line, in headless Chromium; toon_deform_dump prints the
+# native one.
+add_executable(toon_deform_dump web/deform_dump.cpp)
+target_link_libraries(toon_deform_dump PRIVATE toon::face toon::fap toon::base toon_options)
+add_test(NAME web.wasm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web/wasm.sh
+  $<TARGET_FILE:toon_deform_dump> $<TARGET_FILE:toonface> ${PROJECT_SOURCE_DIR}
+  ${PROJECT_SOURCE_DIR}/build-wasm/web)
+set_tests_properties(web.wasm PROPERTIES TIMEOUT 600)
