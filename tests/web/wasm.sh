@@ -32,7 +32,7 @@ line=$(echo "$aa" | awk '{ $3 = $3 + 300; print }')
 "$toonface" bench deform --face "$face" --frames 200 --json >"$work/bench.json" ||
   fail "toonface bench deform failed"
 shot=${TOON_SHOT:-$work/shot.png}
-(cd "$page" && node test/wasm.mjs "$web" "$face" "$line" "$work/native.json" "$shot" "$work/bench.json") ||
+(cd "$page" && node test/wasm.mjs "$web" "$face" "$src/faces/models/olli.glb" "$line" "$work/native.json" "$shot" "$work/bench.json") ||
   fail "the WebAssembly face does not work as it should (above)"
 [ -s "$shot" ] || fail "no screenshot"
 echo "web wasm: ok"

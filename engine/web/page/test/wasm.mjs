@@ -1,4 +1,4 @@
-// node wasm.mjs WEB_DIR FACE.glb LINE NATIVE.json SHOT.png [NATIVE_BENCH.json]: the page's
+// node wasm.mjs WEB_DIR FACE.glb OTHER.glb LINE NATIVE.json SHOT.png [NATIVE_BENCH.json]: the page's
 // WebAssembly module (WEB_DIR: build-wasm/web) in headless Chromium (Debian's, driven by
 // puppeteer-core), through live_face.js on a page served from loopback, as the chat page loads it:
 // bad glb bytes come back as one-line errors; the face's vertex positions for the expression LINE
@@ -15,7 +15,7 @@ import zlib from 'node:zlib';
 import { fileURLToPath } from 'node:url';
 import puppeteer from 'puppeteer-core';
 
-const [webDir, facePath, line, nativePath, shotPath, benchPath] = process.argv.slice(2);
+const [webDir, facePath, otherPath, line, nativePath, shotPath, benchPath] = process.argv.slice(2);
 const pageDir = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 let browser = null, server = null;
 const fail = async (why) => {
@@ -52,6 +52,7 @@ server = http.createServer((req, res) => {
     return;
   }
   if (url === '/face.glb') file = path.resolve(facePath);
+  if (url === '/other.glb') file = path.resolve(otherPath);
   for (const [prefix, dir] of Object.entries(roots)) {
     if (url.startsWith(prefix)) {
       const f = path.resolve(dir, url.slice(prefix.length));
@@ -196,6 +197,39 @@ if (track.after[0] !== values[0]) await fail(`the viseme FAP after the end is ${
 if (!track.refused || !track.nan) await fail(`a frame out of order or at NaN was taken: ${track.refused} / ${track.nan}`);
 if (track.size !== 3 || track.end !== 1.08) await fail(`the track holds ${track.size} frames to ${track.end}`);
 console.log(`track: midpoint, ends and held FAPs as the animator samples; refused: ${track.refused}`);
+
+// A second face in the same module grows its memory, which detaches the first face's views: the
+// first face goes on with fresh ones, and shows the same positions for the same line.
+const regrown = await tab.evaluate(async (values) => {
+  const before = window.face.faps;
+  const other = await createLiveFace(THREE, { glbUrl: '/other.glb', moduleUrl: '/wasm/toonface_face.js' });
+  // (and bytes over the page's cap, which the module copies in before it refuses them)
+  let huge = null;
+  try {
+    await createLiveFace(THREE, { glbBytes: new Uint8Array((64 << 20) + 1), moduleUrl: '/wasm/toonface_face.js', name: 'huge.glb' });
+  } catch (e) { huge = e.message; }
+  const detached = before.length === 0;
+  const face = window.face;
+  face.setFaps(new Int32Array(values));
+  const positions = face.objectNames().map((_, o) => {
+    const p = face.positions(o), s = face.source(o), r = new Array(p.length);
+    for (let v = 0; v < s.length; ++v) for (let k = 0; k < 3; ++k) r[3 * s[v] + k] = p[3 * v + k];
+    return r;
+  });
+  const attributes = face.object3d.children.every((m) => m.geometry.attributes.position.array.length > 0);
+  other.dispose();
+  return { detached, positions, attributes, huge };
+}, values);
+let regrownWorst = 0;
+for (let o = 0; o < native.objects.length; ++o) {
+  for (let i = 0; i < native.objects[o].positions.length; ++i)
+    regrownWorst = Math.max(regrownWorst, Math.abs(regrown.positions[o][i] - result.objects[o].positions[i]));
+}
+console.log(`a second face in the module: the first's views ${regrown.detached ? 'were detached and fetched again' : 'stayed valid'}; ` +
+            `its positions differ by ${regrownWorst} m`);
+if (regrownWorst !== 0 || !regrown.attributes) await fail('the first face broke when a second one loaded');
+console.log(`huge bytes: ${regrown.huge}`);
+if (!regrown.huge || !regrown.huge.startsWith('huge.glb: ')) await fail(`bytes over the cap: ${regrown.huge}`);
 
 // Drawn in the cel look: the face neutral, then the line; the mouth changes.
 const drawn = await tab.evaluate(async (values) => {

@@ -3,6 +3,7 @@
 
 #include <utility>
 
+#include "toon/base/result.h"
 #include "toon/face/gltf_io.h"
 #include "toon/fap/expression.h"
 #include "toon/fap/viseme.h"
@@ -29,6 +30,12 @@ std::array<int32_t, fap::kFapCount> valuesOfFrame(const fap::Frame& frame) {
 }
 
 std::string WebFace::load(std::string_view bytes, const std::string& name) {
+  if (bytes.size() > kMaxFaceBytes) {
+    return base::Error{name, 0, 0,
+                       std::to_string(bytes.size()) + " bytes; the page loads faces of at most " +
+                           std::to_string(kMaxFaceBytes >> 20) + " MiB"}
+        .text();
+  }
   auto face = face::parseFace(bytes, name);
   if (!face) return face.error().text();
   auto rig = face::buildRig(face.value());

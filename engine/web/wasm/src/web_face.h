@@ -23,6 +23,10 @@ namespace toon::web {
 // frame never grows the module's memory (which would detach the page's views).
 inline constexpr size_t kTrackCapacity = 6000;
 
+// The largest face the page loads: a .glb in the page's memory (the bundled ones are under 2 MiB;
+// a file on disk may have 256 MiB, docs/formats.md).
+inline constexpr size_t kMaxFaceBytes = size_t{64} << 20;
+
 class WebFace {
  public:
   // Loads a face from .glb (or embedded .gltf) bytes and builds its rig; "" on success, else the
