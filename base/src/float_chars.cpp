@@ -78,7 +78,9 @@ std::from_chars_result detail::fromCharsFixedPortable(const char* first, const c
   char* end = nullptr;
   const double x = std::strtod(text.c_str(), &end);
   if (end != text.c_str() + text.size()) return {first, std::errc::invalid_argument};
-  if (errno == ERANGE && std::isinf(x)) return {p, std::errc::result_out_of_range};
+  // Beyond a double's range either way (to infinity, or to zero from digits that were not all
+  // zero) is out of range, as std::from_chars has it; subnormal numbers are read.
+  if (errno == ERANGE && (std::isinf(x) || x == 0.0)) return {p, std::errc::result_out_of_range};
   v = x;
   return {p, std::errc()};
 }

@@ -140,7 +140,14 @@ TEST_CASE("fromCharsFixed: the portable reader reads and refuses what std::from_
                                      "3600.000000000000000000001",
                                      "1" + std::string(400, '0'),
                                      "0." + std::string(300, '0') + "1",
-                                     "123456789012345678901234567890.5"};
+                                     "123456789012345678901234567890.5",
+                                     "0." + std::string(322, '0') + "5",
+                                     "0." + std::string(323, '0') + "2",
+                                     "0." + std::string(400, '0') + "1",
+                                     "-0." + std::string(400, '0') + "1",
+                                     "0." + std::string(400, '0'),
+                                     std::string(400, '9'),
+                                     "-" + std::string(400, '9')};
   for (double v : samples())
     tokens.push_back(standardFixed(v));
   for (const std::string& t : tokens) {

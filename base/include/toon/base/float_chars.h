@@ -14,7 +14,8 @@ namespace toon::base {
 // std::chars_format::fixed) does: an optional '-', then digits with at most one '.' (at least
 // one digit), or inf, infinity, nan or nan(chars) in any case; no '+', no exponent, no spaces.
 // ptr is past what was read (first where nothing was); ec is invalid_argument where no number
-// starts there, result_out_of_range where it overflows a double (v is then left as it was). A
+// starts there, result_out_of_range where it overflows a double or underflows to zero (v is then
+// left as it was; subnormal numbers are read). A
 // caller that wants finite numbers checks std::isfinite.
 std::from_chars_result fromCharsFixed(const char* first, const char* last, double& v);
 
