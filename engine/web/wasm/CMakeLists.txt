@@ -17,3 +17,10 @@ target_link_options(toonface_face PRIVATE
   -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=16MB
   -sFILESYSTEM=0
   -sDYNAMIC_EXECUTION=0)
+# emcc's link runs node scripts that need Debian's node packages (acorn): NODE_PATH names them
+# when the node on PATH is not Debian's (NodeSource's). The presets set it too; this keeps a
+# plain `cmake --build build-wasm` working.
+if(EXISTS /usr/share/nodejs)
+  set_target_properties(toonface_face PROPERTIES
+    CXX_LINKER_LAUNCHER "${CMAKE_COMMAND};-E;env;NODE_PATH=/usr/share/nodejs")
+endif()
