@@ -144,3 +144,20 @@ add_test(NAME web.wasm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web/wasm.sh
   $<TARGET_FILE:toon_deform_dump> $<TARGET_FILE:toonface> ${PROJECT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/build-wasm/web)
 set_tests_properties(web.wasm PROPERTIES TIMEOUT 600)
+
+# toonface serve: the protocol, its bounds and its HTTP as users and attackers meet them
+# (serve.py, its own small WebSocket client); the chat page in headless Chromium; a small load
+# test (bench serve: 4 clients × 3 turns, every reply checked whole).
+add_test(NAME web.serve COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/web/serve.py
+  $<TARGET_FILE:toonface>)
+add_test(NAME web.serve_browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web/serve_browser.sh
+  $<TARGET_FILE:toonface> ${PROJECT_SOURCE_DIR})
+add_test(NAME web.serve_load COMMAND $<TARGET_FILE:toonface> bench serve --clients 4 --turns 3)
+set_tests_properties(web.serve web.serve_browser web.serve_load PROPERTIES TIMEOUT 600)
+
+# toon::web: the protocol's encoding and its rejections, a turn streamed against the same turn
+# whole.
+add_executable(toon_web_tests main.cpp web/protocol.test.cpp web/turn.test.cpp)
+target_link_libraries(toon_web_tests PRIVATE toon::web doctest::doctest toon_options)
+target_compile_definitions(toon_web_tests PRIVATE TOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+doctest_discover_tests(toon_web_tests TEST_PREFIX "web: ")

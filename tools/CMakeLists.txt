@@ -31,7 +31,7 @@ target_link_libraries(toonface PRIVATE toon::fap toon::face toon::dialog toon::r
 # Where serve finds the WebAssembly build's output (below the data folder) and the command that
 # makes it.
 target_compile_definitions(toonface PRIVATE TOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  TOON_WASM_DIR="build-wasm/web" TOON_WASM_BUILD="cmake --preset wasm && cmake --build build-wasm")
+  TOON_WASM_DIR="build-wasm/web" TOON_WASM_BUILD="tools/web-build")
 
 # The generator of the bundled faces (faces/models/*.glb).
 add_executable(facegen facegen/facegen.cpp)

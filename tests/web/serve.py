@@ -93,7 +93,7 @@ for d in ('faces', 'expressions', 'engine'):
     (bare / d).symlink_to(source / d)
 r = subprocess.run([toonface, 'serve', '--port', '0'], capture_output=True, text=True,
                    env=dict(env, TOONFACE_DATA=str(bare)), timeout=60)
-check(r.returncode == 1 and r.stderr.count('\n') == 1 and 'cmake --preset wasm' in r.stderr,
+check(r.returncode == 1 and r.stderr.count('\n') == 1 and 'tools/web-build' in r.stderr,
       f'without the wasm build: one line naming the command ({r.stderr.strip()})')
 
 server, port = start('--bot', str(bot), '--max-sessions', '3', '--idle', '3', '--rate', '2')

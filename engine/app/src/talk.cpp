@@ -35,6 +35,9 @@ fap::VisemeTrack shifted(fap::VisemeTrack track, double seconds) {
 void appendShifted(fap::VisemeTrack& track, const fap::VisemeTrack& piece, double seconds) {
   for (fap::VisemeKey k : piece.keys) {
     k.time += seconds;
+    // A sentence's first key anticipates its start (35 ms before its first sample), which lies
+    // inside the sentence before: the keys must stay in increasing time (sampling searches them).
+    if (!track.keys.empty() && k.time <= track.keys.back().time) continue;
     track.keys.push_back(k);
   }
 }

@@ -16,8 +16,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// While espeak-ng is still speaking, a frame is sent once the phonemes around it are known: it
-// lies this far before the last phoneme event (a transition reaches 35 ms ahead, a closure 45).
+// While espeak-ng is still speaking, the track's keys are settled this far before the last
+// phoneme event known (a transition reaches 35 ms ahead, a closure 45).
 constexpr double kSettleSeconds = 0.08;
 
 // espeak-ng's rate (speech::Utterance::sample_rate).
@@ -168,6 +168,7 @@ TurnFigures streamTurn(Shared& shared, Conversation& c, const std::string& line,
 
   // The turn starts now on the session's clock (the idle layer goes on from turn to turn).
   const double base = std::chrono::duration<double>(start - c.opened).count();
+  figures.clock_start = base;
   anim::Animator& animator = c.animator;
   animator.speech = {};
   app::setTurnMood(animator, shared.scene, mood, intensity, base, base + 1e6);
@@ -197,17 +198,20 @@ TurnFigures streamTurn(Shared& shared, Conversation& c, const std::string& line,
     samples += static_cast<int64_t>(kept.size());
     const int64_t in_sentence = samples - sentence_start;
     for (const speech::PhonemeEvent& p : events)
-      if (p.sample <= in_sentence)
-        phonemes.push_back({p.name, static_cast<double>(p.sample) / kSampleRate});
-    // The frames whose phonemes are settled, from the track of what is known so far.
+      phonemes.push_back({p.name, static_cast<double>(p.sample) / kSampleRate});
+    // The frames whose phonemes are settled, from the track of what is known so far: a frame
+    // is sampled between the keys around it, so it is settled once the key after it is.
     if (!phonemes.empty() && !gone) {
       const double offset = static_cast<double>(sentence_start) / kSampleRate;
       const double known = static_cast<double>(in_sentence) / kSampleRate;
       fap::VisemeTrack so_far = track;
       app::appendShifted(so_far, lipsync::visemeTrack(phonemes, known, language), offset);
+      const double unsettled = offset + std::min(known, phonemes.back().time) - kSettleSeconds;
+      double settled = 0;
+      for (const fap::VisemeKey& k : so_far.keys)
+        if (k.time < unsettled) settled = k.time;
       animator.speech = app::shifted(std::move(so_far), base);
-      if (!frames.sendUpTo(offset + std::min(known, phonemes.back().time) - kSettleSeconds))
-        gone = true;
+      if (!frames.sendUpTo(settled)) gone = true;
     }
     return !gone && samples < limit;
   };

@@ -6,6 +6,7 @@
 // audio clock's time.
 // SPDX-License-Identifier: GPL-3.0-or-later
 import * as THREE from 'three';
+import { celStage, frameCamera } from './cel_look.js';
 import { createLiveFace } from './live_face.js';
 
 const kFaps = 68;
@@ -14,7 +15,7 @@ const kMouth = [3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 16, 17, 51, 52, 53, 54, 55,
 // What the page exposes for its tests.
 const api = {
   ready: false, error: null, bot: 'bot', turns: [], speaking: false, replies: 0,
-  enterAt: 0, mouthMs: [], audioStarted: 0, framesDrawn: 0, fapBytes: 0, audioBytes: 0,
+  enterAt: 0, mouthMs: [], firstFapMs: [], soundMs: [], audioStarted: 0, framesDrawn: 0, fapBytes: 0, audioBytes: 0,
 };
 window.toonface = api;
 
@@ -61,29 +62,20 @@ const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDraw
 renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
 const scene = new THREE.Scene();
 scene.background = new THREE.Color(0xcfd8e3);
+celStage(THREE, renderer, scene);
 const camera = new THREE.PerspectiveCamera(30, 1, 0.01, 100);
 let face = null;
 
+// The canvas follows its box; the camera frames the face as the desktop does.
 function resize() {
   const w = canvas.clientWidth, h = canvas.clientHeight;
   if (canvas.width !== Math.floor(w * renderer.getPixelRatio()) ||
       canvas.height !== Math.floor(h * renderer.getPixelRatio())) {
     renderer.setSize(w, h, false);
     camera.aspect = w / Math.max(h, 1);
-    camera.updateProjectionMatrix();
+    frameCamera(THREE, camera, face.bounds);
+    face.resize(w, h);
   }
-}
-
-function frameTheFace(object) {
-  const box = new THREE.Box3().setFromObject(object);
-  const size = box.getSize(new THREE.Vector3()), centre = box.getCenter(new THREE.Vector3());
-  const distance = (Math.max(size.y, size.x / Math.max(camera.aspect, 0.5)) * 0.62) /
-                   Math.tan((camera.fov * Math.PI) / 360);
-  camera.position.set(centre.x, centre.y, centre.z + size.z / 2 + distance);
-  camera.lookAt(centre);
-  camera.near = distance / 50;
-  camera.far = distance * 10;
-  camera.updateProjectionMatrix();
 }
 
 function addHistory(cls, who, text, extra) {
@@ -119,7 +111,8 @@ function playChunk(t, message) {
   for (let i = 0; i < message.pcm.length; ++i) data[i] = message.pcm[i] / 32768;
   if (t.start === null) {
     t.start = audio.currentTime + kLead;
-    api.audioStarted = performance.now();
+    // when its first sample reaches the speakers: the lead and the output's own latency on
+    api.soundMs.push(performance.now() - api.enterAt + (kLead + (audio.outputLatency || audio.baseLatency || 0)) * 1000);
   }
   const source = audio.createBufferSource();
   source.buffer = buffer;
@@ -135,6 +128,7 @@ function onBinary(buffer) {
     api.audioBytes += buffer.byteLength;
     playChunk(turn, m);
   } else {
+    if (!turn.frames.length) api.firstFapMs.push(performance.now() - api.enterAt);
     api.fapBytes += buffer.byteLength;
     m.frames.forEach((f, k) => {
       const t = (m.first + k) / hello.fps;
@@ -155,7 +149,7 @@ function onText(text) {
   if (m.type === 'reply') {
     turn = { number: m.turn, start: null, frames: [], end: null, state: { q: new Int32Array(kFaps) },
              text: m.text, moved: false };
-    face.beginTurn?.();
+    face.clearTrack();  // a new timeline: the turn's audio
     addHistory('bot', api.bot, m.text, m.mood ? `(${m.mood})` : '');
     $('subtitle').textContent = m.text;
     api.speaking = true;
@@ -227,7 +221,6 @@ async function start() {
   face = await createLiveFace(THREE, { glbUrl: '/face.glb', moduleUrl: '/wasm/toonface_face.js' });
   scene.add(face.object3d);
   resize();
-  frameTheFace(face.object3d);
   requestAnimationFrame(draw);
   const ws = connect();
   $('say').addEventListener('submit', (e) => {
@@ -253,6 +246,20 @@ api.pixels = (r) => {
   gl.readPixels(x, y, w, h, gl.RGBA, gl.UNSIGNED_BYTE, out);
   return Array.from(out);
 };
+// Where the lips are on the canvas (CSS pixels), for the tests: their rest bounds projected.
+api.mouthRect = () => {
+  const box = new THREE.Box3();
+  face.object3d.traverse((o) => { if (o.isMesh && /^(lip|mouth)/i.test(o.name)) box.expandByObject(o); });
+  const r = canvas.getBoundingClientRect();
+  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+  for (const cx of [box.min.x, box.max.x]) for (const cy of [box.min.y, box.max.y]) for (const cz of [box.min.z, box.max.z]) {
+    const v = new THREE.Vector3(cx, cy, cz).project(camera);
+    const px = (v.x + 1) / 2 * r.width, py = (1 - v.y) / 2 * r.height;
+    x0 = Math.min(x0, px); x1 = Math.max(x1, px); y0 = Math.min(y0, py); y1 = Math.max(y1, py);
+  }
+  return { x: x0, y: y0, width: x1 - x0, height: y1 - y0 };
+};
+api.audioState = () => (audio ? audio.state : 'none');
 api.audioTime = () => (audio && turn && turn.start !== null ? audio.currentTime - turn.start : -1);
 
 start().catch((err) => {

@@ -34,7 +34,8 @@ std::vector<lipsync::TimedPhoneme> timedPhonemes(const speech::Utterance& uttera
 // The track moved `seconds` later.
 fap::VisemeTrack shifted(fap::VisemeTrack track, double seconds);
 
-// `piece` moved `seconds` later and appended to `track` (a reply spoken sentence by sentence).
+// `piece` moved `seconds` later and appended to `track` (a reply spoken sentence by sentence);
+// its keys at or before the track's last are left out, so the keys stay in increasing time.
 void appendShifted(fap::VisemeTrack& track, const fap::VisemeTrack& piece, double seconds);
 
 // The utterance as a WAV's PCM.

@@ -56,6 +56,7 @@ struct TurnFigures {
   int64_t fap_bytes = 0;      // their messages' bytes
   int64_t audio_bytes = 0;
   bool delivered = false;  // the end was sent
+  double clock_start = 0;  // s: where the turn's audio timeline starts on the session's clock
 };
 
 // After the speech, frames go on this long: the mood is held a second, then fades.
