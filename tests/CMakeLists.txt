@@ -160,4 +160,4 @@ set_tests_properties(web.serve web.serve_browser web.serve_load PROPERTIES TIMEO
 add_executable(toon_web_tests main.cpp web/protocol.test.cpp web/turn.test.cpp)
 target_link_libraries(toon_web_tests PRIVATE toon::web doctest::doctest toon_options)
 target_compile_definitions(toon_web_tests PRIVATE TOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-doctest_discover_tests(toon_web_tests TEST_PREFIX "web: ")
+doctest_discover_tests(toon_web_tests)

@@ -31,6 +31,11 @@ foreach(line ${TOON_FUZZ_LINES})
   endif()
   # The targets may compare a module's fast paths with its private reference implementation.
   target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR}/fap/src)
+  # The serve protocol alone (toon::web links the app, which the fuzz build does not build).
+  if(target STREQUAL "fuzz_serve_message")
+    target_sources(${exe} PRIVATE ${PROJECT_SOURCE_DIR}/engine/web/src/protocol.cpp)
+    target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR}/engine/web/include)
+  endif()
 endforeach()
 if(TOON_FUZZ)
   # The fuzz libraries must carry the sanitizers' coverage too.

@@ -16,7 +16,7 @@ std::span<const uint8_t> view(const std::vector<uint8_t>& v) {
 
 }  // namespace
 
-TEST_CASE("protocol: FAP frames decode to what was encoded, the mask naming only changes") {
+TEST_CASE("web protocol: FAP frames decode to what was encoded, the mask naming only changes") {
   std::mt19937 random(7);
   std::vector<Values> frames(40);
   Values at{};
@@ -46,7 +46,7 @@ TEST_CASE("protocol: FAP frames decode to what was encoded, the mask naming only
   CHECK(d->masks[5].none());
 }
 
-TEST_CASE("protocol: a still face costs its mask alone; values are MPEG-4 quantiser steps") {
+TEST_CASE("web protocol: a still face costs its mask alone, values are MPEG-4 quantiser steps") {
   fap::Frame f;
   fap::setValue(f, fap::Fap::open_jaw, 403);  // step 4: 101 steps, 404 back
   const Values q = quantised(f);
@@ -59,7 +59,7 @@ TEST_CASE("protocol: a still face costs its mask alone; values are MPEG-4 quanti
   CHECK(bytes.size() == kHeaderBytes + 10 * kMaskBytes);
 }
 
-TEST_CASE("protocol: audio chunks decode to their samples") {
+TEST_CASE("web protocol: audio chunks decode to their samples") {
   const std::vector<int16_t> pcm = {0, 1, -1, 32767, -32768, 1234};
   std::vector<uint8_t> bytes;
   appendAudio(bytes, 9, 22050, pcm);
@@ -73,7 +73,7 @@ TEST_CASE("protocol: audio chunks decode to their samples") {
   CHECK(d->pcm == pcm);
 }
 
-TEST_CASE("protocol: malformed binary messages are refused with what and where") {
+TEST_CASE("web protocol: malformed binary messages are refused with what and where") {
   std::vector<uint8_t> good;
   Values sent{};
   Values one{};
@@ -114,7 +114,7 @@ TEST_CASE("protocol: malformed binary messages are refused with what and where")
   refused(big, "out of its range");
 }
 
-TEST_CASE("protocol: the page's line is text, valid UTF-8, within its length, not empty") {
+TEST_CASE("web protocol: the page's line is text, valid UTF-8, within its length, not empty") {
   std::string error;
   CHECK(acceptedLine(1, "  hello there \r\n", 500, error) == "hello there");
   CHECK(acceptedLine(1, "héllo ☺", 500, error) == "héllo ☺");
@@ -132,7 +132,7 @@ TEST_CASE("protocol: the page's line is text, valid UTF-8, within its length, no
   refused(1, "", "empty line");
 }
 
-TEST_CASE("protocol: error and notice messages are JSON with the text escaped") {
+TEST_CASE("web protocol: error and notice messages are JSON with the text escaped") {
   CHECK(errorMessage("a \"quoted\"\nline") ==
         "{\"type\":\"error\",\"message\":\"a \\\"quoted\\\"\\nline\"}");
   CHECK(noticeMessage("x") == "{\"type\":\"notice\",\"message\":\"x\"}");

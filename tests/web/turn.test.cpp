@@ -56,7 +56,7 @@ Send collector(Streamed& s) {
 
 }  // namespace
 
-TEST_CASE("turn: a reply is spoken sentence by sentence") {
+TEST_CASE("web turn: a reply is spoken sentence by sentence") {
   CHECK(spokenSentences("Hello! I am Toony. Are you? yes") ==
         std::vector<std::string>{"Hello!", "I am Toony.", "Are you?", "yes"});
   CHECK(spokenSentences("MPEG-4 has 2.5 things... really") ==
@@ -64,7 +64,7 @@ TEST_CASE("turn: a reply is spoken sentence by sentence") {
   CHECK(spokenSentences("   ") == std::vector<std::string>{"Hmm."});
 }
 
-TEST_CASE("turn: streamed, the reply, its audio and frames arrive whole, in order") {
+TEST_CASE("web turn: streamed, the reply, its audio and frames arrive whole, in order") {
   Shared& s = shared();
   Conversation c = openConversation(s);
   Streamed got;
@@ -80,7 +80,7 @@ TEST_CASE("turn: streamed, the reply, its audio and frames arrive whole, in orde
   CHECK(f.first_fap_ms <= f.first_audio_ms + 1000 * f.seconds);
 }
 
-TEST_CASE("turn: the frames streamed while espeak-ng speaks are the whole turn's frames") {
+TEST_CASE("web turn: the frames streamed while espeak-ng speaks are the whole turn's frames") {
   // Each frame was sent once the phonemes around it were known; the animator ends the turn with
   // the whole utterance's track (as chat makes it): sampled again, it gives the same frames.
   Shared& s = shared();
@@ -113,7 +113,7 @@ TEST_CASE("turn: the frames streamed while espeak-ng speaks are the whole turn's
   }
 }
 
-TEST_CASE("turn: each conversation keeps its own predicates") {
+TEST_CASE("web turn: each conversation keeps its own predicates") {
   Shared& s = shared();
   Conversation a = openConversation(s), b = openConversation(s);
   Streamed x, y;
@@ -127,7 +127,7 @@ TEST_CASE("turn: each conversation keeps its own predicates") {
   CHECK(xa.texts.front().find("Bob") == std::string::npos);
 }
 
-TEST_CASE("turn: a connection that goes away stops the turn") {
+TEST_CASE("web turn: a connection that goes away stops the turn") {
   Shared& s = shared();
   Conversation c = openConversation(s);
   int sent = 0;
@@ -137,7 +137,7 @@ TEST_CASE("turn: a connection that goes away stops the turn") {
   CHECK(sent == 3);
 }
 
-TEST_CASE("turn: a reply's speech stops at the limit") {
+TEST_CASE("web turn: a reply's speech stops at the limit") {
   Shared& s = shared();
   const double before = s.speech_seconds;
   s.speech_seconds = 0.5;
