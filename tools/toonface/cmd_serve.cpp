@@ -21,6 +21,7 @@ constexpr std::string_view kHelp =
     "      chat with the face in a web page: serves the page, the face and its WebAssembly\n"
     "      deformation, and streams every turn (the reply's text and mood, its audio and its\n"
     "      FAP frames) over a WebSocket; each browser tab is its own conversation with the bot.\n"
+    "      --face is a .glb or a bundled face's name (pip, olli, bo).\n"
     "      Prints the URL to open; Ctrl-C ends. Listens on 127.0.0.1 (this machine only) unless\n"
     "      --host says otherwise (0.0.0.0: every interface); --port 0 takes a free port.\n"
     "      --max-sessions (32), --idle (300 s without a line closes a session) and --rate (2\n"
@@ -41,7 +42,7 @@ int run(Args& args) {
   web::ServeOptions o;
   o.host = args.option("--host").value_or("127.0.0.1");
   const std::optional<int64_t> port = args.integer("--port", 0, 65535, 8080);
-  o.face = args.option("--face").value_or(bundledFacePaths().front());
+  o.face = facePathOf(args.option("--face").value_or(bundledFacePaths().front()));
   o.sets = args.option("--sets").value_or(bundledSetsPath(o.face));
   o.bot = args.option("--bot").value_or(bundledBotPath());
   o.voice.voice = args.option("--voice").value_or("en-us");
