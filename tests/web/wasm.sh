@@ -2,9 +2,11 @@
 # The page's WebAssembly module (build-wasm/web, tools/web-build) in headless Chromium through
 # engine/web/page/src/live_face.js: bad bytes give one-line errors; pip's vertex positions for
 # an open jaw on the viseme aa equal the native deformation's (toon_deform_dump); the FAP track
-# samples as the animator does; the face is drawn in the cel look and moves; no console errors.
+# samples as the animator does; the face is drawn in the cel look and moves, as the desktop
+# renderer draws it (toonface shot) but for a few pixels; no console errors.
 # Prints the module's size and its deform time per frame against `toonface bench deform`'s.
-# TOON_SHOT=FILE.png keeps the screenshot.
+# TOON_SHOT=FILE.png keeps the screenshot, TOON_DIFF=FILE.png the desktop picture with the pixels
+# that differ in red.
 # usage: wasm.sh TOON_DEFORM_DUMP TOONFACE CHECKOUT WEB_DIR
 # SPDX-License-Identifier: GPL-3.0-or-later
 set -euo pipefail
@@ -31,8 +33,12 @@ line=$(echo "$aa" | awk '{ $3 = $3 + 300; print }')
 "$dump" "$face" "$line" >"$work/native.json" || fail "toon_deform_dump failed on $face"
 "$toonface" bench deform --face "$face" --frames 200 --json >"$work/bench.json" ||
   fail "toonface bench deform failed"
+echo "$line  # open" >"$work/line.expr"
+"$toonface" shot --face "$face" --expr "$work/line.expr" --size 640x480 --background EBEFF7 \
+  -o "$work/desktop.png" >/dev/null || fail "toonface shot failed"
 shot=${TOON_SHOT:-$work/shot.png}
-(cd "$page" && node test/wasm.mjs "$web" "$face" "$src/faces/models/olli.glb" "$line" "$work/native.json" "$shot" "$work/bench.json") ||
+(cd "$page" && node test/wasm.mjs "$web" "$face" "$src/faces/models/olli.glb" "$line" "$work/native.json" "$shot" \
+  "$work/desktop.png" "$work/bench.json") ||
   fail "the WebAssembly face does not work as it should (above)"
 [ -s "$shot" ] || fail "no screenshot"
 echo "web wasm: ok"

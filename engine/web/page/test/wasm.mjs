@@ -1,10 +1,11 @@
-// node wasm.mjs WEB_DIR FACE.glb OTHER.glb LINE NATIVE.json SHOT.png [NATIVE_BENCH.json]: the page's
+// node wasm.mjs WEB_DIR FACE.glb OTHER.glb LINE NATIVE.json SHOT.png DESKTOP.png [BENCH.json]: the page's
 // WebAssembly module (WEB_DIR: build-wasm/web) in headless Chromium (Debian's, driven by
 // puppeteer-core), through live_face.js on a page served from loopback, as the chat page loads it:
 // bad glb bytes come back as one-line errors; the face's vertex positions for the expression LINE
 // equal the native deformation's (NATIVE.json, tests/web/deform_dump.cpp) to float tolerance; the
 // FAP track samples with the animator's interpolation and holds unsent FAPs; the face is drawn in
-// the cel look and the mouth moves; no console errors. Prints the module's size and its deform
+// the cel look and the mouth moves, and the picture is the desktop renderer's (DESKTOP.png,
+// `toonface shot` of the same line, 640x480) but for a few edge pixels; no console errors. Prints the module's size and its deform
 // time per frame (beside the native bench's, where given). Saves a screenshot; exits 1 on the
 // first failure.
 // SPDX-License-Identifier: GPL-3.0-or-later
@@ -15,7 +16,7 @@ import zlib from 'node:zlib';
 import { fileURLToPath } from 'node:url';
 import puppeteer from 'puppeteer-core';
 
-const [webDir, facePath, otherPath, line, nativePath, shotPath, benchPath] = process.argv.slice(2);
+const [webDir, facePath, otherPath, line, nativePath, shotPath, desktopPath, benchPath] = process.argv.slice(2);
 const pageDir = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 let browser = null, server = null;
 const fail = async (why) => {
@@ -53,6 +54,7 @@ server = http.createServer((req, res) => {
   }
   if (url === '/face.glb') file = path.resolve(facePath);
   if (url === '/other.glb') file = path.resolve(otherPath);
+  if (url === '/desktop.png') file = path.resolve(desktopPath);
   for (const [prefix, dir] of Object.entries(roots)) {
     if (url.startsWith(prefix)) {
       const f = path.resolve(dir, url.slice(prefix.length));
@@ -256,6 +258,35 @@ const drawn = await tab.evaluate(async (values) => {
   face.setFaps(new Int32Array(values));
   renderer.render(scene, camera);
   const open = read();
+  // The desktop renderer's picture of the same face and line, against the page's (whose rows
+  // readPixels gives bottom up).
+  const desktop = await createImageBitmap(await (await fetch('/desktop.png')).blob());
+  const c2 = document.createElement('canvas');
+  c2.width = 640; c2.height = 480;
+  const ctx = c2.getContext('2d');
+  ctx.drawImage(desktop, 0, 0);
+  const want = ctx.getImageData(0, 0, 640, 480).data;
+  let unlike = 0, unlikeNeutral = 0, facePixels = 0;
+  const far = (a, i, b, j) => Math.abs(a[i] - b[j]) + Math.abs(a[i + 1] - b[j + 1]) + Math.abs(a[i + 2] - b[j + 2]) > 60;
+  for (let y = 0; y < 480; ++y) {
+    for (let x = 0; x < 640; ++x) {
+      const i = 4 * (y * 640 + x), j = 4 * ((479 - y) * 640 + x);
+      const bg = Math.abs(want[i] - 235) + Math.abs(want[i + 1] - 239) + Math.abs(want[i + 2] - 247) < 6;
+      if (!bg) ++facePixels;
+      if (far(want, i, open, j)) ++unlike;
+      if (far(want, i, neutral, j)) ++unlikeNeutral;
+    }
+  }
+  // Where they differ, for a person to look at (TOON_DIFF): red on the desktop picture.
+  const diff = ctx.getImageData(0, 0, 640, 480);
+  for (let y = 0; y < 480; ++y) {
+    for (let x = 0; x < 640; ++x) {
+      const i = 4 * (y * 640 + x), j = 4 * ((479 - y) * 640 + x);
+      if (far(want, i, open, j)) diff.data.set([255, 0, 0, 255], i);
+    }
+  }
+  ctx.putImageData(diff, 0, 0);
+  const diffUrl = c2.toDataURL('image/png');
   const colours = new Set();
   let changed = 0;
   for (let i = 0; i < open.length; i += 4) {
@@ -280,11 +311,21 @@ const drawn = await tab.evaluate(async (values) => {
   renderer.render(scene, camera);
   let vertices = 0;
   face.object3d.children.forEach((m) => { vertices += m.geometry.attributes.position.count; });
-  return { colours: colours.size, changed, positionsMs, normalsMs, vertices };
+  return { colours: colours.size, changed, positionsMs, normalsMs, vertices, unlike, unlikeNeutral, face: facePixels, diffUrl };
 }, values);
 console.log(`drawn: ${drawn.colours} colours; the line changes ${drawn.changed} pixels from the neutral face`);
 if (drawn.colours < 20) await fail(`the canvas has only ${drawn.colours} colours: no face drawn`);
 if (drawn.changed < 500) await fail(`the line changes only ${drawn.changed} pixels: the drawn face does not move`);
+if (process.env.TOON_DIFF) fs.writeFileSync(process.env.TOON_DIFF, Buffer.from(drawn.diffUrl.split(',')[1], 'base64'));
+// The eyes differ (the page draws the glTF's iris and pupil, without the desktop's procedural
+// discs and catch-light: docs/render.md), and so do edges (the desktop filters with FXAA): 5 %
+// of the face. The neutral face against the desktop's open mouth differs by twice that.
+const unlikeShare = drawn.unlike / drawn.face, neutralShare = drawn.unlikeNeutral / drawn.face;
+console.log(`against the desktop renderer's picture of the line: ${drawn.unlike} of the face's ${drawn.face} pixels differ ` +
+            `(${(100 * unlikeShare).toFixed(2)} %; the page's neutral face ${(100 * neutralShare).toFixed(2)} %)`);
+if (!(drawn.face > 50000)) await fail(`the desktop picture shows ${drawn.face} face pixels: not the face`);
+if (!(unlikeShare < 0.08)) await fail(`the page's picture is not the desktop renderer's: ${(100 * unlikeShare).toFixed(2)} % of the face's pixels differ`);
+if (!(neutralShare > 1.5 * unlikeShare)) await fail(`the page's neutral face is as near the desktop's line as its line is: the comparison shows nothing`);
 const perVertex = (ms) => ms * 1e6 / drawn.vertices;
 let figures = `deform in the page (${drawn.vertices} vertices, best of 5 × 100 frames): ` +
   `${drawn.positionsMs.toFixed(3)} ms a frame positions only (${perVertex(drawn.positionsMs).toFixed(2)} ns/vertex), ` +
