@@ -29,6 +29,7 @@ add_executable(toon_tests
   anim/animation.test.cpp
   anim/layers.test.cpp
   anim/animator.test.cpp
+  webface/web_face.test.cpp
   fap/expression_sets.test.cpp
   expr/pde.test.cpp
   expr/retarget.test.cpp
@@ -38,7 +39,7 @@ add_executable(toon_tests
   face/morph_targets.test.cpp
   speech/speech.test.cpp
   audio/wav.test.cpp)
-target_link_libraries(toon_tests PRIVATE toon::base toon::fap toon::face toon::anim toon::lipsync toon::expr toon::dialog
+target_link_libraries(toon_tests PRIVATE toon::base toon::fap toon::face toon::anim toon::webface toon::lipsync toon::expr toon::dialog
   toon::speech toon::audio doctest::doctest Eigen3::Eigen
   toon_options)
 # The chat-completions tests run cpp-httplib's server on loopback (the client is dialog's).

@@ -1,10 +1,15 @@
 # engine/web/wasm — the page's WebAssembly module (preset wasm): fap/, faces/ and the animator's
 # sampling as the desktop builds them, behind an embind class (src/bindings.cpp). Output: an ES
 # module and its .wasm in build-wasm/web/ (toonface_face.js, toonface_face.wasm), what
-# `toonface serve` ships and engine/web/page/src/live_face.js loads.
-add_executable(toonface_face src/web_face.cpp src/bindings.cpp)
-target_include_directories(toonface_face PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(toonface_face PRIVATE toon::face toon::anim toon::fap toon::base toon_options)
+# `toonface serve` ships and engine/web/page/src/live_face.js loads. toon::webface, what the
+# module holds (a face, its pose, the FAP input and track), builds natively too, for its tests.
+toon_module(webface SOURCES src/web_face.cpp
+  PUBLIC_DEPS toon::face toon::anim toon::fap toon::base)
+if(NOT EMSCRIPTEN)
+  return()
+endif()
+add_executable(toonface_face src/bindings.cpp)
+target_link_libraries(toonface_face PRIVATE toon::webface toon_options)
 set_target_properties(toonface_face PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/web
   SUFFIX ".js")

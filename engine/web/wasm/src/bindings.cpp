@@ -1,4 +1,4 @@
-// The page's WebAssembly module (embind): class Face over toon::web::WebFace. Arrays come back
+// The page's WebAssembly module (embind): class Face over toon::webface::WebFace. Arrays come back
 // as typed-array views into the module's memory (no copy, nothing allocated per frame); a view
 // is valid until the memory grows, which only load() makes it do (engine/web/page/src/live_face.js
 // fetches them again after a load). docs/web.md describes the module.
@@ -9,9 +9,9 @@
 #include <string>
 
 #include "toon/face/face.h"
-#include "web_face.h"
+#include "toon/webface/web_face.h"
 
-namespace toon::web {
+namespace toon::webface {
 namespace {
 
 using emscripten::typed_memory_view;
@@ -102,12 +102,12 @@ class Face {
 };
 
 }  // namespace
-}  // namespace toon::web
+}  // namespace toon::webface
 
 EMSCRIPTEN_BINDINGS(toonface_face) {
-  using toon::web::Face;
+  using toon::webface::Face;
   emscripten::constant("fapCount", toon::fap::kFapCount);
-  emscripten::constant("trackCapacity", static_cast<int>(toon::web::kTrackCapacity));
+  emscripten::constant("trackCapacity", static_cast<int>(toon::webface::kTrackCapacity));
   emscripten::class_<Face>("Face")
       .constructor<>()
       .function("load", &Face::load)

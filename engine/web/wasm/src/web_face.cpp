@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "web_face.h"
+#include "toon/webface/web_face.h"
 
 #include <utility>
 
@@ -8,7 +8,7 @@
 #include "toon/fap/expression.h"
 #include "toon/fap/viseme.h"
 
-namespace toon::web {
+namespace toon::webface {
 
 fap::Frame frameOfValues(const std::array<int32_t, fap::kFapCount>& values,
                          const std::array<uint8_t, fap::kFapCount>& mask) {
@@ -100,4 +100,4 @@ void WebFace::clearTrack() {
   sampled_ = 0.0;
 }
 
-}  // namespace toon::web
+}  // namespace toon::webface

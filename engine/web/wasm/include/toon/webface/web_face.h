@@ -1,4 +1,4 @@
-// toon::web::WebFace, what the page's WebAssembly module holds: one face loaded from glb bytes,
+// toon::webface::WebFace, what the page's WebAssembly module holds: one face loaded from glb bytes,
 // its rig and pose, a FAP input buffer and a timed FAP track. The page reads positions, normals
 // and the FAP values through typed-array views into these buffers (bindings.cpp), so a frame
 // allocates nothing on either side.
@@ -17,7 +17,7 @@
 #include "toon/face/rig.h"
 #include "toon/fap/fap_table.h"
 
-namespace toon::web {
+namespace toon::webface {
 
 // Frames the track holds at most (four minutes at 25 fps): reserved at load, so that pushing a
 // frame never grows the module's memory (which would detach the page's views).
@@ -84,4 +84,4 @@ fap::Frame frameOfValues(const std::array<int32_t, fap::kFapCount>& values,
 // The 68 values of a frame, FAP 1 and 2 packed.
 std::array<int32_t, fap::kFapCount> valuesOfFrame(const fap::Frame& frame);
 
-}  // namespace toon::web
+}  // namespace toon::webface
