@@ -109,7 +109,7 @@ TEST_CASE(
   CHECK(bad.expression == fap::ExpressionFap{});
 }
 
-TEST_CASE("WebFace::pushFrame: a full track drops what was sampled, then refuses; no growth") {
+TEST_CASE("WebFace::pushFrame: a full track drops what was sampled, then refuses") {
   webface::WebFace w;
   REQUIRE(w.load(faceBytes("pip"), "pip.glb") == "");
   w.mask().fill(1);
