@@ -1,5 +1,5 @@
-// deform() allocates nothing: counted through the replaceable global operator new (not under
-// AddressSanitizer, which owns operator new there).
+// deform() and the web page's frame (toon::webface) allocate nothing: counted through the
+// replaceable global operator new (not under AddressSanitizer, which owns operator new there).
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <doctest/doctest.h>
 
@@ -7,7 +7,11 @@
 #include <cstdlib>
 #include <new>
 
+#include <string>
+
 #include "face_test_util.h"
+#include "toon/base/bounded_file.h"
+#include "toon/webface/web_face.h"
 
 #if !defined(__SANITIZE_ADDRESS__)
 
@@ -43,6 +47,24 @@ TEST_CASE("deform: a frame allocates nothing") {
       toon::face::deform(lf.rig, f, pose, true);
     CHECK(g_allocations.load() == before);
   }
+}
+
+TEST_CASE("WebFace: a page's frame (push, sample, deform) allocates nothing once loaded") {
+  toon::webface::WebFace w;
+  auto bytes = toon::base::readFileBounded(std::string(TOON_SOURCE_DIR) + "/faces/models/pip.glb",
+                                           size_t{64} << 20);
+  REQUIRE(bytes.ok());
+  REQUIRE(w.load(bytes.value(), "pip.glb") == "");
+  w.mask().fill(1);
+  const long before = g_allocations.load();
+  for (int k = 0; k < 200; ++k) {
+    w.faps()[2] = k * 5;
+    w.faps()[47] = k * 40;
+    CHECK(w.pushFrame(k / 25.0).empty());
+    w.sampleAt((k - 0.5) / 25.0);
+  }
+  w.deform();
+  CHECK(g_allocations.load() == before);
 }
 
 #endif
