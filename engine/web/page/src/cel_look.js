@@ -58,6 +58,29 @@ export function outlineMaterial(THREE, uniforms) {
   return m;
 }
 
+// Eyeballs, which get the desktop's catch-light (matched against the node's name or, for the live
+// face, its object's kind).
+export const kEyeball = /^eye\.(L|R)$/i;
+
+// The desktop renderer's catch-light on a toon material: white, hard-edged, where the half-way
+// vector of the light and the camera meets the normal (its GLOSS: smoothstep at 0.985 over a
+// pixel).
+export function catchLight(material) {
+  material.onBeforeCompile = (shader) => {
+    shader.fragmentShader = shader.fragmentShader.replace('#include <opaque_fragment>', `#include <opaque_fragment>
+      #if NUM_DIR_LIGHTS > 0
+      {
+        vec3 toonHalf = normalize(directionalLights[0].direction + normalize(vViewPosition));
+        float toonG = dot(normalize(normal), toonHalf);
+        float toonW = max(fwidth(toonG), 1e-4);
+        gl_FragColor.rgb = mix(gl_FragColor.rgb, vec3(1.0), smoothstep(0.985 - toonW, 0.985 + toonW, toonG));
+      }
+      #endif`);
+  };
+  material.customProgramCacheKey = () => 'toonface-catch-light';
+  return material;
+}
+
 // A node's name as the glTF file spells it (three.js drops the dots from object names); a
 // primitive of a node with several is named by its node.
 export function nameOf(o) {
@@ -65,8 +88,9 @@ export function nameOf(o) {
   return own || (o.parent && o.parent.userData.name) || o.name;
 }
 
-// Gives every mesh under `root` the toon material (its colour and texture kept) and, but for the
-// objects of kNoOutline, an outline hull on the same geometry (so it moves as the mesh moves).
+// Gives every mesh under `root` the toon material (its colour and texture kept), the eyeballs
+// the catch-light, and, but for the objects of kNoOutline, an outline hull on the same geometry
+// (so it moves as the mesh moves).
 export function celLook(THREE, root, uniforms) {
   const gradient = toonGradient(THREE);
   const meshes = [];
@@ -76,6 +100,9 @@ export function celLook(THREE, root, uniforms) {
       color: m.color, map: m.map || null, gradientMap: gradient, name: m.name,
     });
     mesh.material = Array.isArray(mesh.material) ? mesh.material.map(toon) : toon(mesh.material);
+    if (kEyeball.test(mesh.userData.kind || nameOf(mesh))) {
+      (Array.isArray(mesh.material) ? mesh.material : [mesh.material]).forEach(catchLight);
+    }
     if (kNoOutline.test(nameOf(mesh))) continue;
     const hull = new THREE.Mesh(mesh.geometry, outlineMaterial(THREE, uniforms));
     hull.name = mesh.name + '.outline';

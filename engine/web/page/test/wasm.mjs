@@ -318,7 +318,7 @@ if (drawn.colours < 20) await fail(`the canvas has only ${drawn.colours} colours
 if (drawn.changed < 500) await fail(`the line changes only ${drawn.changed} pixels: the drawn face does not move`);
 if (process.env.TOON_DIFF) fs.writeFileSync(process.env.TOON_DIFF, Buffer.from(drawn.diffUrl.split(',')[1], 'base64'));
 // The eyes differ (the page draws the glTF's iris and pupil, without the desktop's procedural
-// discs and catch-light: docs/render.md), and so do edges (the desktop filters with FXAA): 5 %
+// discs and their rim: docs/render.md), and so do edges (the desktop filters with FXAA): 5 %
 // of the face. The neutral face against the desktop's open mouth differs by twice that.
 const unlikeShare = drawn.unlike / drawn.face, neutralShare = drawn.unlikeNeutral / drawn.face;
 console.log(`against the desktop renderer's picture of the line: ${drawn.unlike} of the face's ${drawn.face} pixels differ ` +
