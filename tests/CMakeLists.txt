@@ -144,4 +144,6 @@ target_link_libraries(toon_deform_dump PRIVATE toon::face toon::fap toon::base t
 add_test(NAME web.wasm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web/wasm.sh
   $<TARGET_FILE:toon_deform_dump> $<TARGET_FILE:toonface> ${PROJECT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/build-wasm/web)
-set_tests_properties(web.wasm PROPERTIES TIMEOUT 600)
+# (toonface shot draws with Mesa, which keeps a few allocations to the end: no leak checks)
+set_tests_properties(web.wasm PROPERTIES TIMEOUT 600 ENVIRONMENT
+  "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
