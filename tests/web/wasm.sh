@@ -3,7 +3,7 @@
 # engine/web/page/src/live_face.js: bad bytes give one-line errors; pip's vertex positions for
 # an open jaw on the viseme aa equal the native deformation's (toon_deform_dump); the FAP track
 # samples as the animator does; the face is drawn in the cel look and moves, as the desktop
-# renderer draws it (toonface shot) but for a few pixels; no console errors.
+# renderer draws it (toonface shot) but for a few pixels, a textured skin too; no console errors.
 # Prints the module's size and its deform time per frame against `toonface bench deform`'s.
 # TOON_SHOT=FILE.png keeps the screenshot, TOON_DIFF=FILE.png the desktop picture with the pixels
 # that differ in red.
@@ -31,13 +31,14 @@ aa=$(grep '# aa$' "$src/expressions/sets/pip/visemes.expr" | sed 's/ *#.*//')
 [ "$(echo "$aa" | wc -w)" = 68 ] || fail "no 68-value line for aa in expressions/sets/pip/visemes.expr"
 line=$(echo "$aa" | awk '{ $3 = $3 + 300; print }')
 "$dump" "$face" "$line" >"$work/native.json" || fail "toon_deform_dump failed on $face"
+"$dump" --textured "$face" "$work/textured.glb" || fail "toon_deform_dump --textured failed on $face"
 "$toonface" bench deform --face "$face" --frames 200 --json >"$work/bench.json" ||
   fail "toonface bench deform failed"
 echo "$line  # open" >"$work/line.expr"
 "$toonface" shot --face "$face" --expr "$work/line.expr" --size 640x480 --background EBEFF7 \
   -o "$work/desktop.png" >/dev/null || fail "toonface shot failed"
 shot=${TOON_SHOT:-$work/shot.png}
-(cd "$page" && node test/wasm.mjs "$web" "$face" "$src/faces/models/olli.glb" "$line" "$work/native.json" "$shot" \
+(cd "$page" && node test/wasm.mjs "$web" "$face" "$src/faces/models/olli.glb" "$work/textured.glb" "$line" "$work/native.json" "$shot" \
   "$work/desktop.png" "$work/bench.json") ||
   fail "the WebAssembly face does not work as it should (above)"
 [ -s "$shot" ] || fail "no screenshot"

@@ -96,9 +96,12 @@ export function celLook(THREE, root, uniforms) {
   const meshes = [];
   root.traverse((o) => { if (o.isMesh) meshes.push(o); });
   for (const mesh of meshes) {
-    const toon = (m) => new THREE.MeshToonMaterial({
-      color: m.color, map: m.map || null, gradientMap: gradient, name: m.name,
-    });
+    const toon = (m) => {
+      // A texture's bytes are colours as they are, as the desktop renderer reads them (no sRGB
+      // decoding, which would darken them).
+      if (m.map) m.map.colorSpace = THREE.NoColorSpace;
+      return new THREE.MeshToonMaterial({ color: m.color, map: m.map || null, gradientMap: gradient, name: m.name });
+    };
     mesh.material = Array.isArray(mesh.material) ? mesh.material.map(toon) : toon(mesh.material);
     if (kEyeball.test(mesh.userData.kind || nameOf(mesh))) {
       (Array.isArray(mesh.material) ? mesh.material : [mesh.material]).forEach(catchLight);

@@ -103,10 +103,11 @@ export async function createLiveFace(THREE, options) {
     const image = face.materialImage(m);
     if (image >= 0) {
       const blob = new Blob([face.imageBytes(image).slice()], { type: face.imageMime(image) || 'image/png' });
-      const bitmap = await createImageBitmap(blob, { imageOrientation: 'none' });
+      // (an image that does not decode fails the load with its name, as on desktop)
+      const bitmap = await createImageBitmap(blob, { premultiplyAlpha: 'none', colorSpaceConversion: 'none' })
+        .catch(() => { throw new Error(`${name}: image ${image} of material '${face.materialName(m)}' does not decode`); });
       const texture = new THREE.Texture(bitmap);
-      texture.flipY = false;  // glTF's texture coordinates
-      texture.colorSpace = THREE.SRGBColorSpace;
+      texture.flipY = false;  // glTF's texture coordinates (an ImageBitmap is never flipped)
       texture.needsUpdate = true;
       material.map = texture;
     }

@@ -1,4 +1,4 @@
-// node wasm.mjs WEB_DIR FACE.glb OTHER.glb LINE NATIVE.json SHOT.png DESKTOP.png [BENCH.json]: the page's
+// node wasm.mjs WEB_DIR FACE.glb OTHER.glb TEXTURED.glb LINE NATIVE.json SHOT.png DESKTOP.png [BENCH.json]: the page's
 // WebAssembly module (WEB_DIR: build-wasm/web) in headless Chromium (Debian's, driven by
 // puppeteer-core), through live_face.js on a page served from loopback, as the chat page loads it:
 // bad glb bytes come back as one-line errors; the face's vertex positions for the expression LINE
@@ -16,7 +16,8 @@ import zlib from 'node:zlib';
 import { fileURLToPath } from 'node:url';
 import puppeteer from 'puppeteer-core';
 
-const [webDir, facePath, otherPath, line, nativePath, shotPath, desktopPath, benchPath] = process.argv.slice(2);
+const [webDir, facePath, otherPath, texturedPath, line, nativePath, shotPath, desktopPath, benchPath] =
+  process.argv.slice(2);
 const pageDir = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 let browser = null, server = null;
 const fail = async (why) => {
@@ -55,6 +56,7 @@ server = http.createServer((req, res) => {
   if (url === '/face.glb') file = path.resolve(facePath);
   if (url === '/other.glb') file = path.resolve(otherPath);
   if (url === '/desktop.png') file = path.resolve(desktopPath);
+  if (url === '/textured.glb') file = path.resolve(texturedPath);
   for (const [prefix, dir] of Object.entries(roots)) {
     if (url.startsWith(prefix)) {
       const f = path.resolve(dir, url.slice(prefix.length));
@@ -339,6 +341,39 @@ if (benchPath) {
     `${(perVertex(drawn.normalsMs) / bench[nkey]).toFixed(1)}x native`;
 }
 console.log(figures);
+// A textured face: its skin red on the face's right (the picture's left), green on its left.
+const texture = await tab.evaluate(async () => {
+  const face = await createLiveFace(THREE, { glbUrl: '/textured.glb', moduleUrl: '/wasm/toonface_face.js' });
+  const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
+  renderer.setSize(160, 120, false);
+  const scene = new THREE.Scene();
+  celStage(THREE, renderer, scene);
+  const camera = new THREE.PerspectiveCamera(30, 160 / 120, 0.01, 100);
+  scene.add(face.object3d);
+  frameCamera(THREE, camera, face.bounds);
+  face.resize(160, 120);
+  renderer.render(scene, camera);
+  const gl = renderer.getContext();
+  const px = new Uint8Array(160 * 120 * 4);
+  gl.readPixels(0, 0, 160, 120, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  let redLeft = 0, greenRight = 0, wrong = 0;
+  for (let y = 0; y < 120; ++y) {
+    for (let x = 0; x < 160; ++x) {
+      const i = 4 * (y * 160 + x);
+      const red = px[i] > 120 && px[i + 1] < 40 && px[i + 2] < 40;
+      const green = px[i + 1] > 120 && px[i] < 40 && px[i + 2] < 40;
+      if (x < 80 && red) ++redLeft;
+      if (x > 80 && green) ++greenRight;
+      if ((x < 80 && green) || (x > 80 && red)) ++wrong;
+    }
+  }
+  face.dispose();
+  renderer.dispose();
+  return { redLeft, greenRight, wrong };
+});
+console.log(`textured skin: ${texture.redLeft} red pixels on the left, ${texture.greenRight} green on the right, ${texture.wrong} on the wrong side`);
+if (!(texture.redLeft > 500 && texture.greenRight > 500 && texture.wrong < 20)) await fail('the skin\'s texture is not drawn where its coordinates say');
+
 await tab.screenshot({ path: shotPath });
 await tab.evaluate(() => window.face.dispose());
 if (errors.length) await fail(`console errors: ${errors.join(' | ')}`);
