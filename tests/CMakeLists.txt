@@ -29,6 +29,7 @@ add_executable(toon_tests
   anim/animation.test.cpp
   anim/layers.test.cpp
   anim/animator.test.cpp
+  webface/web_face.test.cpp
   fap/expression_sets.test.cpp
   expr/pde.test.cpp
   expr/retarget.test.cpp
@@ -38,7 +39,7 @@ add_executable(toon_tests
   face/morph_targets.test.cpp
   speech/speech.test.cpp
   audio/wav.test.cpp)
-target_link_libraries(toon_tests PRIVATE toon::base toon::fap toon::face toon::anim toon::lipsync toon::expr toon::dialog
+target_link_libraries(toon_tests PRIVATE toon::base toon::fap toon::face toon::anim toon::webface toon::lipsync toon::expr toon::dialog
   toon::speech toon::audio doctest::doctest Eigen3::Eigen
   toon_options)
 # The chat-completions tests run cpp-httplib's server on loopback (the client is dialog's).
@@ -143,7 +144,9 @@ target_link_libraries(toon_deform_dump PRIVATE toon::face toon::fap toon::base t
 add_test(NAME web.wasm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web/wasm.sh
   $<TARGET_FILE:toon_deform_dump> $<TARGET_FILE:toonface> ${PROJECT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/build-wasm/web)
-set_tests_properties(web.wasm PROPERTIES TIMEOUT 600)
+# (toonface shot draws with Mesa, which keeps a few allocations to the end: no leak checks)
+set_tests_properties(web.wasm PROPERTIES TIMEOUT 600 ENVIRONMENT
+  "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 
 # toonface serve: the protocol, its bounds and its HTTP as users and attackers meet them
 # (serve.py, its own small WebSocket client); the chat page in headless Chromium; a small load
