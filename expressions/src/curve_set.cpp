@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "toon/expr/curve_set.h"
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <set>
 
 #include "toon/base/bounded_file.h"
+#include "toon/base/float_chars.h"
 #include "toon/base/text_reader.h"
 
 namespace toon::expr {
@@ -255,13 +255,13 @@ std::string curveSetText(const CurveSet& set) {
     }
   }
   for (const Patch& p : set.patches) {
-    // a, in the shortest fixed notation that reads back as the same double (a layout value: the
-    // same set must come back; at most 10, so at most about 330 digits for the smallest).
-    char a[400];
-    const auto end = std::to_chars(a, a + sizeof a, p.a, std::chars_format::fixed).ptr;
+    // a in the shortest fixed notation that reads back as the same double: a layout value, so
+    // the same set must come back
+    out += "patch " + p.name + " region " + p.region + " a ";
+    base::appendFixed(out, p.a);
     std::snprintf(buf, sizeof buf, " rows %d curves %d %d %d %d\n", p.rows, p.curves[0],
                   p.curves[1], p.curves[2], p.curves[3]);
-    out += "patch " + p.name + " region " + p.region + " a " + std::string(a, end) + buf;
+    out += buf;
   }
   for (const Landmark& l : set.landmarks) {
     out += "landmark " + fap::featurePointName(l.point) + " curve " + std::to_string(l.curve) +
