@@ -253,6 +253,18 @@ touch "$fake/lists"
 run run --help
 [ "$rc" -eq 0 ] || fail "web: tools/run: exit $rc: $err"
 grep -q 'web1\|^npm' "$fake/log" && fail "tools/run installs the web parts: $(cat "$fake/log")"
+# …but tools/run serve does: the web list, npm ci before the program's build (which embeds the
+# page), then the WebAssembly module; the program runs with serve
+run run serve
+[ "$rc" -eq 0 ] || fail "web: tools/run serve: exit $rc: $err"
+grep -q '^apt-get install -y -q --no-install-recommends web1 \[' "$fake/log" || fail "tools/run serve installs tools/packages-web.txt: $(cat "$fake/log")"
+grep -q '^npm ci ' "$fake/log" || fail "tools/run serve runs npm ci: $(cat "$fake/log")"
+[ "$(grep -n '^npm' "$fake/log" | cut -d: -f1)" -lt "$(grep -m1 -n '^cmake --build' "$fake/log" | cut -d: -f1)" ] || fail "serve: npm ci comes before the build"
+grep -q '^cmake --build --preset wasm' "$fake/log" || fail "tools/run serve builds the WebAssembly module: $(cat "$fake/log")"
+grep -q 'toonface ran in .* with: serve$' "$work/out" || fail "tools/run serve runs serve: $(cat "$work/out")"
+reset "alpha ii " "beta ii " "gamma ii " "delta ii "
+touch "$fake/lists"
+rm -rf "$root/engine/web/page/node_modules"  # as before serve: tools/test's first npm ci next
 run test
 [ "$rc" -eq 0 ] || fail "web: tools/test: exit $rc: $err"
 grep -q '^apt-get install -y -q --no-install-recommends web1 \[' "$fake/log" || fail "tools/test installs tools/packages-web.txt: $(cat "$fake/log")"
