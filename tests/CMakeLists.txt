@@ -88,7 +88,8 @@ add_test(NAME cli.editor COMMAND xvfb-run -a -s "-screen 0 1200x760x24"
 add_test(NAME cli.chat COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/chat.sh $<TARGET_FILE:toonface>
   ${PROJECT_SOURCE_DIR})
 # Mesa's driver keeps a few allocations to the end of the process (see the render tests above).
-set_tests_properties(cli.play cli.window cli.say cli.chat cli.visemes cli.pictures cli.editor PROPERTIES ENVIRONMENT
+set_tests_properties(cli.face cli.play cli.window cli.say cli.chat cli.visemes cli.pictures cli.editor
+  PROPERTIES ENVIRONMENT
   "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 # Sound through RtAudio into a PulseAudio null sink the script starts.
 # Then the server killed mid-play, under the device test and under `say` in a window.

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <map>
 #include <set>
+#include <system_error>
 #include <thread>
 #include <tuple>
 
@@ -274,9 +275,19 @@ int onWsData(mg_connection* conn, int bits, char* payload, size_t size, void* da
                   limits.lines_per_second);
     return refuse(why);
   }
-  const TurnFigures f =
-      streamTurn(impl.shared, c->conversation, *line,
-                 [conn](int op, std::span<const uint8_t> b) { return sendWs(conn, op, b); });
+  // The turn runs on a thread of its own while this one waits: civetweb's worker threads have
+  // small stacks, and a reply's evaluation recurses (srai, up to Limits::srai_depth) — under ASan
+  // one deep reply overflowed a worker's stack. A new thread has the process's default (8 MiB).
+  TurnFigures f;
+  try {
+    std::thread turn([&] {
+      f = streamTurn(impl.shared, c->conversation, *line,
+                     [conn](int op, std::span<const uint8_t> b) { return sendWs(conn, op, b); });
+    });
+    turn.join();
+  } catch (const std::system_error&) {
+    return refuse("the server cannot start a turn now (no threads left); try again");
+  }
   const std::lock_guard<std::mutex> lock(impl.mutex);
   if (f.delivered) ++impl.stats.turns;
   impl.stats.fap_bytes += f.fap_bytes;
