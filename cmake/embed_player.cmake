@@ -4,6 +4,7 @@
 # node_modules is missing (npm ci not run: tools/run's chat never needs it) the source says so
 # and `--out x.html` fails with one line saying how to get it. Runs at every build; the source is
 # rewritten only when it changes.
+include("${CMAKE_CURRENT_LIST_DIR}/embed_pieces.cmake")
 set(esbuild "${PAGE}/node_modules/.bin/esbuild")
 set(built false)
 set(pieces "")
@@ -15,17 +16,7 @@ if(EXISTS "${esbuild}" AND EXISTS "${PAGE}/node_modules/three/package.json")
     message(FATAL_ERROR "esbuild could not bundle the web player: ${err}")
   endif()
   file(READ "${OUT}.js" js)
-  string(FIND "${js}" ")toonjs\"" clash)
-  if(NOT clash EQUAL -1)
-    message(FATAL_ERROR "the bundled player holds the raw string's delimiter )toonjs\"")
-  endif()
-  string(LENGTH "${js}" length)
-  set(at 0)
-  while(at LESS length)
-    string(SUBSTRING "${js}" ${at} 30000 piece)
-    string(APPEND pieces "    R\"toonjs(${piece})toonjs\",\n")
-    math(EXPR at "${at} + 30000")
-  endwhile()
+  toon_pieces("${js}" pieces "the bundled player")
   set(built true)
 endif()
 file(WRITE "${OUT}.tmp"
