@@ -12,6 +12,7 @@
 
 #include "bench.h"
 #include "data_dir.h"
+#include "toon/speech/synthesizer.h"
 #include "toon/web/client.h"
 #include "toon/web/protocol.h"
 #include "toon/web/server.h"
@@ -279,7 +280,8 @@ int benchServe(Args& args) {
   report.line(
       "  FAP stream: %.2f kbit/s at %.0f fps (%.1f bytes a frame, WebSocket headers in);"
       " the PCM beside it: %.1f kbit/s\n",
-      kbps, o.fps, frames > 0 ? static_cast<double>(bytes) / frames : 0.0, 22050 * 16 / 1000.0);
+      kbps, o.fps, frames > 0 ? static_cast<double>(bytes) / frames : 0.0,
+      speech::kSampleRate * 16 / 1000.0);
   report.figure("fap_kbit_per_s", kbps);
   report.line(
       "  memory (VmRSS, server and clients in one process): %.1f MB at start, %.1f ready, "

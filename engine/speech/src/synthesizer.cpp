@@ -13,7 +13,6 @@ namespace {
 // espeak-ng keeps all its state in globals: one lock for the process.
 std::mutex g_lock;
 bool g_ready = false;
-int g_sample_rate = 22050;
 std::string g_voice;  // the voice espeak has selected now
 
 // What the synthesis callback fills, for the call in progress (under g_lock).
@@ -64,7 +63,10 @@ base::Status ensureReady() {
         "espeak-ng could not start: its data is missing (install the Debian "
         "package espeak-ng-data)");
   }
-  g_sample_rate = rate;
+  if (rate != kSampleRate) {
+    return base::plainError("espeak-ng writes " + std::to_string(rate) + " Hz, not the " +
+                            std::to_string(kSampleRate) + " Hz toonface times its speech by");
+  }
   espeak_SetSynthCallback(onSynth);
   g_ready = true;
   return base::Ok{};
@@ -114,7 +116,6 @@ base::Result<Utterance> synthesize(std::string_view text, const VoiceOptions& op
   std::lock_guard lock(g_lock);
   if (base::Status s = ensureReady(); !s) return s.error();
   Utterance u;
-  u.sample_rate = g_sample_rate;
   const std::string used = selectVoice(options.voice, u.notice);
   if (used.empty()) return base::plainError(u.notice);
   u.language = used;

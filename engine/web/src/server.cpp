@@ -20,6 +20,7 @@
 #include "toon/app/scene.h"
 #include "toon/base/bounded_file.h"
 #include "toon/base/json_string.h"
+#include "toon/speech/synthesizer.h"
 #include "toon/web/protocol.h"
 #include "toon/web/turn.h"
 
@@ -200,7 +201,8 @@ std::string helloMessage(const Server::Impl& impl) {
   return "{\"type\":\"hello\",\"protocol\":" + std::to_string(kProtocolVersion) +
          ",\"bot\":" + base::jsonString(name.value_or("bot")) +
          ",\"face\":\"/face.glb\",\"fps\":" + std::to_string(static_cast<int>(impl.shared.fps)) +
-         ",\"sample_rate\":22050,\"quant\":" + quant + ",\"limits\":" + limits + "}";
+         ",\"sample_rate\":" + std::to_string(speech::kSampleRate) + ",\"quant\":" + quant +
+         ",\"limits\":" + limits + "}";
 }
 
 void onWsReady(mg_connection* conn, void* data) {

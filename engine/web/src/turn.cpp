@@ -9,6 +9,7 @@
 #include "toon/base/json_string.h"
 #include "toon/base/utf8.h"
 #include "toon/lipsync/coarticulation.h"
+#include "toon/speech/synthesizer.h"
 #include "toon/web/protocol.h"
 
 namespace toon::web {
@@ -19,9 +20,6 @@ using Clock = std::chrono::steady_clock;
 // While espeak-ng is still speaking, the track's keys are settled this far before the last
 // phoneme event known (a transition reaches 35 ms ahead, a closure 45).
 constexpr double kSettleSeconds = 0.08;
-
-// espeak-ng's rate (speech::Utterance::sample_rate).
-constexpr int kSampleRate = 22050;
 
 double msSince(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
@@ -182,7 +180,7 @@ TurnFigures streamTurn(Shared& shared, Conversation& c, const std::string& line,
   int64_t samples = 0, sentence_start = 0;
   std::string language = shared.voice.voice;
   bool gone = false;
-  const auto limit = static_cast<int64_t>(shared.speech_seconds * kSampleRate);
+  const auto limit = static_cast<int64_t>(shared.speech_seconds * speech::kSampleRate);
   const speech::ChunkSink sink = [&](std::span<const int16_t> pcm,
                                      std::span<const speech::PhonemeEvent> events) {
     if (gone) return false;
@@ -198,12 +196,12 @@ TurnFigures streamTurn(Shared& shared, Conversation& c, const std::string& line,
     samples += static_cast<int64_t>(kept.size());
     const int64_t in_sentence = samples - sentence_start;
     for (const speech::PhonemeEvent& p : events)
-      phonemes.push_back({p.name, static_cast<double>(p.sample) / kSampleRate});
+      phonemes.push_back({p.name, static_cast<double>(p.sample) / speech::kSampleRate});
     // The frames whose phonemes are settled, from the track of what is known so far: a frame
     // is sampled between the keys around it, so it is settled once the key after it is.
     if (!phonemes.empty() && !gone) {
-      const double offset = static_cast<double>(sentence_start) / kSampleRate;
-      const double known = static_cast<double>(in_sentence) / kSampleRate;
+      const double offset = static_cast<double>(sentence_start) / speech::kSampleRate;
+      const double known = static_cast<double>(in_sentence) / speech::kSampleRate;
       fap::VisemeTrack so_far = track;
       app::appendShifted(so_far, lipsync::visemeTrack(phonemes, known, language), offset);
       const double unsettled = offset + std::min(known, phonemes.back().time) - kSettleSeconds;
@@ -228,13 +226,13 @@ TurnFigures streamTurn(Shared& shared, Conversation& c, const std::string& line,
     const speech::Utterance& u = spoken.value().utterance;
     language = u.language;
     app::appendShifted(track, spoken.value().track,
-                       static_cast<double>(sentence_start) / kSampleRate);
+                       static_cast<double>(sentence_start) / speech::kSampleRate);
     if (!u.notice.empty() && c.said.first(u.notice))
       if (!send(1, bytesOf(noticeMessage(u.notice)))) return figures;
     if (samples >= limit) break;
   }
   // The mood's real end, and the rest.
-  figures.seconds = static_cast<double>(samples) / kSampleRate;
+  figures.seconds = static_cast<double>(samples) / speech::kSampleRate;
   animator.speech = app::shifted(track, base);
   app::setTurnMood(animator, shared.scene, mood, intensity, base, base + figures.seconds);
   if (!frames.sendUpTo(figures.seconds + kTailSeconds)) return figures;

@@ -15,6 +15,10 @@
 
 namespace toon::speech {
 
+// The rate espeak-ng writes its PCM at (Hz, mono, 16-bit): fixed by espeak-ng, and checked when it
+// starts, so that code that streams its chunks (serve) can time them before an Utterance exists.
+constexpr int kSampleRate = 22050;
+
 struct Voice {
   std::string name;      // "English_(America)"
   std::string language;  // "en-us": what --voice takes
@@ -34,7 +38,7 @@ struct PhonemeEvent {
 };
 
 struct Utterance {
-  int sample_rate = 22050;
+  int sample_rate = kSampleRate;
   std::vector<int16_t> pcm;            // mono
   std::vector<PhonemeEvent> phonemes;  // in increasing sample order, each inside pcm
   std::string language;                // the voice's language, for the phoneme tables
