@@ -17,6 +17,7 @@ add_executable(toon_tests
   fap/tables.test.cpp
   fap/fapu.test.cpp
   face/deform.test.cpp
+  face/jaw.test.cpp
   face/gltf_io.test.cpp
   face/alloc.test.cpp
   dialog/bot.test.cpp

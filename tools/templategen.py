@@ -263,7 +263,7 @@ EMOTIONS = {
     "anger": {4: 1.2, 5: 0.6, 7: 0.8, 17: 0.8, 23: 1.0},  # EMFACS' 4+5+7+17+23: the pout
     "fear": {1: 1.0, 2: 0.8, 4: 0.5, 5: 1.0, 20: 0.9, 26: 0.5},
     "disgust": {9: 1.0, 10: 1.0, 15: 0.8},
-    "surprise": {1: 0.65, 2: 0.65, 5: 1.0, 26: 1.15},  # brows under the hair; olli's jaw (518) reaches 569
+    "surprise": {1: 0.65, 2: 0.65, 5: 1.0, 26: 1.42},  # brows under the hair; olli's jaw (579) reaches 569
 }
 
 

@@ -12,7 +12,9 @@ namespace {
 using fap::Fap;
 using fap::FeaturePointId;
 
-// What the jaw carries along, and how much of the jaw's motion (FP 2.1's).
+// What the jaw's translations (thrust_jaw, shift_jaw) carry along through the feature-point
+// triangles, and how much of FP 2.1's. open_jaw is not among them: it turns the jaw about its
+// hinge, and each vertex takes its share of that turn by its own jaw weight (jawTurn below).
 struct Carry {
   FeaturePointId point;
   float factor;
@@ -84,6 +86,105 @@ float pupilScale(const Rig& rig, const fap::Frame& f, int side) {
   // A pupil is about a third of the iris: value × IRISD widens its radius from IRISD0 / 6.
   const double radius = rig.units.irisd0 / 6.0;
   return static_cast<float>(1.0 + v * fap::unitSize(rig.units, fap::Fapu::irisd) / radius);
+}
+
+// The jaw's motion for a frame: a turn about the hinge's left–right axis by `angle` (open_jaw),
+// then a translation `move` (thrust_jaw, shift_jaw, and what open_jaw asks beyond the quarter
+// turn that brings the chin straight under the hinge).
+struct JawMotion {
+  float angle = 0;
+  glm::mat3 turn{1.0f};
+  glm::vec3 move{0.0f};
+};
+
+// The angle that lowers FP 2.1 by exactly `drop` on its circle about the hinge: the chin lies at
+// angle φ (from +z towards +y) about the hinge, a turn by a brings it to φ − a, so
+// ρ·sin(φ − a) = r.y − drop. Past the circle's bottom the rest is `left_over`.
+float jawAngle(const Rig& rig, float drop, float& left_over) {
+  left_over = 0;
+  if (drop <= 0) return 0;
+  const glm::vec3 r = rig.points[rigPointIndex({2, 1})] - rig.jaw_hinge;
+  const float rho = std::sqrt(r.y * r.y + r.z * r.z);
+  const float phi = std::atan2(r.y, r.z);
+  const float want = r.y - drop;
+  if (rho <= 0) {
+    left_over = drop;
+    return 0;
+  }
+  if (want <= -rho) {
+    left_over = -rho - want;
+    return phi + glm::half_pi<float>();
+  }
+  return phi - std::asin(want / rho);
+}
+
+JawMotion jawMotion(const Rig& rig, const fap::Frame& frame) {
+  JawMotion j;
+  const auto& table = fap::fapTable();
+  auto amount = [&](Fap fap) {
+    const fap::FapInfo& info = table[static_cast<size_t>(fap::fapIndex(fap))];
+    const int32_t v = fap::value(frame, fap);
+    if (v == 0 || (info.direction == fap::Direction::unidirectional && v < 0)) return 0.0f;
+    return static_cast<float>(v * fap::unitSize(rig.units, info.unit));
+  };
+  float left_over = 0;
+  j.angle = jawAngle(rig, amount(Fap::open_jaw), left_over);
+  if (j.angle != 0) j.turn = rotationX(j.angle);
+  j.move.y -= left_over;
+  return j;
+}
+
+// What the jaw's turn does to a neutral point p: R(p − hinge) + hinge − p.
+glm::vec3 turned(const Rig& rig, const JawMotion& j, glm::vec3 p) {
+  return j.turn * (p - rig.jaw_hinge) + rig.jaw_hinge - p;
+}
+
+// The displacements the feature-point triangles carry: every translation FAP but open_jaw, the
+// jaw's translations carried by kJawCarry, the tongue's roll, the glabella. The jaw's turn is
+// added per vertex, by its jaw weight, so it is not in them.
+std::array<glm::vec3, kRigPointCount> carriedDisplacements(const Rig& rig, const fap::Frame& frame,
+                                                           const JawMotion& jaw_motion) {
+  std::array<glm::vec3, kRigPointCount> d{};
+  const auto table = fap::fapTable();
+  for (size_t i = 2; i < fap::kFapCount; ++i) {
+    const fap::FapInfo& info = table[i];
+    const int32_t v = frame.values[i];
+    if (v == 0 || info.motion != fap::Motion::translation || info.fap == Fap::open_jaw) continue;
+    if (info.direction == fap::Direction::unidirectional && v < 0) continue;
+    const auto amount = static_cast<float>(v * fap::unitSize(rig.units, info.unit));
+    d[rig.fap_point[i]] += amount * glm::vec3(info.axis[0], info.axis[1], info.axis[2]);
+  }
+  d[rigPointIndex({2, 1})] += jaw_motion.move;
+  const glm::vec3 jaw = d[rigPointIndex({2, 1})];
+  for (const Carry& c : kJawCarry)
+    d[rigPointIndex(c.point)] += c.factor * jaw;
+  const int32_t roll = fap::value(frame, Fap::tongue_roll);
+  if (roll > 0) {
+    const float lift = std::sin(static_cast<float>(roll * fap::kAngleUnit)) * rig.tongue_half_width;
+    d[rigPointIndex({6, 3})].y += lift;
+    d[rigPointIndex({6, 4})].y += lift;
+  }
+  for (FeaturePointId id : kGlabellaCorners)
+    d[rigPointIndex(kGlabella)] += d[rigPointIndex(id)] / 4.0f;
+  return d;
+}
+
+// out[i] += w[i]·(a·rest[i] + b) over plain floats, so that it vectorises: a vertex's share of
+// the jaw's turn, (R − I)(p − hinge), already turned with the head.
+void addJawTurn(const ObjectRig& o, const glm::mat3& a, glm::vec3 b, std::vector<glm::vec3>& out) {
+  const float* __restrict rest = &o.rest[0].x;
+  const float* __restrict w = o.jaw.data();
+  float* __restrict dst = &out[0].x;
+  const int n = static_cast<int>(o.jaw.size());
+  const float m00 = a[0][0], m01 = a[0][1], m02 = a[0][2], m10 = a[1][0], m11 = a[1][1];
+  const float m12 = a[1][2], m20 = a[2][0], m21 = a[2][1], m22 = a[2][2];
+  const float bx = b.x, by = b.y, bz = b.z;
+  for (int i = 0; i < n; ++i) {
+    const float x = rest[3 * i], y = rest[3 * i + 1], z = rest[3 * i + 2], k = w[i];
+    dst[3 * i + 0] += k * (m00 * x + m10 * y + m20 * z + bx);
+    dst[3 * i + 1] += k * (m01 * x + m11 * y + m21 * z + by);
+    dst[3 * i + 2] += k * (m02 * x + m12 * y + m22 * z + bz);
+  }
 }
 
 // The head's rigid motion, p ↦ m·p + t, applied to every vertex as it is written.
@@ -177,27 +278,14 @@ Pose restPose(const Rig& rig) {
 
 std::array<glm::vec3, kRigPointCount> featureDisplacements(const Rig& rig,
                                                            const fap::Frame& frame) {
-  std::array<glm::vec3, kRigPointCount> d{};
-  const auto table = fap::fapTable();
-  for (size_t i = 2; i < fap::kFapCount; ++i) {
-    const fap::FapInfo& info = table[i];
-    const int32_t v = frame.values[i];
-    if (v == 0 || info.motion != fap::Motion::translation) continue;
-    if (info.direction == fap::Direction::unidirectional && v < 0) continue;
-    const auto amount = static_cast<float>(v * fap::unitSize(rig.units, info.unit));
-    d[rig.fap_point[i]] += amount * glm::vec3(info.axis[0], info.axis[1], info.axis[2]);
+  const JawMotion jaw = jawMotion(rig, frame);
+  std::array<glm::vec3, kRigPointCount> d = carriedDisplacements(rig, frame, jaw);
+  if (jaw.angle != 0) {
+    for (size_t p = 0; p < d.size(); ++p) {
+      if (rig.jaw_point_weight[p] > 0)
+        d[p] += rig.jaw_point_weight[p] * turned(rig, jaw, rig.points[p]);
+    }
   }
-  const glm::vec3 jaw = d[rigPointIndex({2, 1})];
-  for (const Carry& c : kJawCarry)
-    d[rigPointIndex(c.point)] += c.factor * jaw;
-  const int32_t roll = fap::value(frame, Fap::tongue_roll);
-  if (roll > 0) {
-    const float lift = std::sin(static_cast<float>(roll * fap::kAngleUnit)) * rig.tongue_half_width;
-    d[rigPointIndex({6, 3})].y += lift;
-    d[rigPointIndex({6, 4})].y += lift;
-  }
-  for (FeaturePointId id : kGlabellaCorners)
-    d[rigPointIndex(kGlabella)] += d[rigPointIndex(id)] / 4.0f;
   return d;
 }
 
@@ -213,7 +301,8 @@ bool poseFits(const Rig& rig, const Pose& pose) {
 
 void deform(const Rig& rig, const fap::Frame& frame, Pose& pose, bool normals) {
   assert(poseFits(rig, pose) && "deform: the pose is not sized for this rig (use restPose)");
-  const std::array<glm::vec3, kRigPointCount> d = featureDisplacements(rig, frame);
+  const JawMotion jaw_motion = jawMotion(rig, frame);
+  const std::array<glm::vec3, kRigPointCount> d = carriedDisplacements(rig, frame, jaw_motion);
   const glm::vec3 jaw = d[rigPointIndex({2, 1})];
   Rigid head;
   head.m = headRotation(frame);
@@ -237,6 +326,11 @@ void deform(const Rig& rig, const fap::Frame& frame, Pose& pose, bool normals) {
             propagateRun(o, run, d[run.point[0]], d[run.point[1]], d[run.point[2]], offset, head,
                          out);
           }
+        }
+        if (jaw_motion.angle != 0 && !o.jaw.empty()) {
+          // head·(R − I)(p − hinge) = A·p + b
+          const glm::mat3 a = head.m * (jaw_motion.turn - glm::mat3(1.0f));
+          addJawTurn(o, a, -(a * rig.jaw_hinge), out);
         }
         if (normals) deformedNormals(o, out, head.m, nrm);
         break;
@@ -274,9 +368,13 @@ void deform(const Rig& rig, const fap::Frame& frame, Pose& pose, bool normals) {
                     normals ? &nrm : nullptr);
         break;
       }
-      case ObjectMotion::jaw:
-        moveRigidly(head.m, head.m * jaw + head.t, false, o, out, normals ? &nrm : nullptr);
+      case ObjectMotion::jaw: {
+        // head(R(p − hinge) + hinge + jaw)
+        const glm::mat3& r = jaw_motion.turn;
+        moveRigidly(head.m * r, head.m * (rig.jaw_hinge - r * rig.jaw_hinge + jaw) + head.t, false,
+                    o, out, normals ? &nrm : nullptr);
         break;
+      }
       case ObjectMotion::fixed:
         moveRigidly(head.m, head.t, head.identity, o, out, normals ? &nrm : nullptr);
         break;
@@ -311,13 +409,47 @@ void rigidMotions(const Rig& rig, const fap::Frame& frame, std::vector<RigidMoti
 
 void deformReference(const Rig& rig, const fap::Frame& frame, Pose& pose) {
   assert(poseFits(rig, pose) && "deformReference: the pose is not sized for this rig");
-  const std::array<glm::vec3, kRigPointCount> d = featureDisplacements(rig, frame);
-  const glm::vec3 jaw = d[rigPointIndex({2, 1})];
   // Rotations as glm builds them from axis and angle.
   const glm::vec3 x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
   auto turn = [](float angle, glm::vec3 axis) {
     return glm::mat3(glm::rotate(glm::mat4(1.0f), angle, axis));
   };
+  // The jaw's angle found by bisection: the smallest turn about the hinge's +x axis that lowers
+  // FP 2.1 by open_jaw's amount, or the quarter turn to the bottom of its circle and the rest as
+  // a translation down.
+  const glm::vec3 hinge = rig.jaw_hinge;
+  const glm::vec3 chin = rig.points[rigPointIndex({2, 1})];
+  const int32_t open = fap::value(frame, Fap::open_jaw);
+  const double drop = open > 0 ? open * fap::unitSize(rig.units, fap::Fapu::mns) : 0.0;
+  float jaw_angle = 0;
+  float left_over = 0;
+  if (drop > 0) {
+    const glm::dvec3 r(chin - hinge);
+    auto lowered = [&](double a) {
+      return r.y - (glm::dmat3(turn(static_cast<float>(a), x)) * r).y;
+    };
+    double lo = 0, hi = std::atan2(chin.z - hinge.z, hinge.y - chin.y);  // to straight under
+    if (lowered(hi) <= drop) {
+      left_over = static_cast<float>(drop - lowered(hi));
+      jaw_angle = static_cast<float>(hi);
+    } else {
+      for (int k = 0; k < 60; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (lowered(mid) < drop ? lo : hi) = mid;
+      }
+      jaw_angle = static_cast<float>(0.5 * (lo + hi));
+    }
+  }
+  const glm::mat3 jaw_turn = turn(jaw_angle, x);
+  // The triangles carry what the rig points do less their share of the jaw's turn.
+  std::array<glm::vec3, kRigPointCount> d = featureDisplacements(rig, frame);
+  if (jaw_angle != 0) {
+    for (size_t k = 0; k < d.size(); ++k)
+      d[k] -=
+          rig.jaw_point_weight[k] * (hinge + jaw_turn * (rig.points[k] - hinge) - rig.points[k]);
+  }
+  const glm::vec3 jaw = d[rigPointIndex({2, 1})];
+  (void)left_over;  // in d[2.1] already, through featureDisplacements
   const glm::mat3 head = turn(angleOf(frame, Fap::head_yaw), y) *
                          turn(angleOf(frame, Fap::head_pitch), x) *
                          turn(angleOf(frame, Fap::head_roll), z);
@@ -338,6 +470,10 @@ void deformReference(const Rig& rig, const fap::Frame& frame, Pose& pose) {
                  o.w2[i] * d[mine->point[2]];
           }
           if (o.motion == ObjectMotion::tongue) p += jaw;
+          if (!o.jaw.empty() && jaw_angle != 0) {
+            const glm::vec3 at = o.rest[i];
+            p += o.jaw[i] * (hinge + jaw_turn * (at - hinge) - at);
+          }
           break;
         }
         case ObjectMotion::eyeball: {
@@ -362,7 +498,7 @@ void deformReference(const Rig& rig, const fap::Frame& frame, Pose& pose) {
           break;
         }
         case ObjectMotion::jaw:
-          p += jaw;
+          p = hinge + jaw_turn * (p - hinge) + jaw;
           break;
         case ObjectMotion::fixed:
           break;

@@ -273,6 +273,7 @@ void bindPropagated(const Rig& rig, const Object& obj, const std::vector<Project
   o.motion = ObjectMotion::propagated;
   std::vector<std::array<uint8_t, 3>> corner(n);
   std::vector<std::array<float, 3>> weight(n);
+  std::vector<float> jaw(n);
   o.outside.assign(n, 0);
   for (size_t v = 0; v < n; ++v) {
     const glm::vec2 q = rig.projection(obj.positions[v]);
@@ -299,6 +300,10 @@ void bindPropagated(const Rig& rig, const Object& obj, const std::vector<Project
       fade = 1.0f - smoothstep01(best.distance / rig.fade_radius);
       o.outside[v] = 1;
     }
+    const LipSide lip = k == ObjectKind::lip_lower   ? LipSide::lower
+                        : k == ObjectKind::lip_upper ? LipSide::upper
+                                                     : LipSide::none;
+    jaw[v] = jawWeight(rig, obj.positions[v], lip);
     if (fade <= 0.0f) {
       corner[v] = {kNoPoint, kNoPoint, kNoPoint};
       weight[v] = {0, 0, 0};
@@ -308,6 +313,11 @@ void bindPropagated(const Rig& rig, const Object& obj, const std::vector<Project
     }
   }
   makeRuns(o, corner, weight, obj);
+  if (std::any_of(jaw.begin(), jaw.end(), [](float w) { return w > 0; })) {
+    o.jaw.resize(n);
+    for (size_t i = 0; i < n; ++i)
+      o.jaw[i] = jaw[o.source[i]];
+  }
 }
 
 // An eyeball's pupil vertices: those drawn with a material named "...pupil..." (object order).
@@ -353,6 +363,7 @@ void bindTongue(const Rig& rig, const Object& obj, ObjectRig& o) {
     weight[v] = {w_tip, std::max(0.0f, w_body), side * side};
   }
   makeRuns(o, corner, weight, obj);
+  o.jaw.assign(n, 1.0f);  // the tongue lies on the jaw's floor: it turns whole
 }
 
 // How object `oi` moves, with its vertices in rig order.
@@ -395,7 +406,111 @@ ObjectRig objectRig(const Face& face, size_t oi, const Rig& rig,
   return o;
 }
 
+// The jaw's hinge. The temporomandibular joints sit just in front of the ears at the height of
+// their attachment to the head, so the hinge's height is the mean height of the ear's contact
+// points 10.7–10.10 (at least half an MNS0 above the chin 2.1, for a face that puts its ears
+// low), and its depth theirs. A cartoon head is shallow, though: its ears often sit nearly
+// straight above the chin, and a turn about them would swing the chin back more than down (on
+// olli a turn could not lower it 6 mm). So the hinge goes back, where needed, until the chin lies
+// at least 45° below it: the chin's arc then starts at least as much down as back, as a person's
+// does. The axis runs left–right (+x) through this point.
+glm::vec3 jawHinge(const Rig& rig) {
+  const glm::vec3 chin = rigPoint(rig, {2, 1});
+  float y = 0, z = 0;
+  for (uint8_t i = 7; i <= 10; ++i) {
+    y += rigPoint(rig, {10, i}).y / 4.0f;
+    z += rigPoint(rig, {10, i}).z / 4.0f;
+  }
+  y = std::max(y, chin.y + static_cast<float>(0.5 * rig.units.mns0));
+  z = std::min(z, chin.z - (y - chin.y));
+  return {chin.x, y, z};
+}
+
+// How much of the jaw's turn each rig point takes: that of the object it lies on (lips by their
+// side, the tongue and lower teeth whole, fixed objects nothing).
+void bindJawPoints(const Face& face, Rig& rig) {
+  for (size_t p = 0; p < static_cast<size_t>(kRigPointCount); ++p) {
+    const int owner = p < face.point_object.size() ? face.point_object[p] : -1;
+    const ObjectKind k =
+        owner >= 0 ? face.objects[static_cast<size_t>(owner)].kind : ObjectKind::skin;
+    float w = 0;
+    if (k == ObjectKind::tongue || k == ObjectKind::teeth_lower) {
+      w = 1;
+    } else if (isPropagated(k)) {
+      const LipSide lip = k == ObjectKind::lip_lower   ? LipSide::lower
+                          : k == ObjectKind::lip_upper ? LipSide::upper
+                                                       : LipSide::none;
+      w = jawWeight(rig, rig.points[p], lip);
+    }
+    rig.jaw_point_weight[p] = w;
+  }
+}
+
 }  // namespace
+
+float jawWeight(const Rig& rig, glm::vec3 p, LipSide lip) {
+  const std::vector<glm::vec2>& line = rig.mouth_line;
+  if (line.size() < 2) return 0;
+  const glm::vec2 q = rig.projection(p);
+  // The mouth line's height at q.x, flat beyond its ends (the jaw corners).
+  float line_y = line.back().y;
+  if (q.x <= line.front().x) {
+    line_y = line.front().y;
+  } else {
+    for (size_t i = 0; i + 1 < line.size(); ++i) {
+      if (q.x <= line[i + 1].x) {
+        const float t =
+            line[i + 1].x > line[i].x ? (q.x - line[i].x) / (line[i + 1].x - line[i].x) : 0;
+        line_y = line[i].y + t * (line[i + 1].y - line[i].y);
+        break;
+      }
+    }
+  }
+  float s = line_y - q.y;  // > 0 under the line
+  const float mid = rig.projection(rigPoint(rig, {2, 1})).x;
+  const float c0 = rig.projection(rigPoint(rig, {8, 3})).x;
+  const float c1 = rig.projection(rigPoint(rig, {8, 4})).x;
+  const bool low_side = q.x < mid;
+  const float corner = low_side ? std::min(c0, c1) : std::max(c0, c1);
+  const float end = low_side ? line.front().x : line.back().x;
+  // Between the corners the lips' slit parts the jaw from the upper face: all or nothing there.
+  // About each corner a fan fades it from the jaw to the cheek: 1 under the line's continuation,
+  // 0 over it, the turn spread over ±45° and, so that the ring of skin about the corner does not
+  // step, over at least a quarter of the mouth's width at the corner itself (narrowing inside the
+  // mouth to the slit's step as far inside the corner). Past the jaw corner the band stays as high
+  // as it is there, so that the projection's angle, which turns fast near the cylinder's axis under
+  // the chin, does not matter.
+  const float beyond = low_side ? corner - q.x : q.x - corner;
+  const float r0 = 0.25f * std::fabs(c1 - c0);
+  const float span = std::fabs(end - corner);
+  const float out = std::min(beyond, span);
+  const float reach = beyond >= 0 ? std::sqrt(out * out + r0 * r0) : std::max(r0 + beyond, 0.0f);
+  if (lip == LipSide::lower) s = std::max(s, 0.0f);
+  if (lip == LipSide::upper) s = std::min(s, 0.0f);
+  constexpr float kFan = 1.0f;  // the fan's half-angle, atan(kFan): 45°
+  float vertical;
+  if (reach <= 0) {
+    if (lip == LipSide::lower) {
+      vertical = 1;
+    } else if (lip == LipSide::upper) {
+      vertical = 0;
+    } else {
+      vertical = s > 0 ? 1.0f : s < 0 ? 0.0f : 0.5f;
+    }
+  } else {
+    vertical = smoothstep01(0.5f * (std::clamp(s / (kFan * reach), -1.0f, 1.0f) + 1.0f));
+    // The lips meet the slit's all or nothing smoothly too: from a half at the corner.
+    const float inside = std::min(reach / r0, 1.0f);
+    if (lip == LipSide::upper) vertical *= inside;
+    if (lip == LipSide::lower) vertical = 1 - (1 - vertical) * inside;
+  }
+  // Backwards, in depth: whole in front of the jaw corners 2.13/2.14, nothing at the hinge's
+  // depth (nothing turns there anyway), smoothly between.
+  const float front = 0.5f * (rigPoint(rig, {2, 13}).z + rigPoint(rig, {2, 14}).z);
+  const float back = std::min(rig.jaw_hinge.z, front - static_cast<float>(0.25 * rig.units.es0));
+  const float depth = smoothstep01((p.z - back) / (front - back));
+  return vertical * depth;
+}
 
 bool belowMouthLine(const Rig& rig, glm::vec2 q) {
   const std::vector<glm::vec2>& line = rig.mouth_line;
@@ -418,6 +533,8 @@ fap::Result<Rig> buildRig(const Face& face) {
   const std::vector<ProjectedTriangle> upper = projected(rig, upperFaceTriangles());
   const std::vector<ProjectedTriangle> lower = projected(rig, lowerFaceTriangles());
   bindEyes(face, rig);
+  rig.jaw_hinge = jawHinge(rig);
+  bindJawPoints(face, rig);
   for (size_t oi = 0; oi < face.objects.size(); ++oi)
     rig.objects.push_back(objectRig(face, oi, rig, upper, lower));
   return rig;

@@ -67,7 +67,8 @@ TEST_CASE(
     "featureDisplacements: each translation FAP moves its point by value × FAPU along its axis") {
   for (const auto& lf : bundledFaces()) {
     for (const fap::FapInfo& info : fap::fapTable()) {
-      if (info.motion != fap::Motion::translation) continue;
+      // open_jaw turns the jaw: its point drops by the amount on an arc (jaw.test.cpp).
+      if (info.motion != fap::Motion::translation || info.fap == Fap::open_jaw) continue;
       fap::Frame f;
       fap::setValue(f, info.fap, 300);
       const auto d = featureDisplacements(lf.rig, f);
@@ -109,10 +110,12 @@ TEST_CASE("deform: a vertex on a FAP's feature point moves exactly as the point"
   }
 }
 
-TEST_CASE("deform: displacement is linear in the value of a translation FAP") {
+TEST_CASE(
+    "deform: displacement is linear in the value of a translation FAP (not open_jaw: a turn)") {
   for (const auto& lf : bundledFaces()) {
-    for (Fap fap_id : {Fap::open_jaw, Fap::raise_l_o_eyebrow, Fap::stretch_r_cornerlip_o,
-                       Fap::lift_l_cheek, Fap::raise_nose, Fap::pull_r_ear}) {
+    for (Fap fap_id :
+         {Fap::thrust_jaw, Fap::shift_jaw, Fap::raise_l_o_eyebrow, Fap::stretch_r_cornerlip_o,
+          Fap::lift_l_cheek, Fap::raise_nose, Fap::pull_r_ear}) {
       Pose one = restPose(lf.rig), two = restPose(lf.rig);
       deform(lf.rig, frameWith({{fap_id, 200}}), one, false);
       deform(lf.rig, frameWith({{fap_id, 400}}), two, false);
@@ -248,7 +251,11 @@ TEST_CASE("deform: open_jaw opens a gap between the lips and carries the lower t
     }
     CHECK(upper_low_rest - lower_high_rest < 0.1f * jaw);  // closed at rest
     CHECK(upper_low - lower_high > 0.9f * jaw);            // open by about the jaw's drop
-    CHECK(std::fabs(pose.positions[teeth][0].y - lf.rig.objects[teeth].rest[0].y + jaw) < 1e-6f);
+    // The teeth turn with the jaw (jaw.test.cpp): down about as far as the chin, more where they
+    // lie farther forward of the hinge.
+    const float teeth_drop = lf.rig.objects[teeth].rest[0].y - pose.positions[teeth][0].y;
+    CHECK(teeth_drop > 0.5f * jaw);
+    CHECK(teeth_drop < 2 * jaw);
   }
 }
 

@@ -57,13 +57,26 @@ std::vector<fap::Frame> testFrames(const fap::ExpressionSets& sets) {
 
 }  // namespace
 
+// The frame without open_jaw: the jaw's turn is not linear in it, so targets sampled at one
+// amplitude reproduce it only there (next test).
+fap::Frame withoutOpenJaw(fap::Frame f) {
+  fap::setValue(f, Fap::open_jaw, 0);
+  return f;
+}
+
 TEST_CASE("morphAnimation: weights and rigid tracks reproduce deform on every bundled face") {
   for (const test::LoadedFace& lf : test::bundledFaces()) {
     CAPTURE(lf.name);
-    const fap::ExpressionSets sets = setsOf(lf.name);
+    fap::ExpressionSets sets = setsOf(lf.name);
+    for (fap::Frame& f : sets.visemes)
+      f = withoutOpenJaw(f);
+    for (fap::Frame& f : sets.emotions)
+      f = withoutOpenJaw(f);
     face::Face face = lf.face;
     face::addMorphTargets(face, lf.rig, sets, true);
-    const std::vector<fap::Frame> frames = testFrames(sets);
+    std::vector<fap::Frame> frames = testFrames(sets);
+    for (fap::Frame& f : frames)
+      f = withoutOpenJaw(f);
     const face::MorphAnimation a = face::morphAnimation(face, lf.rig, sets, frames, 25.0, 0.3);
     CHECK(a.frames == frames.size());
     CHECK(!a.head.rotation.empty());
@@ -86,6 +99,43 @@ TEST_CASE("morphAnimation: weights and rigid tracks reproduce deform on every bu
       CAPTURE(k);
       CAPTURE(where);
       CHECK(worst < 2e-6f);  // metres, on faces about 0.2 m across
+    }
+  }
+}
+
+TEST_CASE("morph targets: open_jaw's turn, sampled at 1024 MNS, is exact there and near it") {
+  // A target is linear in its weight, the jaw's turn is not: the per-FAP open_jaw target holds
+  // the turn for 1024 (one MNS0 of drop) and a weight of v / 1024 gives the chord's fraction,
+  // short of the arc in between and past it beyond.
+  for (const test::LoadedFace& lf : test::bundledFaces()) {
+    CAPTURE(lf.name);
+    const fap::ExpressionSets sets = setsOf(lf.name);
+    face::Face face = lf.face;
+    face::addMorphTargets(face, lf.rig, sets, true);
+    face::Pose pose = face::restPose(lf.rig);
+    std::vector<std::vector<glm::vec3>> shown;
+    const auto mns0 = static_cast<float>(lf.rig.units.mns0);
+    for (int32_t value : {128, 256, 512, 1024, 1536}) {
+      CAPTURE(value);
+      fap::Frame f;
+      fap::setValue(f, Fap::open_jaw, value);
+      const face::MorphAnimation a = face::morphAnimation(face, lf.rig, sets, {&f, 1}, 25.0, 0.04);
+      face::deform(lf.rig, f, pose, false);
+      face::animatedPose(face, lf.rig, a, 0, shown);
+      float worst = 0;
+      for (size_t o = 0; o < shown.size(); ++o)
+        for (size_t v = 0; v < shown[o].size(); ++v)
+          worst = std::max(worst, glm::length(shown[o][v] - pose.positions[o][v]));
+      MESSAGE(lf.name << " open_jaw " << value << ": the targets' largest error " << worst / mns0
+                      << " MNS0 (" << worst * 1000 << " mm)");
+      // Measured: 0.03–0.11 MNS0 from 128 to 512, 0.28–0.58 at 1536 (the arc steepens).
+      if (value == 1024) {
+        CHECK(worst < 2e-6f);
+      } else if (value < 1024) {
+        CHECK(worst < 0.15f * mns0);
+      } else {
+        CHECK(worst < 0.7f * mns0);
+      }
     }
   }
 }

@@ -193,7 +193,8 @@ TEST_CASE("render: viseme shapes stay apart at thumbnail size (160x120), at any 
     }
     INFO(name);
     // before the cartoon visemes: 1.4 % (CH/RR); with them 1.7 % (pip) and 2.0 % (bo), but olli's
-    // PP/FF only 1.3 % on its new, fuller jaw (issue 16 keeps it open)
+    // PP/FF only 1.3 % on its new, fuller jaw; since the jaw turns (issue 16) 2.0 % (pip CH/RR),
+    // 2.1 % (olli TH/DD), 2.3 % (bo TH/DD)
     CHECK(cartoon_least >= 0.012);
     // the speech shapes a reader tells apart first
     const auto jaw = [&](fap::Viseme v) {

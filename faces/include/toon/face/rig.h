@@ -53,6 +53,9 @@ struct ObjectRig {
   std::vector<float> w0, w1, w2;             // #V weights of each vertex's triangle corners
   std::vector<uint32_t> pupil_vertices;      // eyeballs: the pupil's vertices, rig order
   std::vector<uint8_t> outside;              // #V: 1 where the vertex lay outside every triangle
+  // #V, propagated and tongue objects: how much of the jaw's turn the vertex takes (1 on the chin
+  // and jaw, 0 on the upper face; jawWeight). Empty where no vertex takes any.
+  std::vector<float> jaw;
 };
 
 // Per-eye geometry the rigid motions turn about.
@@ -80,6 +83,8 @@ struct Rig {
   std::array<uint8_t, fap::kFapCount> fap_point{};  // rig point index each FAP moves
   float fade_radius = 0.0f;                         // outside rule: displacement fades to 0 here
   std::vector<glm::vec2> mouth_line;  // in the projection, sorted by x (belowMouthLine)
+  glm::vec3 jaw_hinge{0.0f};          // a point of the jaw's left–right hinge axis (buildRig)
+  std::array<float, kRigPointCount> jaw_point_weight{};  // jawWeight at each neutral rig point
 };
 
 // Builds the rig of a face: FAPU, feature-point triangles bound per vertex, rigid pivots. Fails,
@@ -90,6 +95,17 @@ fap::Result<Rig> buildRig(const Face& face);
 // line — corner to corner along the middle of the closed lips, on along the jaw — and so belongs
 // to the lower face (lower lip, chin, jaw). The one definition the rig and retargeting share.
 bool belowMouthLine(const Rig& rig, glm::vec2 q);
+
+// Which lip a vertex belongs to, for jawWeight: the lower lip turns with the jaw even where it
+// lies above the mouth line, the upper lip never does between the mouth corners.
+enum class LipSide : uint8_t { none, upper, lower };
+
+// The share of the jaw's turn (0..1) a neutral point takes: 1 under the mouth line between the
+// mouth corners (chin, jaw, lower lip, the jaw's underside), 0 above it; beyond the corners a fan
+// about each corner fades it from the jaw to the cheek, and in depth it fades to 0 from the jaw
+// corners 2.13/2.14 back to the ears' contact points, towards the hinge. Continuous everywhere
+// but across the lips' slit and at the mouth corners themselves (0.5 there).
+float jawWeight(const Rig& rig, glm::vec3 p, LipSide lip = LipSide::none);
 
 // Feature points the rig needs: the eight FAPU points, the pivots and the triangles' corners that
 // FAPs move. A face missing any of them cannot be animated.
