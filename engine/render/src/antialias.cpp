@@ -10,28 +10,36 @@ void antialias(std::vector<uint8_t>& rgb, int width, int height, std::vector<uin
   if (width < 3 || height < 3) return;
   const auto w = static_cast<size_t>(width);
   const auto h = static_cast<size_t>(height);
-  // scratch: the luma of every pixel, then an untouched copy of the picture read from.
-  scratch.resize(w * h + w * h * 3);
+  // scratch: the luma of every pixel, an untouched copy of the picture read from, a row's flags.
+  scratch.resize(w * h + w * h * 3 + w);
   uint8_t* luma = scratch.data();
   uint8_t* src = scratch.data() + w * h;
+  uint8_t* edge = src + w * h * 3;
   std::copy(rgb.begin(), rgb.end(), src);
   for (size_t i = 0; i < w * h; ++i) {
     const uint8_t* p = src + 3 * i;
     luma[i] = static_cast<uint8_t>((77 * p[0] + 150 * p[1] + 29 * p[2] + 128) >> 8);
   }
   auto L = [&](size_t x, size_t y) { return static_cast<float>(luma[y * w + x]) / 255.0f; };
-  constexpr float kThreshold = 0.125f, kThresholdMin = 0.0312f, kSubpix = 0.75f;
+  constexpr float kSubpix = 0.75f;
   constexpr int kSteps = 12;
+  // The quick test, on integers: a pixel is looked at where its cross's luma range is at least
+  // FXAA's minimum threshold (0.0312 of full scale: 8 of 255) and an eighth of the cross's
+  // brightest. A row's flags are found first in a loop the compiler vectorises; most of a cartoon
+  // is flat and never gets further.
   for (size_t y = 1; y + 1 < h; ++y) {
     const uint8_t* row = luma + y * w;
     for (size_t x = 1; x + 1 < w; ++x) {
-      // The quick test on integers: the cross's range against the thresholds.
-      const int m = row[x], n = row[x - w], s = row[x + w], e = row[x + 1], wv = row[x - 1];
-      const int hi = std::max({m, n, s, e, wv}), lo = std::min({m, n, s, e, wv});
-      const int range_i = hi - lo;
-      if (static_cast<float>(range_i) < kThresholdMin * 255.0f ||
-          static_cast<float>(range_i) < static_cast<float>(hi) * kThreshold)
-        continue;
+      const uint8_t m = row[x], n = row[x - w], s = row[x + w], e = row[x + 1], wv = row[x - 1];
+      const uint8_t hi = std::max(std::max(std::max(m, n), std::max(s, e)), wv);
+      const uint8_t lo = std::min(std::min(std::min(m, n), std::min(s, e)), wv);
+      const int range = hi - lo;
+      edge[x] = static_cast<uint8_t>(range >= 8 && 8 * range >= hi);
+    }
+    for (size_t x = 1; x + 1 < w; ++x) {
+      if (edge[x] == 0) continue;
+      const int range_i = std::max({row[x], row[x - w], row[x + w], row[x + 1], row[x - 1]}) -
+                          std::min({row[x], row[x - w], row[x + w], row[x + 1], row[x - 1]});
       const float lm = L(x, y), ln = L(x, y - 1), ls = L(x, y + 1), le = L(x + 1, y),
                   lw = L(x - 1, y);
       const float lnw = L(x - 1, y - 1), lne = L(x + 1, y - 1), lsw = L(x - 1, y + 1),
