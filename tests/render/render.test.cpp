@@ -510,7 +510,7 @@ struct FakeFfmpeg {
 
 // Writes up to `frames` small frames into a sink for `path`, then finishes; the first error.
 fap::Result<std::string> encode(const std::string& path, int frames, bool audio = false) {
-  render::VideoFormat format{64, 48, 25.0, {}};
+  render::VideoFormat format{64, 48, 25.0, {}, {}};
   if (audio) {
     format.write_audio = [](const std::string& wav) {
       std::ofstream(wav) << "RIFF not really";
@@ -566,7 +566,7 @@ TEST_CASE("video: a finished encode renames into place and leaves nothing else b
   std::ofstream(target) << "the old take";
   auto r = encode(target, 3, true);
   REQUIRE(r.ok());
-  CHECK(fs::file_size(target) == 3u * 64 * 48 * 3);
+  CHECK(fs::file_size(target) == 3u * 64 * 48 * 3 / 2);  // YUV 4:2:0
   CHECK(ffmpeg.outFiles() == 1);
 }
 
@@ -580,7 +580,7 @@ TEST_CASE("video: rendering over a 0600 take keeps it 0600, and over a link writ
   auto r = encode((out / "take.mp4").string(), 2);
   REQUIRE(r.ok());
   CHECK(fs::is_symlink(fs::symlink_status(out / "take.mp4")));
-  CHECK(fs::file_size(out / "real" / "take.mp4") == 2u * 64 * 48 * 3);
+  CHECK(fs::file_size(out / "real" / "take.mp4") == 2u * 64 * 48 * 3 / 2);
   CHECK(fs::status(out / "real" / "take.mp4").permissions() ==
         (fs::perms::owner_read | fs::perms::owner_write));
   CHECK(std::distance(fs::directory_iterator(out / "real"), fs::directory_iterator()) == 1);
@@ -588,4 +588,111 @@ TEST_CASE("video: rendering over a 0600 take keeps it 0600, and over a link writ
   auto dangling = encode((out / "dangling.mp4").string(), 1);
   REQUIRE_FALSE(dangling.ok());
   CHECK(dangling.error().message.find("symbolic link") != std::string::npos);
+}
+
+TEST_CASE("video: frames go to ffmpeg as BT.709 studio-range YUV 4:2:0, odd sides repeated") {
+  // 3 × 3: white, black and pure primaries; the last column and row repeat into the 4 × 4 planes
+  const std::vector<uint8_t> rgb = {255, 255, 255, 0, 0, 0,   255, 0,   0,  //
+                                    0,   255, 0,   0, 0, 255, 0,   0,   0,  //
+                                    255, 255, 255, 0, 0, 0,   128, 128, 128};
+  std::vector<uint8_t> yuv;
+  render::rgbToYuv420(rgb, 3, 3, yuv);
+  REQUIRE(yuv.size() == 16u + 4u + 4u);
+  auto y = [&](int x, int row) { return static_cast<int>(yuv[static_cast<size_t>(row * 4 + x)]); };
+  CHECK(y(0, 0) == 235);  // white
+  CHECK(y(1, 0) == 16);   // black
+  // BT.709: Y = 16 + 219 (0.2126 R + 0.7152 G + 0.0722 B), within a step of rounding
+  CHECK(std::abs(y(2, 0) - 63) <= 1);   // red
+  CHECK(std::abs(y(0, 1) - 173) <= 1);  // green
+  CHECK(std::abs(y(1, 1) - 32) <= 1);   // blue
+  CHECK(y(3, 0) == y(2, 0));            // the repeated column
+  for (int x = 0; x < 4; ++x)
+    CHECK(y(x, 3) == y(x, 2));  // the repeated row
+  // the bottom-right chroma block is grey and a repeated grey: no colour
+  CHECK(std::abs(static_cast<int>(yuv[16 + 3]) - 128) <= 1);
+  CHECK(std::abs(static_cast<int>(yuv[20 + 3]) - 128) <= 1);
+  // the top-left block (white, black, green, blue): Cb = 128 + 224 (B − Y') / 1.8556 averaged
+  const double r = 0.25 * (1 + 0 + 0 + 0), g = 0.25 * (1 + 0 + 1 + 0), b = 0.25 * (1 + 0 + 0 + 1);
+  const double luma = 0.2126 * r + 0.7152 * g + 0.0722 * b;
+  CHECK(std::abs(yuv[16] - (128 + 224 * (b - luma) / 1.8556)) <= 1.5);
+  CHECK(std::abs(yuv[20] - (128 + 224 * (r - luma) / 1.5748)) <= 1.5);
+}
+
+TEST_CASE("video: colours come back out of ffmpeg as they went in (the stream says BT.709)") {
+  if (!render::ffmpegAvailable()) return;  // installed by tools/test; PNG frames serve without
+  const fs::path dir = fs::temp_directory_path() / ("toonface-colour-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / "c.mp4").string();
+  // four flat quarters: skin, sky, a dark outline brown, a saturated red
+  const int w = 64, h = 48;
+  const uint8_t quarter[4][3] = {{232, 182, 150}, {237, 242, 250}, {31, 20, 18}, {220, 40, 40}};
+  std::vector<uint8_t> rgb(static_cast<size_t>(w * h * 3));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      std::copy_n(quarter[(y >= h / 2) * 2 + (x >= w / 2)], 3, rgb.begin() + 3 * (y * w + x));
+  {
+    auto sink = render::FrameSink::open(path, render::VideoFormat{w, h, 25.0, {}, {}});
+    REQUIRE(sink.ok());
+    for (int k = 0; k < 3; ++k)
+      REQUIRE(sink.value()->write(rgb).ok());
+    REQUIRE(sink.value()->finish().ok());
+  }
+  const std::string raw = (dir / "c.rgb").string();
+  const std::string cmd =
+      "ffmpeg -v error -y -i '" + path + "' -frames:v 1 -f rawvideo -pix_fmt rgb24 '" + raw + "'";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  std::ifstream in(raw, std::ios::binary);
+  const std::vector<uint8_t> back((std::istreambuf_iterator<char>(in)), {});
+  REQUIRE(back.size() == rgb.size());
+  // each quarter's centre, where no block or chroma edge reaches
+  for (int q = 0; q < 4; ++q) {
+    const int x = (q % 2) * w / 2 + w / 4, y = (q / 2) * h / 2 + h / 4;
+    for (int c = 0; c < 3; ++c) {
+      INFO("quarter " << q << " channel " << c);
+      CHECK(std::abs(back[static_cast<size_t>(3 * (y * w + x) + c)] - quarter[q][c]) <= 3);
+    }
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("render: readRaw then finishPicture is readPixels, for each anti-aliasing") {
+  Scene s = scene("pip");
+  for (const render::AntiAliasing aa :
+       {render::AntiAliasing::post, render::AntiAliasing::none, render::AntiAliasing::msaa}) {
+    render::RenderOptions o;
+    o.width = 161;  // odd, so that turning the rows upright meets a middle row
+    o.height = 121;
+    o.antialiasing = aa;
+    auto renderer = render::Renderer::create(s.face, s.rig, o);
+    REQUIRE(renderer.ok());
+    renderer.value()->draw(face::restPose(s.rig));
+    const std::vector<uint8_t> finished = renderer.value()->pixels();
+    std::vector<uint8_t> raw, scratch;
+    renderer.value()->readRaw(raw);
+    CHECK(raw != finished);  // bottom row first
+    render::finishPicture(raw, o.width, o.height, renderer.value()->antialiasing(), scratch);
+    CHECK(raw == finished);
+  }
+}
+
+TEST_CASE("video: the format's prepare runs on every frame before the sink writes it") {
+  FakeFfmpeg ffmpeg("for a; do last=$a; done; cat > \"$last\"");
+  const std::string target = (ffmpeg.dir / "out" / "take.mp4").string();
+  render::VideoFormat format{4, 2, 25.0, {}, {}};
+  format.prepare = [](std::vector<uint8_t>& frame) { std::fill(frame.begin(), frame.end(), 200); };
+  auto sink = render::FrameSink::open(target, format);
+  REQUIRE(sink.ok());
+  for (int k = 0; k < 3; ++k)
+    REQUIRE(sink.value()->write(std::vector<uint8_t>(4 * 2 * 3, 10)).ok());
+  REQUIRE(sink.value()->finish().ok());
+  std::ifstream in(target, std::ios::binary);
+  const std::vector<uint8_t> piped((std::istreambuf_iterator<char>(in)), {});
+  REQUIRE(piped.size() == 3u * (8 + 2 + 2));
+  // grey 200 is Y 188 and no colour, in every frame the prepare saw
+  for (int k = 0; k < 3; ++k) {
+    for (int i = 0; i < 8; ++i)
+      CHECK(piped[static_cast<size_t>(12 * k + i)] == 188);
+    for (int i = 8; i < 12; ++i)
+      CHECK(piped[static_cast<size_t>(12 * k + i)] == 128);
+  }
 }

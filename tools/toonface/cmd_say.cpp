@@ -10,6 +10,7 @@
 #include "toon/app/take.h"
 #include "toon/app/talk.h"
 #include "toon/fap/fap_file.h"
+#include "toon/render/offscreen.h"
 
 namespace toon::cli {
 namespace {
@@ -82,6 +83,11 @@ int say(Args& args) {
   render::RenderOptions options;
   if (!applySize(args, scene_args, options)) return 2;
 
+  // A video (the headless default) is drawn once the speech is made: the GL driver loads meanwhile.
+  if (format ? *format == app::TakeFormat::video || *format == app::TakeFormat::frames
+             : !app::windowAvailable()) {
+    render::OffscreenContext::warmUp();
+  }
   auto spoken = app::speak(*text, voice);
   if (!spoken) {
     std::fprintf(stderr, "%s: %s\n", args.program().c_str(), spoken.error().text().c_str());

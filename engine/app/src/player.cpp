@@ -24,6 +24,20 @@ fap::Result<OfflineResult> renderOffline(const Scene& scene, const Sampler& samp
   if (!(job.fps > 0) || !(job.duration >= 0) || !std::isfinite(job.duration)) {
     return fap::Error{job.out, 0, 0, "needs a finite duration and a positive frame rate"};
   }
+  // The sink first: ffmpeg starts up while the GL context and the renderer do. The sound goes to
+  // it as a WAV, which the sink places (a video's in its private temporary folder, removed with
+  // it). Frames are read back raw and finished on the sink's thread while the next is drawn.
+  render::VideoFormat format{job.render.width, job.render.height, job.fps, {}, {}};
+  if (job.sound != nullptr) {
+    format.write_audio = [&](const std::string& wav) { return audio::writeWav(wav, *job.sound); };
+  }
+  render::AntiAliasing aa = job.render.antialiasing;  // the renderer's, once it is made
+  std::vector<uint8_t> scratch;
+  format.prepare = [&job, &aa, &scratch](std::vector<uint8_t>& frame) {
+    render::finishPicture(frame, job.render.width, job.render.height, aa, scratch);
+  };
+  auto sink = render::FrameSink::open(job.out, format);
+  if (!sink) return sink.error();
   // (a thread cannot have a GLX and an EGL context current at once under libglvnd, so a window's
   // own context serves when there is one)
   std::unique_ptr<render::OffscreenContext> offscreen;
@@ -34,14 +48,7 @@ fap::Result<OfflineResult> renderOffline(const Scene& scene, const Sampler& samp
   }
   auto renderer = render::Renderer::create(scene.face, scene.rig, job.render);
   if (!renderer) return renderer.error();
-  // The sound goes to the sink as a WAV, which the sink places (a video's in its private
-  // temporary folder, removed with it).
-  render::VideoFormat format{job.render.width, job.render.height, job.fps, {}};
-  if (job.sound != nullptr) {
-    format.write_audio = [&](const std::string& wav) { return audio::writeWav(wav, *job.sound); };
-  }
-  auto sink = render::FrameSink::open(job.out, format);
-  if (!sink) return sink.error();
+  aa = renderer.value()->antialiasing();
   const auto frames = static_cast<int64_t>(std::llround(job.duration * job.fps));
   face::Pose pose = face::restPose(scene.rig);
   std::vector<uint8_t> rgb;
@@ -49,7 +56,7 @@ fap::Result<OfflineResult> renderOffline(const Scene& scene, const Sampler& samp
   for (int64_t k = 0; k < frames; ++k) {
     face::deform(scene.rig, sample(static_cast<double>(k) / job.fps), pose);
     renderer.value()->draw(pose);
-    renderer.value()->readPixels(rgb);
+    renderer.value()->readRaw(rgb);
     if (fap::Status s = sink.value()->write(rgb); !s) return s.error();
     progress.update(k + 1);
   }

@@ -4,9 +4,15 @@
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 
-namespace toon::render {
+#include <future>
+#include <mutex>
 
-fap::Result<std::unique_ptr<OffscreenContext>> OffscreenContext::create() {
+namespace toon::render {
+namespace {
+
+// The surfaceless display (the same handle for every call: EGL keeps one per platform and native
+// display), initialised; EGL_NO_DISPLAY where there is none.
+EGLDisplay initialisedDisplay() {
   auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
       eglGetProcAddress("eglGetPlatformDisplayEXT"));
   EGLDisplay display = EGL_NO_DISPLAY;
@@ -15,7 +21,28 @@ fap::Result<std::unique_ptr<OffscreenContext>> OffscreenContext::create() {
   }
   if (display == EGL_NO_DISPLAY) display = eglGetDisplay(EGL_DEFAULT_DISPLAY);
   EGLint major = 0, minor = 0;
-  if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor)) {
+  if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor)) return EGL_NO_DISPLAY;
+  return display;
+}
+
+// warmUp's work, waited for (and its result dropped) before create() calls EGL itself.
+std::mutex warm_mutex;
+std::future<void> warming;
+
+}  // namespace
+
+void OffscreenContext::warmUp() {
+  std::lock_guard<std::mutex> lock(warm_mutex);
+  if (!warming.valid()) warming = std::async(std::launch::async, [] { initialisedDisplay(); });
+}
+
+fap::Result<std::unique_ptr<OffscreenContext>> OffscreenContext::create() {
+  {
+    std::lock_guard<std::mutex> lock(warm_mutex);
+    if (warming.valid()) warming.get();
+  }
+  EGLDisplay display = initialisedDisplay();
+  if (display == EGL_NO_DISPLAY) {
     return base::plainError("no EGL display (install Mesa: libegl-mesa0, libgl1-mesa-dri)");
   }
   if (!eglBindAPI(EGL_OPENGL_API)) return base::plainError("EGL has no desktop OpenGL");

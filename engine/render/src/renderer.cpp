@@ -203,7 +203,8 @@ struct Renderer::Gl {
     std::optional<Eye> eye;
   };
   Program outline, cel, textured, gloss, eye;
-  std::vector<uint8_t> raw, scratch;  // a picture as GL reads it (bottom row first); the filter's
+  // present()'s picture as GL reads it (bottom row first); the filter's scratch.
+  std::vector<uint8_t> raw, scratch;
   // Drawn into `fbo`: multisampled where MSAA resolves it into `resolved`; for the post pass read
   // back, filtered (antialias) and, for a window, uploaded into `resolved`'s texture.
   GLuint fbo = 0, color = 0, color_texture = 0, depth = 0, resolved = 0, resolved_color = 0;
@@ -655,6 +656,10 @@ void Renderer::draw(const face::Pose& pose) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
+AntiAliasing Renderer::antialiasing() const {
+  return gl_->aa;
+}
+
 void Renderer::finish() const {
   glFinish();
 }
@@ -669,23 +674,33 @@ glm::vec2 Renderer::project(const glm::vec3& point, bool* visible) const {
 
 namespace {
 
-// The finished picture as GL reads it, bottom row first, filtered where the post pass is on.
-void readFinished(Renderer::Gl& g, int w, int h) {
-  g.raw.resize(static_cast<size_t>(w) * static_cast<size_t>(h) * 3);
+// The picture as GL reads it, bottom row first, into `into`.
+void readBack(const Renderer::Gl& g, int w, int h, std::vector<uint8_t>& into) {
+  into.resize(static_cast<size_t>(w) * static_cast<size_t>(h) * 3);
   glBindFramebuffer(GL_FRAMEBUFFER, g.picture());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, g.raw.data());
+  glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, into.data());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  if (g.aa == AntiAliasing::post) antialias(g.raw, w, h, g.scratch);
 }
 
 }  // namespace
+
+void finishPicture(std::vector<uint8_t>& picture, int width, int height, AntiAliasing aa,
+                   std::vector<uint8_t>& scratch) {
+  if (aa == AntiAliasing::post) antialias(picture, width, height, scratch);
+  // GL's rows run bottom up.
+  const auto row = static_cast<ptrdiff_t>(width) * 3;
+  for (ptrdiff_t top = 0, bottom = height - 1; top < bottom; ++top, --bottom)
+    std::swap_ranges(picture.begin() + top * row, picture.begin() + (top + 1) * row,
+                     picture.begin() + bottom * row);
+}
 
 void Renderer::present(int left, int width, int height) const {
   Gl& g = *gl_;
   if (g.aa == AntiAliasing::post) {
     // The filtered picture into a texture, shown from there.
-    readFinished(g, options_.width, options_.height);
+    readBack(g, options_.width, options_.height, g.raw);
+    antialias(g.raw, options_.width, options_.height, g.scratch);
     glBindTexture(GL_TEXTURE_2D, g.color_texture);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, options_.width, options_.height, GL_RGB,
@@ -706,14 +721,12 @@ std::vector<uint8_t> Renderer::pixels() const {
 }
 
 void Renderer::readPixels(std::vector<uint8_t>& rgb) const {
-  const int w = options_.width, h = options_.height;
-  readFinished(*gl_, w, h);
-  rgb.resize(gl_->raw.size());
-  // GL's rows run bottom up.
-  const size_t row = static_cast<size_t>(w) * 3;
-  for (int y = 0; y < h; ++y)
-    std::copy_n(gl_->raw.begin() + static_cast<ptrdiff_t>(static_cast<size_t>(h - 1 - y) * row),
-                row, rgb.begin() + static_cast<ptrdiff_t>(static_cast<size_t>(y) * row));
+  readRaw(rgb);
+  finishPicture(rgb, options_.width, options_.height, antialiasing(), gl_->scratch);
+}
+
+void Renderer::readRaw(std::vector<uint8_t>& raw) const {
+  readBack(*gl_, options_.width, options_.height, raw);
 }
 
 }  // namespace toon::render

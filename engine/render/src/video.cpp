@@ -88,10 +88,53 @@ std::string howItEnded(int status) {
   return "ffmpeg failed";
 }
 
-// Pipes frames into `ffmpeg -f rawvideo -i - …`. Everything on the way (the audio WAV, the part
-// being encoded) lies in a private temporary folder beside the target, removed at the end or by
-// SIGINT/SIGTERM/SIGHUP; the finished file is renamed over the target, which stays as it was until
-// then. ffmpeg's stderr comes back through a pipe and its last lines name what went wrong.
+}  // namespace
+
+void rgbToYuv420(const std::vector<uint8_t>& rgb, int width, int height,
+                 std::vector<uint8_t>& yuv) {
+  const auto w = static_cast<size_t>(width), h = static_cast<size_t>(height);
+  const size_t ew = w + (w & 1), eh = h + (h & 1);
+  yuv.resize(ew * eh + ew * eh / 2);
+  uint8_t* y_plane = yuv.data();
+  uint8_t* u_plane = y_plane + ew * eh;
+  uint8_t* v_plane = u_plane + ew * eh / 4;
+  // BT.709 in studio range (Y 16–235, Cb/Cr 16–240) in 8.8 fixed point. A row or column past an
+  // odd side repeats the last one.
+  for (size_t y = 0; y < h; ++y) {
+    const uint8_t* p = rgb.data() + 3 * w * y;
+    uint8_t* out = y_plane + ew * y;
+    for (size_t x = 0; x < w; ++x) {
+      out[x] = static_cast<uint8_t>(
+          ((47 * p[3 * x] + 157 * p[3 * x + 1] + 16 * p[3 * x + 2] + 128) >> 8) + 16);
+    }
+    if (ew != w) out[w] = out[w - 1];
+  }
+  if (eh != h) std::copy_n(y_plane + ew * (h - 1), ew, y_plane + ew * h);
+  // Each 2×2 block's chroma from its summed RGB (hence >> 10).
+  for (size_t cy = 0; cy < eh / 2; ++cy) {
+    const uint8_t* r0 = rgb.data() + 3 * w * (2 * cy);
+    const uint8_t* r1 = rgb.data() + 3 * w * std::min(2 * cy + 1, h - 1);
+    uint8_t* u = u_plane + ew / 2 * cy;
+    uint8_t* v = v_plane + ew / 2 * cy;
+    for (size_t cx = 0; cx < ew / 2; ++cx) {
+      const size_t a = 3 * 2 * cx, b = 3 * std::min(2 * cx + 1, w - 1);
+      const int r = r0[a] + r0[b] + r1[a] + r1[b];
+      const int g = r0[a + 1] + r0[b + 1] + r1[a + 1] + r1[b + 1];
+      const int bl = r0[a + 2] + r0[b + 2] + r1[a + 2] + r1[b + 2];
+      u[cx] = static_cast<uint8_t>((-26 * r - 86 * g + 112 * bl + (128 << 10) + 512) >> 10);
+      v[cx] = static_cast<uint8_t>((112 * r - 102 * g - 10 * bl + (128 << 10) + 512) >> 10);
+    }
+  }
+}
+
+namespace {
+
+// Pipes frames into `ffmpeg -f rawvideo -i - …`, as YUV 4:2:0 (converted on the sink's thread:
+// half the bytes of RGB through the pipe, and ffmpeg's own conversion cost it a third of its time).
+// Everything on the way (the audio WAV, the part being encoded) lies in a private temporary folder
+// beside the target, removed at the end or by SIGINT/SIGTERM/SIGHUP; the finished file is renamed
+// over the target, which stays as it was until then. ffmpeg's stderr comes back through a pipe and
+// its last lines name what went wrong.
 class FfmpegSink final : public FrameSink {
  public:
   ~FfmpegSink() override {
@@ -108,7 +151,8 @@ class FfmpegSink final : public FrameSink {
                                                       const VideoFormat& f) {
     std::unique_ptr<FfmpegSink> s(new FfmpegSink());
     s->path_ = path;
-    s->bytes_ = static_cast<size_t>(f.width) * static_cast<size_t>(f.height) * 3;
+    s->width_ = f.width;
+    s->height_ = f.height;
     // As base::writeFileAtomic does: a link is written through, to the file it leads to (the
     // temporary folder goes beside that file, so the rename stays on one file system).
     s->target_ = path;
@@ -134,13 +178,21 @@ class FfmpegSink final : public FrameSink {
     }
     char fps[32];
     std::snprintf(fps, sizeof fps, "%.6f", f.fps);
-    std::vector<std::string> argv = {
-        "ffmpeg",    "-nostdin", "-hide_banner",
-        "-loglevel", "error",    "-y",
-        "-f",        "rawvideo", "-pix_fmt",
-        "rgb24",     "-s",       std::to_string(f.width) + "x" + std::to_string(f.height),
-        "-r",        fps,        "-i",
-        "-"};
+    // Tagged BT.709 in studio range, so that players convert it back as it was made (untagged,
+    // many guess BT.601 below 720 lines and BT.709 above).
+    const int ew = f.width + (f.width & 1), eh = f.height + (f.height & 1);
+    std::vector<std::string> argv = {"ffmpeg",    "-nostdin", "-hide_banner",
+                                     "-loglevel", "error",    "-y"};
+    for (const char* a :
+         {"-f", "rawvideo", "-pix_fmt", "yuv420p", "-color_range", "tv", "-colorspace", "bt709",
+          "-color_primaries", "bt709", "-color_trc", "bt709"}) {
+      argv.emplace_back(a);
+    }
+    for (const std::string& a :
+         {std::string("-s"), std::to_string(ew) + "x" + std::to_string(eh), std::string("-r"),
+          std::string(fps), std::string("-i"), std::string("-")}) {
+      argv.push_back(a);
+    }
     if (!wav.empty()) {
       for (const char* a : {"-i", wav.c_str()})
         argv.emplace_back(a);
@@ -151,15 +203,11 @@ class FfmpegSink final : public FrameSink {
       for (const char* a : {"-map", "1:a", "-c:a", "aac", "-b:a", "96k"})
         argv.emplace_back(a);
     }
-    // H.264 in yuv420p plays everywhere; its sides must be even (padded where they are not: the
-    // filter copies every frame, so it is left out where it has nothing to do).
-    for (const char* a :
-         {"-c:v", "libx264", "-preset", "veryfast", "-crf", "20", "-pix_fmt", "yuv420p"}) {
+    // H.264 in yuv420p plays everywhere; its sides are even (rgbToYuv420 repeats the last row or
+    // column of an odd side).
+    for (const char* a : {"-c:v", "libx264", "-preset", "veryfast", "-crf", "20", "-colorspace",
+                          "bt709", "-color_primaries", "bt709", "-color_trc", "bt709"}) {
       argv.emplace_back(a);
-    }
-    if (f.width % 2 != 0 || f.height % 2 != 0) {
-      for (const char* a : {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2"})
-        argv.emplace_back(a);
     }
     for (const char* a : {"-movflags", "+faststart"})
       argv.emplace_back(a);
@@ -198,7 +246,8 @@ class FfmpegSink final : public FrameSink {
     s->err_ = err[0];
     // Room in the pipe for a whole frame where the system allows it (Linux: up to 1 MiB unless
     // raised), so that ffmpeg reads the next frame while it encodes this one.
-    ::fcntl(s->pipe_, F_SETPIPE_SZ, static_cast<int>(std::min<size_t>(s->bytes_, 1u << 20)));
+    const size_t frame_bytes = static_cast<size_t>(ew) * static_cast<size_t>(eh) * 3 / 2;
+    ::fcntl(s->pipe_, F_SETPIPE_SZ, static_cast<int>(std::min<size_t>(frame_bytes, 1u << 20)));
     ::fcntl(s->err_, F_SETFL, ::fcntl(s->err_, F_GETFL) | O_NONBLOCK);
     // A dying ffmpeg must give us an error on write, not kill us with SIGPIPE.
     ::signal(SIGPIPE, SIG_IGN);
@@ -206,10 +255,12 @@ class FfmpegSink final : public FrameSink {
   }
 
   fap::Status write(const std::vector<uint8_t>& rgb) override {
-    if (rgb.size() != bytes_) return fap::Error{path_, 0, 0, "frame of the wrong size"};
+    if (rgb.size() != static_cast<size_t>(width_) * static_cast<size_t>(height_) * 3)
+      return fap::Error{path_, 0, 0, "frame of the wrong size"};
     if (pid_ <= 0) return fap::Error{path_, 0, 0, "ffmpeg has already stopped"};
-    const uint8_t* p = rgb.data();
-    size_t left = rgb.size();
+    rgbToYuv420(rgb, width_, height_, yuv_);
+    const uint8_t* p = yuv_.data();
+    size_t left = yuv_.size();
     while (left > 0) {
       // Wait until ffmpeg takes more frame bytes, reading what it says meanwhile, so neither of
       // us blocks on a full pipe.
@@ -282,7 +333,8 @@ class FfmpegSink final : public FrameSink {
   std::string path_, part_;
   std::string target_;  // the file replaced: path_, or the file a link at path_ leads to
   std::unique_ptr<TempFolder> temp_;  // removed with its files once ~FfmpegSink stopped ffmpeg
-  size_t bytes_ = 0;
+  int width_ = 0, height_ = 0;
+  std::vector<uint8_t> yuv_;  // the frame as piped
   int64_t frames_ = 0;
   pid_t pid_ = 0;
   int pipe_ = -1;  // ffmpeg's stdin
@@ -329,14 +381,16 @@ class PngFolderSink final : public FrameSink {
   VideoFormat format_;
 };
 
-// Hands frames to a thread that writes them into the sink it wraps, so that the next frame is
-// drawn while this one is piped to ffmpeg (which takes a frame only as fast as it encodes) or
-// encoded as PNG. At most kSlots frames wait; their buffers are reused, so after the first frames
-// nothing is allocated. The thread's first error comes back from the next write or from finish.
+// Hands frames to a thread that finishes them (VideoFormat::prepare) and writes them into the sink
+// it wraps, so that the next frame is drawn while this one is filtered and piped to ffmpeg (which
+// takes a frame only as fast as it encodes) or encoded as PNG. At most kSlots frames wait; their
+// buffers are reused, so after the first frames nothing is allocated. The thread's first error
+// comes back from the next write or from finish.
 class QueuedSink final : public FrameSink {
  public:
-  explicit QueuedSink(std::unique_ptr<FrameSink> inner)
-      : inner_(std::move(inner)), worker_([this] { run(); }) {}
+  QueuedSink(std::unique_ptr<FrameSink> inner,
+             std::function<void(std::vector<uint8_t>& frame)> prepare)
+      : inner_(std::move(inner)), prepare_(std::move(prepare)), worker_([this] { run(); }) {}
 
   ~QueuedSink() override {
     {
@@ -374,8 +428,9 @@ class QueuedSink final : public FrameSink {
     for (;;) {
       changed_.wait(lock, [&] { return stop_ || (queued_ > 0 && !error_); });
       if (stop_) return;  // frames still waiting belong to an abandoned video
-      const std::vector<uint8_t>& frame = slots_[head_];
+      std::vector<uint8_t>& frame = slots_[head_];
       lock.unlock();  // the slot stays ours until queued_ drops
+      if (prepare_) prepare_(frame);
       fap::Status s = inner_->write(frame);
       lock.lock();
       if (!s) error_ = s.error();
@@ -386,6 +441,7 @@ class QueuedSink final : public FrameSink {
   }
 
   std::unique_ptr<FrameSink> inner_;
+  std::function<void(std::vector<uint8_t>& frame)> prepare_;  // run on the worker only
   std::mutex mutex_;
   std::condition_variable changed_;
   std::vector<uint8_t> slots_[kSlots];
@@ -415,9 +471,11 @@ bool isVideoPath(const std::string& path) {
 fap::Result<std::unique_ptr<FrameSink>> FrameSink::open(const std::string& path,
                                                         const VideoFormat& format) {
   auto queued =
-      [](fap::Result<std::unique_ptr<FrameSink>> sink) -> fap::Result<std::unique_ptr<FrameSink>> {
+      [&format](
+          fap::Result<std::unique_ptr<FrameSink>> sink) -> fap::Result<std::unique_ptr<FrameSink>> {
     if (!sink) return sink.error();
-    return std::unique_ptr<FrameSink>(std::make_unique<QueuedSink>(std::move(sink.value())));
+    return std::unique_ptr<FrameSink>(
+        std::make_unique<QueuedSink>(std::move(sink.value()), format.prepare));
   };
   if (!isVideoPath(path)) return queued(PngFolderSink::open(path, format));
   if (!ffmpegAvailable()) {

@@ -14,6 +14,10 @@ class OffscreenContext {
  public:
   // Makes a context current on this thread; fails saying why (no EGL, no GL 3.3).
   static fap::Result<std::unique_ptr<OffscreenContext>> create();
+  // Starts EGL's initialisation — loading Mesa and LLVM, about a tenth of a second — on a thread of
+  // its own, for a command with other work to do before it draws (speech, a face to load); the
+  // next create() waits for it. Harmless where nothing is drawn after all.
+  static void warmUp();
   ~OffscreenContext();
   OffscreenContext(const OffscreenContext&) = delete;
   OffscreenContext& operator=(const OffscreenContext&) = delete;

@@ -43,6 +43,11 @@ struct View {
   float zoom = 1.0f;   // > 1 comes closer
 };
 
+// What turns readRaw's picture into readPixels': the post pass where `aa` asks for it, then the
+// rows turned top first, in place. `scratch` is the filter's (reused: one per thread).
+void finishPicture(std::vector<uint8_t>& picture, int width, int height, AntiAliasing aa,
+                   std::vector<uint8_t>& scratch);
+
 class Renderer {
  public:
   // Uploads the face's meshes and builds the shaders; the camera frames the face's bounds.
@@ -59,6 +64,10 @@ class Renderer {
   std::vector<uint8_t> pixels() const;
   // The same into `rgb` (resized once; per-frame use allocates nothing after the first).
   void readPixels(std::vector<uint8_t>& rgb) const;
+  // The framebuffer as GL holds it, bottom row first and not yet through the post pass: for a
+  // caller that finishes it elsewhere with finishPicture (a video's sink, on its own thread, while
+  // the next frame is drawn). readPixels is readRaw and finishPicture.
+  void readRaw(std::vector<uint8_t>& raw) const;
 
   // Copies the last drawing to the current context's default framebuffer (a window), scaled to
   // width × height pixels, `left` pixels from its left edge.
@@ -77,6 +86,9 @@ class Renderer {
   void resize(int width, int height);
 
   const RenderOptions& options() const { return options_; }
+  // The anti-aliasing it draws with: the options' (post where MSAA was asked for and the GL has
+  // none).
+  AntiAliasing antialiasing() const;
 
   struct Gl;
 

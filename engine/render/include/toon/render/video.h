@@ -26,6 +26,10 @@ struct VideoFormat {
   // Writes the sound as a WAV file at the path given (in the video's private temporary folder,
   // or audio.wav in a PNG folder), muxed in as AAC; empty: no sound.
   std::function<fap::Status(const std::string& wav_path)> write_audio;
+  // Finishes each frame in place on the sink's own thread before it is written, so that the work
+  // overlaps the drawing of the next (render::finishPicture on Renderer::readRaw's picture); empty:
+  // frames come finished.
+  std::function<void(std::vector<uint8_t>& frame)> prepare;
 };
 
 // Where frames go: an MP4 file (path ending in .mp4, .mkv or .mov) or a folder of PNGs
@@ -41,11 +45,17 @@ class FrameSink {
   static fap::Result<std::unique_ptr<FrameSink>> open(const std::string& path,
                                                       const VideoFormat& format);
   virtual ~FrameSink() = default;
-  // Appends one frame, width × height × 3 bytes, top row first.
+  // Appends one frame, width × height × 3 bytes, top row first (once the format's prepare has run
+  // on it).
   virtual fap::Status write(const std::vector<uint8_t>& rgb) = 0;
   // Completes the output (an MP4 appears at its path only now, whole); the path written.
   virtual fap::Result<std::string> finish() = 0;
 };
+
+// An RGB picture (width × height × 3, top row first) as planar YUV 4:2:0 — BT.709, studio range
+// — what a video's sink pipes to ffmpeg. Odd sides are made even by repeating the last row or
+// column; `yuv` is resized to the Y plane and the two quarter-size chroma planes.
+void rgbToYuv420(const std::vector<uint8_t>& rgb, int width, int height, std::vector<uint8_t>& yuv);
 
 // Whether a path names a video file rather than a folder of frames.
 bool isVideoPath(const std::string& path);
