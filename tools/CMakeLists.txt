@@ -10,6 +10,7 @@ add_executable(toonface
   toonface/bench_dialog.cpp
   toonface/bench_render.cpp
   toonface/bench_speech.cpp
+  toonface/bench_video.cpp
   toonface/bench_report.cpp
   toonface/cmd_bot.cpp
   toonface/cmd_chat.cpp

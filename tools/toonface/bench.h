@@ -69,5 +69,6 @@ int benchRender(Args& args);
 int benchSpeech(Args& args);
 int benchChat(Args& args);
 int benchServe(Args& args);
+int benchVideo(Args& args);
 
 }  // namespace toon::cli

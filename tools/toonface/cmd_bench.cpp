@@ -20,7 +20,12 @@ constexpr std::string_view kHelp =
     "  toonface bench render [--face F] [--frames N] [--samples N]\n"
     "      frames per second offscreen at 640x480 and 1280x720 (deformation + draw + readback),\n"
     "      the share of each step, and the GL floor (clear + readback of an empty frame), with\n"
-    "      N-sample anti-aliasing (4, what every output uses) and without: its cost as a ratio\n"
+    "      the post-pass anti-aliasing (what every output uses), N-sample MSAA (4) and neither:\n"
+    "      the cost of each as a ratio to the frame without\n"
+    "  toonface bench video [--face F] [--runs N]\n"
+    "      a spoken sentence (6 s) exported to MP4 as say --out does it, in x real time (median\n"
+    "      of N runs: 3), beside its parts alone in the same run: the speech, the face's load,\n"
+    "      the frames drawn with nothing encoding them, ffmpeg encoding the same frames\n"
     "  toonface bench speech [--voice V] [--face F]\n"
     "      espeak-ng's speed (x real time), latency from text to the first audio sample and to\n"
     "      the first mouth frame, and viseme onsets against the phoneme events (ms)\n"
@@ -43,7 +48,8 @@ int run(Args& args) {
                   {"render", benchRender},
                   {"speech", benchSpeech},
                   {"chat", benchChat},
-                  {"serve", benchServe}},
+                  {"serve", benchServe},
+                  {"video", benchVideo}},
                  kHelp);
 }
 
