@@ -12,6 +12,7 @@
 #include "scene_arg.h"
 #include "toon/app/chat.h"
 #include "toon/audio/output.h"
+#include "toon/speech/synthesizer.h"
 
 namespace toon::cli {
 namespace {
@@ -56,7 +57,7 @@ int benchChat(Args& args) {
   // The live path's audio: one stream for the conversation (the null sink, or with --device the
   // sound device, whose buffer then counts).
   std::string notice;
-  std::unique_ptr<audio::Output> out = audio::Output::open(22050, notice, !device);
+  std::unique_ptr<audio::Output> out = audio::Output::open(speech::kSampleRate, notice, !device);
   if (device && out->isNull()) {
     std::fprintf(stderr, "%s: --device, but %s\n", args.program().c_str(), notice.c_str());
     return 1;
@@ -64,7 +65,7 @@ int benchChat(Args& args) {
   if (device) {
     // Let the stream get going (PulseAudio takes a second or two), as a live session has.
     const int64_t start = out->framesConsumed();
-    for (int i = 0; i < 400 && out->framesConsumed() < start + 22050 / 2; ++i)
+    for (int i = 0; i < 400 && out->framesConsumed() < start + speech::kSampleRate / 2; ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   (void)c.value()->respond("warm up");  // espeak loads its voice once

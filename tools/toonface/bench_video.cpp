@@ -14,6 +14,7 @@
 #include "scene_arg.h"
 #include "toon/app/take.h"
 #include "toon/app/talk.h"
+#include "toon/base/elapsed.h"
 #include "toon/face/deform.h"
 #include "toon/render/offscreen.h"
 #include "toon/render/video.h"
@@ -27,10 +28,6 @@ using Clock = std::chrono::steady_clock;
 constexpr const char* kSentence =
     "Hello! I am Pip, and these are my friends. We talk with our faces, and the words move our "
     "mouths.";
-
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // Processor seconds of this process and of its finished children (ffmpeg) together.
 double cpuSeconds() {
@@ -91,11 +88,11 @@ int benchVideo(Args& args) {
     render::OffscreenContext::warmUp();
     auto spoken = app::speak(kSentence, voice);
     if (!spoken) return fail(spoken.error().text());
-    const double t_speak = secondsSince(start);
+    const double t_speak = base::secondsSince(start);
     const auto loading = Clock::now();
     std::optional<app::Scene> scene = loadSceneOrSay(scene_args);
     if (!scene) return 1;
-    const double t_load = secondsSince(loading);
+    const double t_load = base::secondsSince(loading);
     const speech::Utterance& u = spoken.value().utterance;
     const audio::Pcm sound = app::pcm(u);
     anim::Animator animator = app::animatorFor(*scene, 1.0f);
@@ -109,7 +106,7 @@ int benchVideo(Args& args) {
     take.sample = [&animator](double t) { return anim::frameAt(animator, t); };
     auto r = app::writeTake(take, out);
     if (!r) return fail(r.error().text());
-    const double took = secondsSince(start);
+    const double took = base::secondsSince(start);
     speech_seconds = u.seconds();
     frames = r.value().frames;
     if (run == 0) {
@@ -149,7 +146,7 @@ int benchVideo(Args& args) {
       render::finishPicture(frame, options.width, options.height, renderer.value()->antialiasing(),
                             scratch);
     }
-    draw_s.push_back(secondsSince(start));
+    draw_s.push_back(base::secondsSince(start));
   }
   for (int run = 0; run < runs; ++run) {
     const auto start = Clock::now();
@@ -161,7 +158,7 @@ int benchVideo(Args& args) {
       if (fap::Status s = sink.value()->write(frame); !s) return fail(s.error().text());
     }
     if (auto done = sink.value()->finish(); !done) return fail(done.error().text());
-    encode_s.push_back(secondsSince(start));
+    encode_s.push_back(base::secondsSince(start));
   }
 
   const double exp = percentile(export_s, 0.5), cpu = percentile(export_cpu, 0.5);

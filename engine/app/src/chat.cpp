@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "toon/app/chat.h"
+#include "toon/base/elapsed.h"
 
 #include <cerrno>
 #include <chrono>
@@ -23,10 +24,6 @@ using Clock = std::chrono::steady_clock;
 // A headless turn's video rests before and after the speech (seconds).
 constexpr double kLeadIn = 0.3;
 constexpr double kTail = 0.5;
-
-double msSince(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
 
 // The local time, for a file name ("20261214-235452") or to read ("2026-12-14 23:54:52").
 std::string now(bool for_file_name) {
@@ -172,7 +169,7 @@ fap::Result<Turn> Conversation::respond(const std::string& line, const SpokenSin
   const speech::ChunkSink first_audio = [&](std::span<const int16_t> pcm,
                                             std::span<const speech::PhonemeEvent>) {
     if (first && !pcm.empty()) {
-      turn.first_audio_ms = msSince(start);
+      turn.first_audio_ms = base::msSince(start);
       first = false;
     }
     return true;
@@ -201,7 +198,7 @@ fap::Result<Turn> Conversation::respond(const std::string& line, const SpokenSin
     };
   }
   const dialog::Reply reply = responder_->reply(line, on_sentence);
-  turn.bot_ms = msSince(start);
+  turn.bot_ms = base::msSince(start);
   if (failed) return *failed;
   turn.reply = reply.text.empty() ? "Hmm." : reply.text;
   for (const std::string& n : reply.notices)
@@ -216,7 +213,7 @@ fap::Result<Turn> Conversation::respond(const std::string& line, const SpokenSin
   // (a voice that is not installed would say so every turn)
   if (const std::string& n = turn.spoken.utterance.notice; !n.empty())
     said_.report(n, turn.notices);
-  turn.ready_ms = msSince(start);
+  turn.ready_ms = base::msSince(start);
   return turn;
 }
 

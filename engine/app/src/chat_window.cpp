@@ -10,6 +10,7 @@
 #include "toon/face/deform.h"
 #include "toon/render/ui_backend.h"
 #include "toon/render/window.h"
+#include "toon/speech/synthesizer.h"
 
 namespace toon::app {
 namespace {
@@ -61,7 +62,7 @@ fap::Status chatInWindow(Conversation& c) {
   // position is the clock, through the silences too.
   std::string notice;
   std::unique_ptr<audio::Output> output =
-      audio::Output::open(22050, notice, c.options().null_audio);
+      audio::Output::open(speech::kSampleRate, notice, c.options().null_audio);
   std::fprintf(stderr, "toonface chat: %s\n", notice.c_str());
   const anim::AudioClock clock = audioClock(*output);
 

@@ -6,6 +6,7 @@
 #include "player_js.h"
 #include "take_writers.h"
 #include "toon/base/atomic_file.h"
+#include "toon/speech/synthesizer.h"
 
 namespace toon::app {
 namespace {
@@ -64,8 +65,9 @@ fap::Status writeHtml(const Take& take, const std::string& path, TakeResult& res
   }
   fap::Result<std::string> glb = takeGlbBytes(take, result.frames);
   if (!glb) return fap::Error{path, 0, 0, glb.error().message};
-  const std::string wav = take.sound != nullptr ? audio::wavBytes(*take.sound)
-                                                : audio::wavBytes(audio::Pcm{22050, 1, {}});
+  const std::string wav = take.sound != nullptr
+                              ? audio::wavBytes(*take.sound)
+                              : audio::wavBytes(audio::Pcm{speech::kSampleRate, 1, {}});
   const glm::vec3 bg = take.render.background;
   char meta[256];
   std::snprintf(meta, sizeof meta,

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "toon/web/turn.h"
+#include "toon/base/elapsed.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -20,10 +21,6 @@ using Clock = std::chrono::steady_clock;
 // While espeak-ng is still speaking, the track's keys are settled this far before the last
 // phoneme event known (a transition reaches 35 ms ahead, a closure 45).
 constexpr double kSettleSeconds = 0.08;
-
-double msSince(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
 
 std::span<const uint8_t> bytesOf(const std::string& s) {
   return {reinterpret_cast<const uint8_t*>(s.data()), s.size()};
@@ -61,7 +58,7 @@ class FrameSender {
     bytes_.clear();
     const auto first = static_cast<uint32_t>(next_ - static_cast<int64_t>(batch_.size()));
     appendFaps(bytes_, turn_, first, batch_, previous_);
-    if (figures_.frames == 0) figures_.first_fap_ms = msSince(start_);
+    if (figures_.frames == 0) figures_.first_fap_ms = base::msSince(start_);
     figures_.frames += static_cast<int64_t>(batch_.size());
     figures_.fap_bytes += static_cast<int64_t>(bytes_.size());
     batch_.clear();
@@ -160,7 +157,7 @@ TurnFigures streamTurn(Shared& shared, Conversation& c, const std::string& line,
   }
   const uint16_t turn = ++c.turns;
   if (!send(1, bytesOf(replyMessage(turn, line, text, mood, intensity)))) return figures;
-  figures.bot_ms = msSince(start);
+  figures.bot_ms = base::msSince(start);
   for (const std::string& n : notices)
     if (!send(1, bytesOf(noticeMessage(n)))) return figures;
 
@@ -189,7 +186,7 @@ TurnFigures streamTurn(Shared& shared, Conversation& c, const std::string& line,
     if (!kept.empty()) {
       bytes.clear();
       appendAudio(bytes, turn, static_cast<uint32_t>(samples), kept);
-      if (figures.audio_bytes == 0) figures.first_audio_ms = msSince(start);
+      if (figures.audio_bytes == 0) figures.first_audio_ms = base::msSince(start);
       figures.audio_bytes += static_cast<int64_t>(bytes.size());
       if (!send(2, bytes)) gone = true;
     }
