@@ -211,6 +211,10 @@ struct Renderer::Gl {
   AntiAliasing aa = AntiAliasing::post;
   int samples = 1;
   std::vector<Mesh> meshes;
+  // The order the faces pass draws the meshes in: the skin last, so that where hair, brows, nose,
+  // lips and lids lie on it, it fails the depth test before it is shaded (on llvmpipe about 5 % of
+  // a frame's processor time; the picture is the same).
+  std::vector<size_t> order;
   std::vector<GLuint> textures;  // per face image, 0 where no material uses it
   glm::mat4 view_proj{1.0f};
   glm::vec3 camera{0, 0, 1};
@@ -518,6 +522,11 @@ fap::Result<std::unique_ptr<Renderer>> Renderer::create(const face::Face& face,
     g.meshes.push_back(m);
   }
   glBindVertexArray(0);
+  for (const bool skin : {false, true}) {
+    for (size_t i = 0; i < face.objects.size(); ++i) {
+      if ((face.objects[i].kind == face::ObjectKind::skin) == skin) g.order.push_back(i);
+    }
+  }
 
   g.centre = 0.5f * (lo + hi);
   g.radius = 0.5f * glm::length(hi - lo);
@@ -613,7 +622,7 @@ void Renderer::draw(const face::Pose& pose) {
   // The faces first, so that most of the outline hull behind them fails the depth test before it
   // is shaded.
   glCullFace(GL_BACK);
-  for (size_t i = 0; i < g.meshes.size(); ++i) {
+  for (const size_t i : g.order) {
     const Gl::Mesh& m = g.meshes[i];
     glBindVertexArray(m.vao);
     if (m.eye) {
