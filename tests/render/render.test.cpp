@@ -616,6 +616,8 @@ TEST_CASE("video: frames go to ffmpeg as BT.709 studio-range YUV 4:2:0, odd side
   const double luma = 0.2126 * r + 0.7152 * g + 0.0722 * b;
   CHECK(std::abs(yuv[16] - (128 + 224 * (b - luma) / 1.8556)) <= 1.5);
   CHECK(std::abs(yuv[20] - (128 + 224 * (r - luma) / 1.5748)) <= 1.5);
+  render::rgbToYuv420(rgb, 4, 3, yuv);  // not a 4 × 3 picture: refused, nothing read past it
+  CHECK(yuv.empty());
 }
 
 TEST_CASE("video: colours come back out of ffmpeg as they went in (the stream says BT.709)") {

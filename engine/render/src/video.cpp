@@ -92,6 +92,11 @@ std::string howItEnded(int status) {
 
 void rgbToYuv420(const std::vector<uint8_t>& rgb, int width, int height,
                  std::vector<uint8_t>& yuv) {
+  if (width <= 0 || height <= 0 ||
+      rgb.size() != static_cast<size_t>(width) * static_cast<size_t>(height) * 3) {
+    yuv.clear();  // not a picture of that size: nothing to convert
+    return;
+  }
   const auto w = static_cast<size_t>(width), h = static_cast<size_t>(height);
   const size_t ew = w + (w & 1), eh = h + (h & 1);
   yuv.resize(ew * eh + ew * eh / 2);

@@ -54,7 +54,8 @@ class FrameSink {
 
 // An RGB picture (width × height × 3, top row first) as planar YUV 4:2:0 — BT.709, studio range
 // — what a video's sink pipes to ffmpeg. Odd sides are made even by repeating the last row or
-// column; `yuv` is resized to the Y plane and the two quarter-size chroma planes.
+// column; `yuv` is resized to the Y plane and the two quarter-size chroma planes (emptied where
+// `rgb` is not width × height × 3 bytes).
 void rgbToYuv420(const std::vector<uint8_t>& rgb, int width, int height, std::vector<uint8_t>& yuv);
 
 // Whether a path names a video file rather than a folder of frames.
