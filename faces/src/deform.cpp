@@ -428,7 +428,9 @@ void deformReference(const Rig& rig, const fap::Frame& frame, Pose& pose) {
     auto lowered = [&](double a) {
       return r.y - (glm::dmat3(turn(static_cast<float>(a), x)) * r).y;
     };
-    double lo = 0, hi = std::atan2(chin.z - hinge.z, hinge.y - chin.y);  // to straight under
+    double lo = 0;
+    double hi =
+        static_cast<double>(std::atan2(chin.z - hinge.z, hinge.y - chin.y));  // straight under
     if (lowered(hi) <= drop) {
       left_over = static_cast<float>(drop - lowered(hi));
       jaw_angle = static_cast<float>(hi);
