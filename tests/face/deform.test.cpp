@@ -15,18 +15,7 @@ using namespace toon::face;
 using fap::Fap;
 using test::bundledFaces;
 using test::frameWith;
-
-namespace {
-
-// The rig vertex of an object lying exactly on a point, if any.
-std::optional<size_t> vertexAt(const ObjectRig& o, glm::vec3 p) {
-  for (size_t i = 0; i < o.rest.size(); ++i) {
-    if (glm::length(o.rest[i] - p) < 1e-7f) return i;
-  }
-  return std::nullopt;
-}
-
-}  // namespace
+using test::vertexAt;
 
 TEST_CASE("featureTriangles: no triangle folds over in any bundled face's projection") {
   for (const auto& lf : bundledFaces()) {

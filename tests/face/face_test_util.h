@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,14 @@ inline fap::Frame frameWith(std::initializer_list<std::pair<fap::Fap, int32_t>> 
   for (auto [fap_id, v] : values)
     fap::setValue(f, fap_id, v);
   return f;
+}
+
+// The rig vertex of an object lying exactly on a point, if any.
+inline std::optional<size_t> vertexAt(const face::ObjectRig& o, glm::vec3 p) {
+  for (size_t i = 0; i < o.rest.size(); ++i) {
+    if (glm::length(o.rest[i] - p) < 1e-7f) return i;
+  }
+  return std::nullopt;
 }
 
 inline size_t objectOf(const face::Face& f, face::ObjectKind kind) {

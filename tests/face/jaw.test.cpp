@@ -17,15 +17,9 @@ using namespace toon::face;
 using fap::Fap;
 using test::bundledFaces;
 using test::frameWith;
+using test::vertexAt;
 
 namespace {
-
-std::optional<size_t> vertexAt(const ObjectRig& o, glm::vec3 p) {
-  for (size_t i = 0; i < o.rest.size(); ++i) {
-    if (glm::length(o.rest[i] - p) < 1e-7f) return i;
-  }
-  return std::nullopt;
-}
 
 // The rig vertex of an object nearest a point.
 size_t nearest(const ObjectRig& o, glm::vec3 p) {
