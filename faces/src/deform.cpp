@@ -88,9 +88,15 @@ float pupilScale(const Rig& rig, const fap::Frame& f, int side) {
   return static_cast<float>(1.0 + v * fap::unitSize(rig.units, fap::Fapu::irisd) / radius);
 }
 
-// The jaw's motion for a frame: a turn about the hinge's left–right axis by `angle` (open_jaw),
-// then a translation `move` (thrust_jaw, shift_jaw, and what open_jaw asks beyond the quarter
-// turn that brings the chin straight under the hinge).
+// How far a translation FAP moves its point (value × FAPU; 0 for a unidirectional FAP below 0).
+float translationOf(const Rig& rig, const fap::FapInfo& info, int32_t v) {
+  if (v == 0 || (info.direction == fap::Direction::unidirectional && v < 0)) return 0.0f;
+  return static_cast<float>(v * fap::unitSize(rig.units, info.unit));
+}
+
+// The jaw's open_jaw motion for a frame: a turn about the hinge's left–right axis by `angle`,
+// then a translation `move` down by what open_jaw asks beyond the turn that brings the chin
+// straight under the hinge. (thrust_jaw and shift_jaw are carried through the triangles.)
 struct JawMotion {
   float angle = 0;
   glm::mat3 turn{1.0f};
@@ -120,15 +126,9 @@ float jawAngle(const Rig& rig, float drop, float& left_over) {
 
 JawMotion jawMotion(const Rig& rig, const fap::Frame& frame) {
   JawMotion j;
-  const auto& table = fap::fapTable();
-  auto amount = [&](Fap fap) {
-    const fap::FapInfo& info = table[static_cast<size_t>(fap::fapIndex(fap))];
-    const int32_t v = fap::value(frame, fap);
-    if (v == 0 || (info.direction == fap::Direction::unidirectional && v < 0)) return 0.0f;
-    return static_cast<float>(v * fap::unitSize(rig.units, info.unit));
-  };
+  const fap::FapInfo& open = fap::fapTable()[static_cast<size_t>(fap::fapIndex(Fap::open_jaw))];
   float left_over = 0;
-  j.angle = jawAngle(rig, amount(Fap::open_jaw), left_over);
+  j.angle = jawAngle(rig, translationOf(rig, open, fap::value(frame, Fap::open_jaw)), left_over);
   if (j.angle != 0) j.turn = rotationX(j.angle);
   j.move.y -= left_over;
   return j;
@@ -148,10 +148,9 @@ std::array<glm::vec3, kRigPointCount> carriedDisplacements(const Rig& rig, const
   const auto table = fap::fapTable();
   for (size_t i = 2; i < fap::kFapCount; ++i) {
     const fap::FapInfo& info = table[i];
-    const int32_t v = frame.values[i];
-    if (v == 0 || info.motion != fap::Motion::translation || info.fap == Fap::open_jaw) continue;
-    if (info.direction == fap::Direction::unidirectional && v < 0) continue;
-    const auto amount = static_cast<float>(v * fap::unitSize(rig.units, info.unit));
+    if (info.motion != fap::Motion::translation || info.fap == Fap::open_jaw) continue;
+    const float amount = translationOf(rig, info, frame.values[i]);
+    if (amount == 0.0f) continue;
     d[rig.fap_point[i]] += amount * glm::vec3(info.axis[0], info.axis[1], info.axis[2]);
   }
   d[rigPointIndex({2, 1})] += jaw_motion.move;
@@ -422,7 +421,6 @@ void deformReference(const Rig& rig, const fap::Frame& frame, Pose& pose) {
   const int32_t open = fap::value(frame, Fap::open_jaw);
   const double drop = open > 0 ? open * fap::unitSize(rig.units, fap::Fapu::mns) : 0.0;
   float jaw_angle = 0;
-  float left_over = 0;
   if (drop > 0) {
     const glm::dvec3 r(chin - hinge);
     auto lowered = [&](double a) {
@@ -432,8 +430,7 @@ void deformReference(const Rig& rig, const fap::Frame& frame, Pose& pose) {
     double hi =
         static_cast<double>(std::atan2(chin.z - hinge.z, hinge.y - chin.y));  // straight under
     if (lowered(hi) <= drop) {
-      left_over = static_cast<float>(drop - lowered(hi));
-      jaw_angle = static_cast<float>(hi);
+      jaw_angle = static_cast<float>(hi);  // the rest, a translation down, is in d[2.1] below
     } else {
       for (int k = 0; k < 60; ++k) {
         const double mid = 0.5 * (lo + hi);
@@ -451,7 +448,6 @@ void deformReference(const Rig& rig, const fap::Frame& frame, Pose& pose) {
           rig.jaw_point_weight[k] * (hinge + jaw_turn * (rig.points[k] - hinge) - rig.points[k]);
   }
   const glm::vec3 jaw = d[rigPointIndex({2, 1})];
-  (void)left_over;  // in d[2.1] already, through featureDisplacements
   const glm::mat3 head = turn(angleOf(frame, Fap::head_yaw), y) *
                          turn(angleOf(frame, Fap::head_pitch), x) *
                          turn(angleOf(frame, Fap::head_roll), z);

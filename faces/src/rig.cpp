@@ -151,6 +151,25 @@ std::vector<FeaturePointId> requiredPoints() {
 
 namespace {
 
+// Which lip an object's vertices belong to, for jawWeight.
+LipSide lipSideOf(ObjectKind k) {
+  if (k == ObjectKind::lip_lower) return LipSide::lower;
+  if (k == ObjectKind::lip_upper) return LipSide::upper;
+  return LipSide::none;
+}
+
+// The mouth line's height at x (two points at least), flat beyond its ends.
+float mouthLineHeight(const std::vector<glm::vec2>& line, float x) {
+  if (x <= line.front().x) return line.front().y;
+  for (size_t i = 0; i + 1 < line.size(); ++i) {
+    if (x <= line[i + 1].x) {
+      const float t = line[i + 1].x > line[i].x ? (x - line[i].x) / (line[i + 1].x - line[i].x) : 0;
+      return line[i].y + t * (line[i + 1].y - line[i].y);
+    }
+  }
+  return line.back().y;
+}
+
 glm::vec3 rigPoint(const Rig& rig, FeaturePointId id) {
   return rig.points[static_cast<size_t>(rigPointIndex(id))];
 }
@@ -300,10 +319,7 @@ void bindPropagated(const Rig& rig, const Object& obj, const std::vector<Project
       fade = 1.0f - smoothstep01(best.distance / rig.fade_radius);
       o.outside[v] = 1;
     }
-    const LipSide lip = k == ObjectKind::lip_lower   ? LipSide::lower
-                        : k == ObjectKind::lip_upper ? LipSide::upper
-                                                     : LipSide::none;
-    jaw[v] = jawWeight(rig, obj.positions[v], lip);
+    jaw[v] = jawWeight(rig, obj.positions[v], lipSideOf(k));
     if (fade <= 0.0f) {
       corner[v] = {kNoPoint, kNoPoint, kNoPoint};
       weight[v] = {0, 0, 0};
@@ -437,10 +453,7 @@ void bindJawPoints(const Face& face, Rig& rig) {
     if (k == ObjectKind::tongue || k == ObjectKind::teeth_lower) {
       w = 1;
     } else if (isPropagated(k)) {
-      const LipSide lip = k == ObjectKind::lip_lower   ? LipSide::lower
-                          : k == ObjectKind::lip_upper ? LipSide::upper
-                                                       : LipSide::none;
-      w = jawWeight(rig, rig.points[p], lip);
+      w = jawWeight(rig, rig.points[p], lipSideOf(k));
     }
     rig.jaw_point_weight[p] = w;
   }
@@ -452,21 +465,8 @@ float jawWeight(const Rig& rig, glm::vec3 p, LipSide lip) {
   const std::vector<glm::vec2>& line = rig.mouth_line;
   if (line.size() < 2) return 0;
   const glm::vec2 q = rig.projection(p);
-  // The mouth line's height at q.x, flat beyond its ends (the jaw corners).
-  float line_y = line.back().y;
-  if (q.x <= line.front().x) {
-    line_y = line.front().y;
-  } else {
-    for (size_t i = 0; i + 1 < line.size(); ++i) {
-      if (q.x <= line[i + 1].x) {
-        const float t =
-            line[i + 1].x > line[i].x ? (q.x - line[i].x) / (line[i + 1].x - line[i].x) : 0;
-        line_y = line[i].y + t * (line[i + 1].y - line[i].y);
-        break;
-      }
-    }
-  }
-  float s = line_y - q.y;  // > 0 under the line
+  // > 0 under the mouth line (flat beyond its ends, the jaw corners)
+  float s = mouthLineHeight(line, q.x) - q.y;
   const float mid = rig.projection(rigPoint(rig, {2, 1})).x;
   const float c0 = rig.projection(rigPoint(rig, {8, 3})).x;
   const float c1 = rig.projection(rigPoint(rig, {8, 4})).x;
@@ -514,15 +514,8 @@ float jawWeight(const Rig& rig, glm::vec3 p, LipSide lip) {
 
 bool belowMouthLine(const Rig& rig, glm::vec2 q) {
   const std::vector<glm::vec2>& line = rig.mouth_line;
-  if (line.empty() || q.x < line.front().x || q.x > line.back().x) return false;
-  for (size_t i = 0; i + 1 < line.size(); ++i) {
-    if (q.x <= line[i + 1].x) {
-      const float t =
-          line[i + 1].x > line[i].x ? (q.x - line[i].x) / (line[i + 1].x - line[i].x) : 0;
-      return q.y < line[i].y + t * (line[i + 1].y - line[i].y);
-    }
-  }
-  return false;
+  if (line.size() < 2 || q.x < line.front().x || q.x > line.back().x) return false;
+  return q.y < mouthLineHeight(line, q.x);
 }
 
 fap::Result<Rig> buildRig(const Face& face) {
