@@ -28,6 +28,7 @@ using Clock = std::chrono::steady_clock;
 constexpr const char* kSentence =
     "Hello! I am Pip, and these are my friends. We talk with our faces, and the words move our "
     "mouths.";
+constexpr double kFps = 25.0;  // say's
 
 // Processor seconds of this process and of its finished children (ffmpeg) together.
 double cpuSeconds() {
@@ -99,6 +100,7 @@ int benchVideo(Args& args) {
     animator.speech = spoken.value().track;
     app::Take take;
     take.duration = u.seconds();
+    take.fps = kFps;
     take.sound = &sound;
     take.render = options;
     take.label = "bench";
@@ -139,7 +141,7 @@ int benchVideo(Args& args) {
     face::Pose pose = face::restPose(scene->rig);
     std::vector<uint8_t> scratch;
     for (int64_t k = 0; k < frames; ++k) {
-      face::deform(scene->rig, anim::frameAt(animator, static_cast<double>(k) / 25.0), pose);
+      face::deform(scene->rig, anim::frameAt(animator, static_cast<double>(k) / kFps), pose);
       renderer.value()->draw(pose);
       std::vector<uint8_t>& frame = kept[static_cast<size_t>(k)];
       renderer.value()->readRaw(frame);
@@ -150,7 +152,7 @@ int benchVideo(Args& args) {
   }
   for (int run = 0; run < runs; ++run) {
     const auto start = Clock::now();
-    render::VideoFormat format{options.width, options.height, 25.0, {}, {}};
+    render::VideoFormat format{options.width, options.height, kFps, {}, {}};
     format.write_audio = [&](const std::string& wav) { return audio::writeWav(wav, sound); };
     auto sink = render::FrameSink::open(out, format);
     if (!sink) return fail(sink.error().text());

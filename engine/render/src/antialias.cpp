@@ -10,7 +10,8 @@ void antialias(std::vector<uint8_t>& rgb, int width, int height, std::vector<uin
   if (width < 3 || height < 3) return;
   const auto w = static_cast<size_t>(width);
   const auto h = static_cast<size_t>(height);
-  // scratch: the luma of every pixel, an untouched copy of the picture read from, a row's flags.
+  // scratch: the luma of every pixel, an untouched copy of the picture read from, and a row's cross
+  // ranges where they pass the quick test (0 elsewhere).
   scratch.resize(w * h + w * h * 3 + w);
   uint8_t* luma = scratch.data();
   uint8_t* src = scratch.data() + w * h;
@@ -25,7 +26,7 @@ void antialias(std::vector<uint8_t>& rgb, int width, int height, std::vector<uin
   constexpr int kSteps = 12;
   // The quick test, on integers: a pixel is looked at where its cross's luma range is at least
   // FXAA's minimum threshold (0.0312 of full scale: 8 of 255) and an eighth of the cross's
-  // brightest. A row's flags are found first in a loop the compiler vectorises; most of a cartoon
+  // brightest. A row's ranges are found first in a loop the compiler vectorises; most of a cartoon
   // is flat and never gets further.
   for (size_t y = 1; y + 1 < h; ++y) {
     const uint8_t* row = luma + y * w;
@@ -34,12 +35,11 @@ void antialias(std::vector<uint8_t>& rgb, int width, int height, std::vector<uin
       const uint8_t hi = std::max(std::max(std::max(m, n), std::max(s, e)), wv);
       const uint8_t lo = std::min(std::min(std::min(m, n), std::min(s, e)), wv);
       const int range = hi - lo;
-      edge[x] = static_cast<uint8_t>(range >= 8 && 8 * range >= hi);
+      edge[x] = static_cast<uint8_t>(range >= 8 && 8 * range >= hi ? range : 0);
     }
     for (size_t x = 1; x + 1 < w; ++x) {
       if (edge[x] == 0) continue;
-      const int range_i = std::max({row[x], row[x - w], row[x + w], row[x + 1], row[x - 1]}) -
-                          std::min({row[x], row[x - w], row[x + w], row[x + 1], row[x - 1]});
+      const int range_i = edge[x];
       const float lm = L(x, y), ln = L(x, y - 1), ls = L(x, y + 1), le = L(x + 1, y),
                   lw = L(x - 1, y);
       const float lnw = L(x - 1, y - 1), lne = L(x + 1, y - 1), lsw = L(x - 1, y + 1),

@@ -183,8 +183,9 @@ class FfmpegSink final : public FrameSink {
     }
     char fps[32];
     std::snprintf(fps, sizeof fps, "%.6f", f.fps);
-    // Tagged BT.709 in studio range, so that players convert it back as it was made (untagged,
-    // many guess BT.601 below 720 lines and BT.709 above).
+    // The input tagged BT.709 in studio range (ffmpeg carries the tags into the stream), so that
+    // players convert it back as it was made: untagged, many guess BT.601 below 720 lines and
+    // BT.709 above.
     const int ew = f.width + (f.width & 1), eh = f.height + (f.height & 1);
     std::vector<std::string> argv = {"ffmpeg",    "-nostdin", "-hide_banner",
                                      "-loglevel", "error",    "-y"};
@@ -210,8 +211,7 @@ class FfmpegSink final : public FrameSink {
     }
     // H.264 in yuv420p plays everywhere; its sides are even (rgbToYuv420 repeats the last row or
     // column of an odd side).
-    for (const char* a : {"-c:v", "libx264", "-preset", "veryfast", "-crf", "20", "-colorspace",
-                          "bt709", "-color_primaries", "bt709", "-color_trc", "bt709"}) {
+    for (const char* a : {"-c:v", "libx264", "-preset", "veryfast", "-crf", "20"}) {
       argv.emplace_back(a);
     }
     for (const char* a : {"-movflags", "+faststart"})
