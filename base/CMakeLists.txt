@@ -7,6 +7,7 @@ toon_module(base SOURCES
   src/bounded_file.cpp
   src/float_chars.cpp
   src/json_string.cpp
+  src/line_input.cpp
   src/notices.cpp
   src/result.cpp
   src/text_reader.cpp

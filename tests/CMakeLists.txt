@@ -158,7 +158,11 @@ add_test(NAME web.serve COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/web/serve.py
 add_test(NAME web.serve_browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web/serve_browser.sh
   $<TARGET_FILE:toonface> ${PROJECT_SOURCE_DIR})
 add_test(NAME web.serve_load COMMAND $<TARGET_FILE:toonface> bench serve --clients 4 --turns 3)
-set_tests_properties(web.serve web.serve_browser web.serve_load PROPERTIES TIMEOUT 600)
+# serve --responder: a fake chat-completions endpoint's streamed reply and mood reach the page.
+add_test(NAME web.serve_responder COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/web/serve_responder.py
+  $<TARGET_FILE:toonface>)
+set_tests_properties(web.serve web.serve_browser web.serve_load web.serve_responder PROPERTIES
+  TIMEOUT 600)
 
 # toon::web: the protocol's encoding and its rejections, a turn streamed against the same turn
 # whole.
@@ -166,3 +170,9 @@ add_executable(toon_web_tests main.cpp web/protocol.test.cpp web/turn.test.cpp)
 target_link_libraries(toon_web_tests PRIVATE toon::web doctest::doctest toon_options)
 target_compile_definitions(toon_web_tests PRIVATE TOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(toon_web_tests)
+
+# toon::talk: the one turn (chat, say and serve run it), with espeak-ng speaking.
+add_executable(toon_talk_tests main.cpp talk/turn.test.cpp talk/input.test.cpp)
+target_link_libraries(toon_talk_tests PRIVATE toon::talk doctest::doctest toon_options)
+target_compile_definitions(toon_talk_tests PRIVATE TOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+doctest_discover_tests(toon_talk_tests)

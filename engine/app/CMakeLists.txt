@@ -11,13 +11,13 @@ toon_module(app SOURCES
   src/editor.cpp
   src/editor_window.cpp
   src/player.cpp
+  src/say_window.cpp
   src/scene.cpp
   src/take.cpp
   src/take_cues.cpp
   src/take_gltf.cpp
   src/take_html.cpp
-  src/talk.cpp
-  PUBLIC_DEPS toon::anim toon::lipsync toon::face toon::render toon::speech toon::audio
+  PUBLIC_DEPS toon::talk toon::anim toon::lipsync toon::face toon::render toon::speech toon::audio
   toon::dialog
   PRIVATE_DEPS PkgConfig::IMGUI)
 

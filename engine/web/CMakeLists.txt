@@ -14,7 +14,7 @@ toon_module(web SOURCES
   src/server.cpp
   src/turn.cpp
   src/client.cpp
-  PUBLIC_DEPS toon::app toon::dialog toon::speech toon::lipsync toon::anim
+  PUBLIC_DEPS toon::talk toon::face toon::dialog toon::speech toon::lipsync toon::anim
   PRIVATE_DEPS ${TOON_CIVETWEB_LIB})
 target_include_directories(toon_web SYSTEM PRIVATE ${TOON_CIVETWEB_INCLUDE})
 

@@ -18,10 +18,11 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import servekit  # noqa: E402
 import wsclient  # noqa: E402
 
 toonface = os.path.abspath(sys.argv[1])
-source = pathlib.Path(__file__).resolve().parents[2]
+source = servekit.source
 failures = []
 
 
@@ -32,20 +33,8 @@ def check(ok, what):
 
 
 
-# A data folder beside the source tree's: its faces, sets and bot, and the wasm build's output
-# (the real one where it was built, else stand-ins: this test serves them, it does not run them).
 work = pathlib.Path(tempfile.mkdtemp(prefix='toonface-serve-'))
-data = work / 'data'
-(data / 'build-wasm' / 'web').mkdir(parents=True)
-for d in ('faces', 'expressions', 'engine'):
-    (data / d).symlink_to(source / d)
-for name in ('toonface_face.js', 'toonface_face.wasm'):
-    built = source / 'build-wasm' / 'web' / name
-    target = data / 'build-wasm' / 'web' / name
-    if built.is_file():
-        shutil.copy(built, target)
-    else:
-        target.write_bytes(b'\0asm\1\0\0\0' if name.endswith('.wasm') else b'export default 1;\n')
+data = servekit.data_folder(work)
 # A bot whose templates ask for <system> and <javascript>, which serve never runs.
 marker = work / 'system-ran'
 bot = work / 'bot'
@@ -63,14 +52,7 @@ env = dict(os.environ, TOONFACE_DATA=str(data))
 
 
 def start(*args):
-    p = subprocess.Popen([toonface, 'serve', '--port', '0', *args], stdout=subprocess.PIPE,
-                         stderr=subprocess.PIPE, text=True, env=env)
-    url = p.stdout.readline().strip()
-    if not url.startswith('http://127.0.0.1:'):
-        p.kill()
-        print(p.stderr.read())
-        sys.exit(f'FAIL toonface serve printed {url!r} instead of its URL')
-    return p, int(url.rsplit(':', 1)[1].strip('/'))
+    return servekit.start(toonface, env, *args)
 
 
 def get(port, path, method='GET', host=None):

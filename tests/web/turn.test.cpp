@@ -17,20 +17,27 @@ struct Streamed {
   bool in_order = true;
 };
 
-Shared& shared() {
-  static Shared* s = [] {
-    auto* out = new Shared();
-    auto scene = app::loadScene(TOON_SOURCE_DIR "/faces/models/pip.glb",
-                                TOON_SOURCE_DIR "/expressions/sets/pip");
-    REQUIRE_MESSAGE(scene, scene.error().text());
-    out->scene = std::move(scene.value());
+TalkSetup& shared() {
+  static TalkSetup* s = [] {
+    auto* out = new TalkSetup();
+    auto sets = fap::readExpressionSets(TOON_SOURCE_DIR "/expressions/sets/pip");
+    REQUIRE_MESSAGE(sets, sets.error().text());
+    out->sets = sets.value();
     dialog::Options o;
     o.seed = 1;
-    out->bot = dialog::Bot(o);
-    out->bot.load(TOON_SOURCE_DIR "/engine/dialog/bots/toon");
+    std::vector<std::string> notices;
+    auto bot = talk::loadBot(TOON_SOURCE_DIR "/engine/dialog/bots/toon", o, notices);
+    REQUIRE_MESSAGE(bot, bot.error().text());
+    out->bot = bot.value();
     return out;
   }();
   return *s;
+}
+
+Session openConversation(const TalkSetup& setup) {
+  auto s = openSession(setup);
+  REQUIRE_MESSAGE(s, s.error().text());
+  return std::move(s.value());
 }
 
 Send collector(Streamed& s) {
@@ -56,17 +63,9 @@ Send collector(Streamed& s) {
 
 }  // namespace
 
-TEST_CASE("web turn: a reply is spoken sentence by sentence") {
-  CHECK(spokenSentences("Hello! I am Toony. Are you? yes") ==
-        std::vector<std::string>{"Hello!", "I am Toony.", "Are you?", "yes"});
-  CHECK(spokenSentences("MPEG-4 has 2.5 things... really") ==
-        std::vector<std::string>{"MPEG-4 has 2.5 things...", "really"});
-  CHECK(spokenSentences("   ") == std::vector<std::string>{"Hmm."});
-}
-
 TEST_CASE("web turn: streamed, the reply, its audio and frames arrive whole, in order") {
-  Shared& s = shared();
-  Conversation c = openConversation(s);
+  TalkSetup& s = shared();
+  Session c = openConversation(s);
   Streamed got;
   const TurnFigures f = streamTurn(s, c, "hello", collector(got));
   REQUIRE(f.delivered);
@@ -83,8 +82,8 @@ TEST_CASE("web turn: streamed, the reply, its audio and frames arrive whole, in 
 TEST_CASE("web turn: the frames streamed while espeak-ng speaks are the whole turn's frames") {
   // Each frame was sent once the phonemes around it were known; the animator ends the turn with
   // the whole utterance's track (as chat makes it): sampled again, it gives the same frames.
-  Shared& s = shared();
-  Conversation c = openConversation(s);
+  TalkSetup& s = shared();
+  Session c = openConversation(s);
   for (const char* line : {"what is a viseme?", "tell me a joke", "my name is Ada"}) {
     Streamed got;
     const TurnFigures f = streamTurn(s, c, line, collector(got));
@@ -114,8 +113,8 @@ TEST_CASE("web turn: the frames streamed while espeak-ng speaks are the whole tu
 }
 
 TEST_CASE("web turn: each conversation keeps its own predicates") {
-  Shared& s = shared();
-  Conversation a = openConversation(s), b = openConversation(s);
+  TalkSetup& s = shared();
+  Session a = openConversation(s), b = openConversation(s);
   Streamed x, y;
   streamTurn(s, a, "my name is Ada", collector(x));
   streamTurn(s, b, "my name is Bob", collector(y));
@@ -128,8 +127,8 @@ TEST_CASE("web turn: each conversation keeps its own predicates") {
 }
 
 TEST_CASE("web turn: a connection that goes away stops the turn") {
-  Shared& s = shared();
-  Conversation c = openConversation(s);
+  TalkSetup& s = shared();
+  Session c = openConversation(s);
   int sent = 0;
   const TurnFigures f = streamTurn(s, c, "what is a viseme?",
                                    [&sent](int, std::span<const uint8_t>) { return ++sent < 3; });
@@ -138,13 +137,13 @@ TEST_CASE("web turn: a connection that goes away stops the turn") {
 }
 
 TEST_CASE("web turn: a reply's speech stops at the limit") {
-  Shared& s = shared();
-  const double before = s.speech_seconds;
-  s.speech_seconds = 0.5;
-  Conversation c = openConversation(s);
+  TalkSetup& s = shared();
+  const double before = s.turn.speech_seconds;
+  s.turn.speech_seconds = 0.5;
+  Session c = openConversation(s);
   Streamed got;
   const TurnFigures f = streamTurn(s, c, "what is a viseme?", collector(got));
-  s.speech_seconds = before;
+  s.turn.speech_seconds = before;
   CHECK(f.delivered);
   CHECK(f.seconds <= 0.5);
   CHECK(got.pcm.size() <= 11025);

@@ -49,7 +49,7 @@ int benchChat(Args& args) {
   o.bot = bundledBotPath();
   o.seed = 1;
   std::vector<std::string> notices;
-  auto c = app::Conversation::open(o, notices);
+  auto c = app::Chat::open(o, notices);
   if (!c) {
     std::fprintf(stderr, "%s\n", c.error().text().c_str());
     return 1;

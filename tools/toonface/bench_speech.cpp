@@ -9,9 +9,10 @@
 
 #include "bench.h"
 #include "scene_arg.h"
-#include "toon/app/talk.h"
 #include "toon/face/deform.h"
 #include "toon/lipsync/phoneme_visemes.h"
+#include "toon/talk/spoken.h"
+#include "toon/talk/staging.h"
 
 namespace toon::cli {
 namespace {
@@ -54,10 +55,11 @@ int benchSpeech(Args& args) {
   if (!args.finish()) return 2;
   std::optional<app::Scene> scene = loadSceneOrSay(scene_args);
   if (!scene) return 1;
-  speech::VoiceOptions voice;
-  voice.voice = voice_name;
+  speech::VoiceOptions options;
+  options.voice = voice_name;
+  talk::EspeakVoice voice(options);
   // Warm up: espeak loads its voice and dictionary on first use.
-  if (auto w = app::speak("warm up", voice); !w) {
+  if (auto w = talk::speak(voice, "warm up"); !w) {
     std::fprintf(stderr, "%s\n", w.error().text().c_str());
     return 1;
   }
@@ -71,7 +73,7 @@ int benchSpeech(Args& args) {
   double best = 1e300, audio_s = 0;
   for (int run = 0; run < 3; ++run) {
     const auto a = Clock::now();
-    auto s = app::speak(text, voice);
+    auto s = talk::speak(voice, text);
     best = std::min(best, std::chrono::duration<double>(Clock::now() - a).count());
     audio_s = s.value().utterance.seconds();
   }
@@ -91,11 +93,11 @@ int benchSpeech(Args& args) {
     for (int run = 0; run < 5; ++run) {
       const auto a = Clock::now();
       Clock::time_point audio_at{};
-      auto s = app::speak(sentence, voice, {}, [&](std::span<const int16_t> pcm, auto) {
+      auto s = talk::speak(voice, sentence, {}, [&](std::span<const int16_t> pcm, auto) {
         if (audio_at == Clock::time_point{} && !pcm.empty()) audio_at = Clock::now();
         return true;
       });
-      anim::Animator animator = app::animatorFor(*scene);
+      anim::Animator animator = talk::animatorFor(scene->sets);
       animator.speech = s.value().track;
       face::deform(scene->rig, anim::frameAt(animator, 0.0), pose);
       const auto b = Clock::now();
@@ -114,9 +116,9 @@ int benchSpeech(Args& args) {
   // 3. Sync: each shaped phoneme's viseme onset (its weight reaching half) minus its event.
   // Negative: the mouth leads the sound. Stops close before their event by design; they are
   // measured against the closure start (event − closure) as well.
-  auto spoken = app::speak(text.substr(0, 4 * std::string(kPassage).size()), voice);
+  auto spoken = talk::speak(voice, text.substr(0, 4 * std::string(kPassage).size()));
   const speech::Utterance& u = spoken.value().utterance;
-  const std::vector<lipsync::TimedPhoneme> ph = app::timedPhonemes(u);
+  const std::vector<lipsync::TimedPhoneme> ph = talk::timedPhonemes(u);
   std::vector<double> offsets, stop_offsets;
   fap::Viseme previous = fap::Viseme::sil;
   for (const lipsync::TimedPhoneme& p : ph) {

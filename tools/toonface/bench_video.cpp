@@ -13,11 +13,12 @@
 #include "bench.h"
 #include "scene_arg.h"
 #include "toon/app/take.h"
-#include "toon/app/talk.h"
 #include "toon/base/elapsed.h"
 #include "toon/face/deform.h"
 #include "toon/render/offscreen.h"
 #include "toon/render/video.h"
+#include "toon/talk/spoken.h"
+#include "toon/talk/staging.h"
 
 namespace toon::cli {
 namespace {
@@ -77,7 +78,7 @@ int benchVideo(Args& args) {
 
   // The export as `say` makes it: the GL driver loads while the speech is made, then the face,
   // then the frames into ffmpeg. The first run also loads the driver and espeak-ng's voice.
-  speech::VoiceOptions voice;
+  talk::EspeakVoice voice(speech::VoiceOptions{});
   render::RenderOptions options;
   double speech_seconds = 0;
   int64_t frames = 0;
@@ -87,7 +88,7 @@ int benchVideo(Args& args) {
     const double cpu0 = cpuSeconds();
     const auto start = Clock::now();
     render::OffscreenContext::warmUp();
-    auto spoken = app::speak(kSentence, voice);
+    auto spoken = talk::speak(voice, kSentence);
     if (!spoken) return fail(spoken.error().text());
     const double t_speak = base::secondsSince(start);
     const auto loading = Clock::now();
@@ -95,8 +96,8 @@ int benchVideo(Args& args) {
     if (!scene) return 1;
     const double t_load = base::secondsSince(loading);
     const speech::Utterance& u = spoken.value().utterance;
-    const audio::Pcm sound = app::pcm(u);
-    anim::Animator animator = app::animatorFor(*scene, 1.0f);
+    const audio::Pcm sound = app::pcmOf(u);
+    anim::Animator animator = talk::animatorFor(scene->sets, 1.0f);
     animator.speech = spoken.value().track;
     app::Take take;
     take.duration = u.seconds();
@@ -123,13 +124,13 @@ int benchVideo(Args& args) {
 
   // Its parts alone: the same frames drawn and finished (filtered, turned upright) with nothing
   // encoding them, kept; then ffmpeg encoding the kept frames with the sound.
-  auto spoken = app::speak(kSentence, voice);
+  auto spoken = talk::speak(voice, kSentence);
   if (!spoken) return fail(spoken.error().text());
   std::optional<app::Scene> scene = loadSceneOrSay(scene_args);
   if (!scene) return 1;
-  anim::Animator animator = app::animatorFor(*scene, 1.0f);
+  anim::Animator animator = talk::animatorFor(scene->sets, 1.0f);
   animator.speech = spoken.value().track;
-  const audio::Pcm sound = app::pcm(spoken.value().utterance);
+  const audio::Pcm sound = app::pcmOf(spoken.value().utterance);
   std::vector<std::vector<uint8_t>> kept(static_cast<size_t>(frames));
   std::vector<double> draw_s, encode_s;
   for (int run = 0; run < runs; ++run) {

@@ -6,10 +6,11 @@
 
 #include "command.h"
 #include "data_dir.h"
-#include "toon/app/chat.h"
 #include "toon/base/json_string.h"
+#include "toon/base/line_input.h"
 #include "toon/dialog/bot.h"
 #include "toon/dialog/llm_responder.h"
+#include "toon/talk/input.h"
 
 namespace toon::cli {
 namespace {
@@ -125,14 +126,15 @@ int run(Args& args) {
       std::fprintf(stderr, "[mood: %s %.2f]\n", mood->emotion.c_str(),
                    static_cast<double>(mood->intensity));
   };
+  // (one endless line is cut here; the bot cuts its input again at its own limit)
   std::string line;
-  while (std::getline(std::cin, line)) {
+  while (base::readLineBounded(std::cin, line, 64 * 1024) != base::LineRead::end) {
     if (!url) {
       const dialog::Reply reply = responder->reply(line);
       for (const std::string& n : reply.notices)
         std::fprintf(stderr, "notice: %s\n", n.c_str());
       printMood(reply.mood);
-      std::printf("%s\n", app::printable(reply.text).c_str());
+      std::printf("%s\n", talk::printable(reply.text).c_str());
       std::fflush(stdout);
       continue;
     }
@@ -144,7 +146,7 @@ int run(Args& args) {
             printMood(m);
             std::fflush(stderr);
           }
-          std::printf("%s%s", first ? "" : " ", app::printable(sentence).c_str());
+          std::printf("%s%s", first ? "" : " ", talk::printable(sentence).c_str());
           std::fflush(stdout);
           first = false;
         });

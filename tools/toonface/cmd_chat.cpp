@@ -6,6 +6,7 @@
 #include "command.h"
 #include "data_dir.h"
 #include "scene_arg.h"
+#include "toon/anim/layers.h"
 #include "toon/app/chat.h"
 #include "toon/app/player.h"
 #include "toon/app/take.h"
@@ -43,22 +44,22 @@ int run(Args& args) {
   o.sets = scene_args.sets;
   o.bot = args.option("--bot").value_or(bundledBotPath());
   o.learnf = args.option("--learnf").value_or("");
-  o.responder = args.option("--responder").value_or("");
-  o.model = args.option("--model").value_or("");
+  o.responder.url = args.option("--responder").value_or("");
+  o.responder.model = args.option("--model").value_or("");
   o.voice.voice = args.option("--voice").value_or("en-us");
   o.log = args.option("--log").value_or("");
   o.out_dir = args.option("--out").value_or("toonface-out");
   o.take_kind = args.option("--take").value_or("");
   const std::optional<int64_t> seed = args.integer("--seed", 0, UINT32_MAX, 0);
   const std::optional<double> intensity =
-      args.number("--intensity", 0, anim::kMaxExaggeration, app::kDefaultMoodIntensity);
+      args.number("--intensity", 0, anim::kMaxExaggeration, talk::kDefaultMoodIntensity);
   const std::optional<double> articulation =
       args.number("--articulation", 0, anim::kMaxExaggeration, 1.0);
   const std::optional<double> fps = fpsOption(args);
   const bool headless_flag = args.flag("--headless");
   o.null_audio = args.flag("--null-audio");
   if (!args.finish()) return 2;
-  if (!o.model.empty() && o.responder.empty())
+  if (!o.responder.model.empty() && o.responder.url.empty())
     return usageError(args, "--model goes with --responder");
   if (!o.take_kind.empty()) {
     if (auto f = app::takeFormat("turn." + o.take_kind);
@@ -83,24 +84,25 @@ int run(Args& args) {
                      " and a .fap into " + o.out_dir + "/ (quit or Ctrl-D ends)");
   }
   std::vector<std::string> notices;
-  auto conversation = app::Conversation::open(o, notices);
+  auto chat = app::Chat::open(o, notices);
   for (const std::string& n : notices)
     notice(args, n);
-  if (!conversation) {
-    std::fprintf(stderr, "%s\n", conversation.error().text().c_str());
-    if (conversation.error().file == o.face) {
+  if (!chat) {
+    std::fprintf(stderr, "%s\n", chat.error().text().c_str());
+    if (chat.error().file == o.face) {
       std::fprintf(stderr,
                    "(the bundled faces, by name or path: toonface face list; they live in %s)\n",
                    (dataDir() + "/faces/models").c_str());
     }
     return 1;
   }
+  const app::Notify say = [&args](const std::string& n) { notice(args, n); };
   if (!headless) {
-    fap::Status s = app::chatInWindow(*conversation.value());
+    fap::Status s = app::chatInWindow(*chat.value(), say);
     if (s) return 0;
     std::fprintf(stderr, "toonface chat: %s; going on headless\n", s.error().text().c_str());
   }
-  if (fap::Status s = app::chatHeadless(*conversation.value(), std::cin, stdout); !s) {
+  if (fap::Status s = app::chatHeadless(*chat.value(), std::cin, stdout, say); !s) {
     std::fprintf(stderr, "toonface chat: %s\n", s.error().text().c_str());
     return 1;
   }

@@ -8,10 +8,12 @@
 #include "load_stream.h"
 #include "scene_arg.h"
 #include "toon/anim/animator.h"
+#include "toon/anim/layers.h"
 #include "toon/app/player.h"
 #include "toon/app/take.h"
-#include "toon/app/talk.h"
 #include "toon/fap/expression_lines.h"
+#include "toon/talk/limits.h"
+#include "toon/talk/staging.h"
 
 namespace toon::cli {
 namespace {
@@ -42,7 +44,7 @@ int run(Args& args) {
   const std::optional<double> fps_option = fpsOption(args);
   const std::optional<std::string> mood = args.option("--mood");
   const std::optional<double> intensity =
-      args.number("--intensity", 0, anim::kMaxExaggeration, app::kDefaultMoodIntensity);
+      args.number("--intensity", 0, anim::kMaxExaggeration, talk::kDefaultMoodIntensity);
   const std::optional<double> hold = args.number("--hold", 0.001, 3600, 2.0);
   const bool idle = args.flag("--idle");
   const std::optional<std::string> file = args.shift();
@@ -90,7 +92,7 @@ int run(Args& args) {
     if (!e || *e == fap::Expression::neutral) {
       return usageError(args, "--mood must be one of joy sadness anger fear disgust surprise");
     }
-    app::setMood(animator, *scene, e, static_cast<float>(*intensity), 0.0, duration);
+    talk::setMood(animator, scene->sets, e, static_cast<float>(*intensity), 0.0, duration);
   }
   const app::Sampler sampler = [&animator](double t) { return anim::frameAt(animator, t); };
 

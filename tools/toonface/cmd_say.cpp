@@ -6,11 +6,15 @@
 
 #include "command.h"
 #include "scene_arg.h"
+#include "toon/anim/layers.h"
 #include "toon/app/player.h"
+#include "toon/app/say_window.h"
 #include "toon/app/take.h"
-#include "toon/app/talk.h"
 #include "toon/fap/fap_file.h"
 #include "toon/render/offscreen.h"
+#include "toon/talk/responders.h"
+#include "toon/talk/staging.h"
+#include "toon/talk/turn.h"
 
 namespace toon::cli {
 namespace {
@@ -54,7 +58,7 @@ int say(Args& args) {
   const std::optional<int64_t> volume = args.integer("--volume", 0, 200, voice.volume);
   const std::optional<std::string> mood_name = args.option("--mood");
   const std::optional<double> intensity =
-      args.number("--intensity", 0, anim::kMaxExaggeration, app::kDefaultMoodIntensity);
+      args.number("--intensity", 0, anim::kMaxExaggeration, talk::kDefaultMoodIntensity);
   const std::optional<double> articulation =
       args.number("--articulation", 0, anim::kMaxExaggeration, 1.0);
   std::optional<std::string> out = outOption(args);
@@ -88,14 +92,26 @@ int say(Args& args) {
              : !app::windowAvailable()) {
     render::OffscreenContext::warmUp();
   }
-  auto spoken = app::speak(*text, voice);
-  if (!spoken) {
-    std::fprintf(stderr, "%s: %s\n", args.program().c_str(), spoken.error().text().c_str());
+  // A turn whose reply is the text: the one pipeline chat and serve speak through.
+  std::optional<dialog::Mood> said_mood;
+  if (mood) said_mood = dialog::Mood{std::string(fap::expressionInfo(*mood).name), 1.0f};
+  talk::Conversation conversation(std::make_unique<talk::FixedReply>(*text, said_mood), false);
+  talk::EspeakVoice espeak(voice);
+  talk::TurnOptions turn_options;
+  turn_options.reply_bytes = talk::kSayTextBytes;
+  turn_options.speech_seconds = talk::kSaySpeechSeconds;
+  turn_options.intensity = static_cast<float>(*intensity);
+  talk::TurnListener nobody;
+  auto turn = talk::runTurn(conversation, *text, espeak, turn_options, nobody);
+  if (!turn) {
+    std::fprintf(stderr, "%s: %s\n", args.program().c_str(), turn.error().text().c_str());
     return 1;
   }
-  const speech::Utterance& u = spoken.value().utterance;
-  if (!u.notice.empty()) notice(args, u.notice);
-  const audio::Pcm sound = app::pcm(u);
+  const talk::Turn& t = turn.value();
+  for (const std::string& n : t.notices)
+    notice(args, n);
+  const speech::Utterance& u = t.spoken.utterance;
+  const audio::Pcm sound = app::pcmOf(u);
   app::Take take;
   take.duration = u.seconds();
   take.fps = *fps;
@@ -108,12 +124,12 @@ int say(Args& args) {
   if (format != app::TakeFormat::wav) {
     scene = loadSceneOrSay(scene_args);
     if (!scene) return 1;
-    animator = app::animatorFor(*scene, static_cast<float>(*articulation));
-    animator.speech = spoken.value().track;
-    app::setMood(animator, *scene, mood, static_cast<float>(*intensity), 0.0, u.seconds());
+    animator = talk::animatorFor(scene->sets, static_cast<float>(*articulation));
+    animator.speech = t.spoken.track;
+    talk::setMood(animator, scene->sets, t.mood, t.mood_intensity, 0.0, u.seconds());
     take.scene = &*scene;
   }
-  take.sample = [&animator](double t) { return anim::frameAt(animator, t); };
+  take.sample = [&animator](double at) { return anim::frameAt(animator, at); };
   if (!out) {
     out = app::headlessTakePath("say");
     if (out) notice(args, "no display; writing " + *out + " instead");
@@ -132,8 +148,8 @@ int say(Args& args) {
   }
   // Live: the audio device's position is the clock.
   if (fap::Status s =
-          app::sayInWindow(*scene, animator, spoken.value(), mood, static_cast<float>(*intensity),
-                           null_audio, [&args](const std::string& n) { notice(args, n); });
+          app::sayInWindow(*scene, animator, t.spoken, t.mood, t.mood_intensity, null_audio,
+                           [&args](const std::string& n) { notice(args, n); });
       !s) {
     std::fprintf(stderr, "%s: %s\n", args.program().c_str(), s.error().text().c_str());
     return 1;

@@ -17,7 +17,7 @@ constexpr std::string_view kHelp =
     "usage:\n"
     "  toonface serve [--host 127.0.0.1] [--port 8080] [--face F] [--sets DIR] [--bot DIR]\n"
     "                 [--voice V] [--seed N] [--max-sessions N] [--idle SECONDS]\n"
-    "                 [--rate LINES_PER_SECOND]\n"
+    "                 [--rate LINES_PER_SECOND] [--responder URL [--model NAME]]\n"
     "      chat with the face in a web page: serves the page, the face and its WebAssembly\n"
     "      deformation, and streams every turn (the reply's text and mood, its audio and its\n"
     "      FAP frames) over a WebSocket; each browser tab is its own conversation with the bot.\n"
@@ -25,8 +25,10 @@ constexpr std::string_view kHelp =
     "      Prints the URL to open; Ctrl-C ends. Listens on 127.0.0.1 (this machine only) unless\n"
     "      --host says otherwise (0.0.0.0: every interface); --port 0 takes a free port.\n"
     "      --max-sessions (32), --idle (300 s without a line closes a session) and --rate (2\n"
-    "      lines a second, bursts of 4) bound what users can make it do. The WebAssembly\n"
-    "      module is built by `" TOON_WASM_BUILD "` (tools/test does it).\n";
+    "      lines a second, bursts of 4) bound what users can make it do. --responder: an\n"
+    "      OpenAI-compatible chat-completions endpoint (http://host:port) that answers every\n"
+    "      session, streamed, with the bot as its fallback (as chat's); --model its \"model\".\n"
+    "      The WebAssembly module is built by `" TOON_WASM_BUILD "` (tools/test does it).\n";
 
 std::atomic<bool> g_stop{false};
 
@@ -46,11 +48,15 @@ int run(Args& args) {
   o.sets = args.option("--sets").value_or(bundledSetsPath(o.face));
   o.bot = args.option("--bot").value_or(bundledBotPath());
   o.voice.voice = args.option("--voice").value_or("en-us");
+  o.responder.url = args.option("--responder").value_or("");
+  o.responder.model = args.option("--model").value_or("");
   const std::optional<int64_t> seed = args.integer("--seed", 0, UINT32_MAX, 0);
   const std::optional<int64_t> sessions = args.integer("--max-sessions", 1, 1000, 32);
   const std::optional<double> idle = args.number("--idle", 1, 86400, 300);
   const std::optional<double> rate = args.number("--rate", 0.1, 100, 2);
   if (!args.finish()) return 2;
+  if (!o.responder.model.empty() && o.responder.url.empty())
+    return usageError(args, "--model goes with --responder");
   if (o.host.empty() || o.host.find_first_not_of("0123456789.") != std::string::npos)
     return usageError(args, "--host takes an IPv4 address (127.0.0.1, 0.0.0.0, …)");
   o.port = static_cast<int>(*port);

@@ -6,34 +6,41 @@
 #include "toon/anim/clock.h"
 #include "toon/app/chat.h"
 #include "toon/app/chat_overlay.h"
+#include "toon/app/say_window.h"
 #include "toon/audio/output.h"
 #include "toon/face/deform.h"
 #include "toon/render/ui_backend.h"
 #include "toon/render/window.h"
 #include "toon/speech/synthesizer.h"
+#include "toon/talk/input.h"
+#include "toon/talk/staging.h"
 
 namespace toon::app {
 namespace {
 
 // A turn answered on a worker thread, so the face keeps moving (and speaks a streamed reply's
 // first sentence) while the rest of the reply is still coming.
-struct Answering {
+struct Answering final : talk::TurnListener {
   struct Piece {
-    Spoken spoken;
+    talk::Spoken spoken;
     std::optional<fap::Expression> mood;
     float intensity = 0;
   };
   std::mutex mutex;
-  std::vector<Piece> pieces;                // spoken, not yet played
-  std::optional<fap::Result<Turn>> result;  // the whole turn, once answered
+  std::vector<Piece> pieces;                      // spoken, not yet played
+  std::optional<fap::Result<talk::Turn>> result;  // the whole turn, once answered
   std::thread worker;
 
-  void start(Conversation& c, std::string line) {
+  // Each sentence's speech as soon as it is made, while a streamed reply is still coming.
+  bool spoken(const talk::Spoken& piece, double, const talk::Turn& turn) override {
+    const std::lock_guard<std::mutex> lock(mutex);
+    pieces.push_back({piece, turn.mood, turn.mood_intensity});
+    return true;
+  }
+
+  void start(Chat& c, std::string line) {
     worker = std::thread([this, &c, line = std::move(line)] {
-      auto turn = c.respond(line, [this](const Spoken& piece, const Turn& t) {
-        const std::lock_guard<std::mutex> lock(mutex);
-        pieces.push_back({piece, t.mood, t.mood_intensity});
-      });
+      auto turn = c.respond(line, *this);
       const std::lock_guard<std::mutex> lock(mutex);
       result = std::move(turn);
     });
@@ -45,7 +52,7 @@ struct Answering {
 
 }  // namespace
 
-fap::Status chatInWindow(Conversation& c) {
+fap::Status chatInWindow(Chat& c, const Notify& say) {
   auto window = render::Window::create("toonface chat", 900, 700);
   if (!window) return window.error();
   render::Window& win = *window.value();
@@ -63,10 +70,10 @@ fap::Status chatInWindow(Conversation& c) {
   std::string notice;
   std::unique_ptr<audio::Output> output =
       audio::Output::open(speech::kSampleRate, notice, c.options().null_audio);
-  std::fprintf(stderr, "toonface chat: %s\n", notice.c_str());
+  say(notice);
   const anim::AudioClock clock = audioClock(*output);
 
-  anim::Animator animator = animatorFor(c.scene(), c.options().articulation);
+  anim::Animator animator = talk::animatorFor(c.scene().sets, c.options().articulation);
   face::Pose pose = face::restPose(c.scene().rig);
   OverlayState state;
   state.bot_name = c.botName();
@@ -79,7 +86,7 @@ fap::Status chatInWindow(Conversation& c) {
     win.poll();
     // The sound device vanished (its server killed): said once; the chat goes on in the null sink.
     if (const std::string n = output->takeNotice(); !n.empty()) {
-      std::fprintf(stderr, "toonface chat: %s\n", n.c_str());
+      say(n);
       state.status = "toonface: " + n.substr(std::string("audio: ").size());
     }
     const double t = clock.now();
@@ -94,7 +101,7 @@ fap::Status chatInWindow(Conversation& c) {
     });
     if (answering) {
       std::vector<Answering::Piece> pieces;
-      std::optional<fap::Result<Turn>> result;
+      std::optional<fap::Result<talk::Turn>> result;
       {
         const std::lock_guard<std::mutex> lock(answering->mutex);
         pieces.swap(answering->pieces);
@@ -111,18 +118,18 @@ fap::Status chatInWindow(Conversation& c) {
           speech_start = at;
           animator.speech.keys.clear();
         }
-        appendShifted(animator.speech, p.spoken.track, at);
+        talk::appendShifted(animator.speech, p.spoken.track, at);
         speech_end = at + p.spoken.utterance.seconds();
-        setTurnMood(animator, c.scene(), p.mood, p.intensity, speech_start, speech_end);
+        talk::setTurnMood(animator, c.scene().sets, p.mood, p.intensity, speech_start, speech_end);
       }
       if (result) {
         answering.reset();  // joins the finished worker
         if (!*result) {
           state.status = result->error().text();
         } else {
-          const Turn& turn = result->value();
+          const talk::Turn& turn = result->value();
           for (const std::string& note : turn.notices)
-            std::fprintf(stderr, "toonface chat: %s\n", note.c_str());
+            say(note);
           state.subtitle = turn.reply;
           subtitle_until = speech_end + 1.5;
           state.history.emplace_back(turn.input, turn.reply);
@@ -131,13 +138,13 @@ fap::Status chatInWindow(Conversation& c) {
                         "turn %d: reply %.1f ms, voice %.1f ms, mouth ready %.1f ms", turn.number,
                         turn.bot_ms, turn.first_audio_ms, turn.ready_ms);
           state.status = status;
-          c.log(turn);
+          c.log(turn, say);
         }
       }
     }
     if (!pending) continue;
     std::string n;
-    const std::string line = sanitizeInput(*pending, n);
+    const std::string line = talk::sanitizeInput(*pending, n);
     pending.reset();
     if (line.empty()) continue;
     if (line == "quit" || line == "exit") break;

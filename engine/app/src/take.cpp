@@ -122,4 +122,8 @@ std::optional<std::string> headlessTakePath(const std::string& stem) {
   return "toonface-out/" + stem + (render::ffmpegAvailable() ? ".mp4" : "/");
 }
 
+audio::Pcm pcmOf(const speech::Utterance& u) {
+  return audio::Pcm{u.sample_rate, 1, u.pcm};
+}
+
 }  // namespace toon::app

@@ -17,9 +17,10 @@
 #include <tuple>
 
 #include "page_files.h"
-#include "toon/app/scene.h"
 #include "toon/base/bounded_file.h"
 #include "toon/base/json_string.h"
+#include "toon/face/gltf_io.h"
+#include "toon/face/rig.h"
 #include "toon/speech/synthesizer.h"
 #include "toon/web/protocol.h"
 #include "toon/web/turn.h"
@@ -39,7 +40,7 @@ struct File {
 
 // One WebSocket connection.
 struct Connection {
-  Conversation conversation;
+  std::optional<Session> session;
   bool full = false;  // turned away: the server had max_sessions already
   double tokens = 0;  // the rate limit's bucket
   Clock::time_point refilled;
@@ -53,7 +54,7 @@ struct Connection {
 
 struct Server::Impl {
   ServeOptions options;
-  Shared shared;
+  TalkSetup setup;
   std::map<std::string, File> files;  // URL path → what it serves; nothing else is served
   std::string csp;
   mg_context* ctx = nullptr;
@@ -180,7 +181,10 @@ int onWsConnect(const mg_connection* conn, void* data) {
       ++impl.stats.sessions;
     }
   }
-  if (!c->full) c->conversation = openConversation(impl.shared);
+  if (!c->full) {
+    // (the responder's URL was checked when the server started: this does not fail)
+    if (auto s = openSession(impl.setup)) c->session.emplace(std::move(s.value()));
+  }
   mg_set_user_connection_data(conn, c);
   c->conn = const_cast<mg_connection*>(conn);  // civetweb's connect handler sees it const
   return 0;
@@ -197,10 +201,10 @@ std::string helloMessage(const Server::Impl& impl) {
                 "\"reply_bytes\":%zu,\"speech_seconds\":%.0f}",
                 l.line_bytes, l.lines_per_second, l.burst, l.idle_seconds, l.reply_bytes,
                 l.speech_seconds);
-  const std::optional<std::string> name = impl.shared.bot.property("name");
+  const std::optional<std::string> name = impl.setup.bot->bot.property("name");
   return "{\"type\":\"hello\",\"protocol\":" + std::to_string(kProtocolVersion) +
          ",\"bot\":" + base::jsonString(name.value_or("bot")) +
-         ",\"face\":\"/face.glb\",\"fps\":" + std::to_string(static_cast<int>(impl.shared.fps)) +
+         ",\"face\":\"/face.glb\",\"fps\":" + std::to_string(static_cast<int>(impl.setup.fps)) +
          ",\"sample_rate\":" + std::to_string(speech::kSampleRate) + ",\"quant\":" + quant +
          ",\"limits\":" + limits + "}";
 }
@@ -209,7 +213,7 @@ void onWsReady(mg_connection* conn, void* data) {
   auto& impl = *static_cast<Server::Impl*>(data);
   auto* c = static_cast<Connection*>(mg_get_user_connection_data(conn));
   if (c == nullptr) return;
-  if (c->full) {
+  if (c->full || !c->session) {
     sendWs(conn, 1,
            bytesOf(errorMessage("the server is full (" +
                                 std::to_string(impl.options.limits.max_sessions) +
@@ -239,7 +243,7 @@ int onWsData(mg_connection* conn, int bits, char* payload, size_t size, void* da
   auto& impl = *static_cast<Server::Impl*>(data);
   auto* c = static_cast<Connection*>(mg_get_user_connection_data(conn));
   const int opcode = bits & 0x0f;
-  if (c == nullptr || c->full || opcode == MG_WEBSOCKET_OPCODE_CONNECTION_CLOSE) return 0;
+  if (c == nullptr || !c->session || opcode == MG_WEBSOCKET_OPCODE_CONNECTION_CLOSE) return 0;
   const Limits& limits = impl.options.limits;
   if (opcode == MG_WEBSOCKET_OPCODE_PONG) return 1;
   if (opcode == MG_WEBSOCKET_OPCODE_PING) return 1;
@@ -283,7 +287,7 @@ int onWsData(mg_connection* conn, int bits, char* payload, size_t size, void* da
   TurnFigures f;
   try {
     std::thread turn([&] {
-      f = streamTurn(impl.shared, c->conversation, *line,
+      f = streamTurn(impl.setup, *c->session, *line,
                      [conn](int op, std::span<const uint8_t> b) { return sendWs(conn, op, b); });
     });
     turn.join();
@@ -343,23 +347,27 @@ base::Result<std::unique_ptr<Server>> Server::start(const ServeOptions& options,
     return base::Error{wasm, 0, 0,
                        "the WebAssembly module is not built: run `" + options.wasm_build + "`"};
   }
-  auto scene = app::loadScene(options.face, options.sets);
-  if (!scene) return scene.error();
-  impl->shared.scene = std::move(scene.value());
+  // The face is served as it is and deformed in the page: it must load and rig here first.
+  auto face = face::loadFace(options.face);
+  if (!face) return face.error();
+  if (auto rig = face::buildRig(face.value()); !rig) return rig.error();
+  auto sets = fap::readExpressionSets(options.sets);
+  if (!sets) return sets.error();
+  TalkSetup& setup = impl->setup;
+  setup.sets = sets.value();
   dialog::Options bot_options;
   bot_options.seed = options.seed;  // no learnf folder: <learnf> is refused; <system> always is
-  impl->shared.bot = dialog::Bot(bot_options);
-  const dialog::LoadReport report = impl->shared.bot.load(options.bot);
-  for (const dialog::LoadProblem& p : report.problems)
-    notices.push_back(p.text());
-  if (impl->shared.bot.categoryCount() == 0)
-    return base::Error{options.bot, 0, 0, "no AIML categories loaded: nothing to chat with"};
-  impl->shared.voice = options.voice;
-  impl->shared.fps = options.fps;
-  impl->shared.intensity = options.intensity;
-  impl->shared.articulation = options.articulation;
-  impl->shared.reply_bytes = options.limits.reply_bytes;
-  impl->shared.speech_seconds = options.limits.speech_seconds;
+  auto bot = talk::loadBot(options.bot, bot_options, notices);
+  if (!bot) return bot.error();
+  setup.bot = std::move(bot.value());
+  setup.responder = options.responder;
+  if (auto r = talk::makeResponder(setup.responder, setup.bot); !r) return r.error();
+  setup.voice = talk::EspeakVoice(options.voice);
+  setup.fps = options.fps;
+  setup.articulation = options.articulation;
+  setup.turn.intensity = options.intensity;
+  setup.turn.reply_bytes = options.limits.reply_bytes;
+  setup.turn.speech_seconds = options.limits.speech_seconds;
 
   if (options.page) {
     impl->files["/"] = File{"text/html; charset=utf-8", pageHtml()};

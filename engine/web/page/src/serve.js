@@ -87,7 +87,8 @@ function addHistory(cls, who, text, extra) {
     w.textContent = who + ':';
     p.append(w);
   }
-  p.append(document.createTextNode(text));
+  const said = document.createTextNode(text);
+  p.append(said);
   if (extra) {
     const e = document.createElement('span');
     e.className = 'mood';
@@ -96,6 +97,7 @@ function addHistory(cls, who, text, extra) {
   }
   $('history').append(p);
   $('history').scrollTop = $('history').scrollHeight;
+  return said;  // the text, which a streamed reply's later sentences extend
 }
 
 // ---- sound and the turn's timeline -----------------------------------------------------------
@@ -150,11 +152,19 @@ function onText(text) {
     turn = { number: m.turn, start: null, frames: [], end: null, state: { q: new Int32Array(kFaps) },
              text: m.text, moved: false };
     face.clearTrack();  // a new timeline: the turn's audio
-    addHistory('bot', api.bot, m.text, m.mood ? `(${m.mood})` : '');
+    turn.said = addHistory('bot', api.bot, m.text, m.mood ? `(${m.mood})` : '');
     $('subtitle').textContent = m.text;
     api.speaking = true;
     api.replies++;
     api.turns.push({ you: m.you, text: m.text, mood: m.mood });
+  } else if (m.type === 'sentence') {
+    // A streamed reply's next sentence (serve --responder): the subtitle and the history grow.
+    if (turn && turn.number === m.turn) {
+      turn.text += ' ' + m.text;
+      $('subtitle').textContent = turn.text;
+      if (turn.said) turn.said.textContent = turn.text;
+      api.turns[api.turns.length - 1].text = turn.text;
+    }
   } else if (m.type === 'end') {
     if (turn && turn.number === m.turn) turn.end = m;
     api.turns[api.turns.length - 1].end = m;

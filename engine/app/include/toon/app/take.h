@@ -13,6 +13,7 @@
 #include "toon/audio/wav.h"
 #include "toon/fap/result.h"
 #include "toon/render/renderer.h"
+#include "toon/speech/synthesizer.h"
 
 namespace toon::app {
 
@@ -61,6 +62,9 @@ fap::Result<TakeResult> writeTake(const Take& take, const std::string& path);
 // toonface-out/STEM.mp4, or the folder toonface-out/STEM/ of PNG frames where ffmpeg is missing
 // (toonface-out is made in the current folder). nullopt where there is a display.
 std::optional<std::string> headlessTakePath(const std::string& stem);
+
+// An utterance's audio as a take's sound.
+audio::Pcm pcmOf(const speech::Utterance& utterance);
 
 // One line saying what was written: "x.mp4: 52 frames at 25 fps (2.08 s), with sound".
 std::string takeSummary(const Take& take, const TakeResult& result);

@@ -1,6 +1,7 @@
 // A GLFW window with an OpenGL 3.3 core context: resizable; the left mouse button orbits the face,
-// the wheel zooms, Ctrl+R resets the view, Esc or the close button ends. The only code that
-// includes GLFW. SPDX-License-Identifier: GPL-3.0-or-later
+// the wheel zooms, Ctrl+R resets the view, Esc or the close button ends. GLFW is included by
+// render alone: here and by the ImGui backend (ui_backend.cpp) that draws into this window.
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
 #include <memory>

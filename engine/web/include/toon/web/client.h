@@ -26,7 +26,8 @@ class Client {
     std::string bytes;
   };
 
-  // Connects to ws://host:port/ws; fails with civetweb's reason.
+  // Connects to ws://host:port/ws (IPv4); fails saying which step failed: the address, the
+  // connection (with the system's reason) or the handshake (with the server's status line).
   static base::Result<std::unique_ptr<Client>> connect(const std::string& host, int port);
   ~Client();
   Client(const Client&) = delete;

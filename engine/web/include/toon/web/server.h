@@ -13,6 +13,8 @@
 
 #include "toon/base/result.h"
 #include "toon/speech/synthesizer.h"
+#include "toon/talk/limits.h"
+#include "toon/talk/responders.h"
 
 namespace toon::web {
 
@@ -22,9 +24,9 @@ struct Limits {
   size_t line_bytes = 500;        // a line longer than this is refused (not cut)
   double lines_per_second = 2.0;  // a session's sustained rate; a burst of `burst` is allowed
   int burst = 4;
-  int strikes = 10;               // refused messages before the session is closed
-  size_t reply_bytes = 1000;      // a longer reply is cut at a character boundary
-  double speech_seconds = 30.0;   // a reply's speech stops here
+  int strikes = 10;                              // refused messages before the session is closed
+  size_t reply_bytes = talk::kReplyBytes;        // a longer reply is cut at a character boundary
+  double speech_seconds = talk::kSpeechSeconds;  // a reply's speech stops here
   double idle_seconds = 300.0;    // a session with no message for this long is closed
   size_t message_bytes = 4096;    // a WebSocket message (or HTTP request) larger closes it
   double request_seconds = 10.0;  // an HTTP request not complete in this time is dropped
@@ -36,13 +38,14 @@ struct ServeOptions {
   std::string face;  // .glb served as the face and deformed for the FAP frames' rig
   std::string sets;  // viseme and emotion sets
   std::string bot;   // AIML bot folder, loaded once; each session has its own predicates
+  talk::ResponderOptions responder;  // a chat-completions endpoint before the bot, or none
   speech::VoiceOptions voice;
   std::string wasm_dir;    // the wasm build's output: toonface_face.js and toonface_face.wasm
   std::string wasm_build;  // the command that builds them, for the error when they are missing
   double fps = 25.0;
-  float intensity = 1.2f;     // × the bot's moods
-  float articulation = 1.0f;  // × the viseme sets
-  uint32_t seed = 0;          // the bot's <random> choices; 0: from the system
+  float intensity = talk::kDefaultMoodIntensity;  // × the bot's moods
+  float articulation = 1.0f;                      // × the viseme sets
+  uint32_t seed = 0;                              // the bot's <random> choices; 0: from the system
   Limits limits;
   bool page = true;  // serve the page and the wasm module (the load test only talks)
 };

@@ -1,48 +1,52 @@
-// One turn of a web session, streamed: the bot's reply as text, then the speech's audio chunks as
-// espeak-ng makes them and the FAP frames (25 a second, on the turn's audio timeline) as soon as
-// the phonemes under them are known, then the frames of the tail, then the end.
+// One turn of a web session, streamed: talk::runTurn with a listener that sends the reply's text
+// and mood, the audio chunks as the voice makes them and the FAP frames (25 a second, on the
+// turn's audio timeline) as soon as the phonemes under them are settled, then the frames of the
+// tail, then the end.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
 #include <chrono>
 #include <cstdint>
 #include <functional>
-#include <mutex>
+#include <memory>
 #include <span>
 #include <string>
-#include <string_view>
-#include <vector>
 
 #include "toon/anim/animator.h"
-#include "toon/app/scene.h"
-#include "toon/base/notices.h"
-#include "toon/dialog/bot.h"
-#include "toon/speech/synthesizer.h"
+#include "toon/base/result.h"
+#include "toon/fap/expression_sets.h"
+#include "toon/talk/responders.h"
+#include "toon/talk/turn.h"
+#include "toon/talk/voice.h"
 
 namespace toon::web {
 
-// What every session shares: the scene, the bot (one graph; each session its own predicates),
-// the voice and the bounds of a reply.
-struct Shared {
-  app::Scene scene;
-  dialog::Bot bot;
-  std::mutex bot_mutex;  // Bot::respond changes the bot (learning, its random choices)
-  speech::VoiceOptions voice;
+// What every session talks with: the face's sets, the one bot (each session its own predicates),
+// what answers beside it, the voice, and the options of a turn and of its frames.
+struct TalkSetup {
+  fap::ExpressionSets sets;
+  std::shared_ptr<talk::SharedBot> bot;
+  talk::ResponderOptions responder;
+  talk::EspeakVoice voice{speech::VoiceOptions{}};
+  talk::TurnOptions turn = [] {
+    talk::TurnOptions o;
+    o.by_sentence = true;  // espeak-ng is held a sentence at a time: other sessions come between
+    return o;
+  }();
   double fps = 25.0;
-  float intensity = 1.2f;
   float articulation = 1.0f;
-  size_t reply_bytes = 1000;
-  double speech_seconds = 30.0;
 };
 
-// One connection's conversation.
-struct Conversation {
-  dialog::Session bot;
+// One connection's session: its conversation and the animator its frames are sampled from.
+struct Session {
+  talk::Conversation conversation;
   anim::Animator animator;                       // idle on; speech and mood set per turn
   std::chrono::steady_clock::time_point opened;  // the animator's clock counts from here
-  base::NoticesOnce said;
-  uint16_t turns = 0;
 };
+
+// Opens a session: its own responder (the shared bot, behind the endpoint where there is one)
+// and the animator with the sets, idle on. Fails on a responder URL that cannot be used.
+base::Result<Session> openSession(const TalkSetup& setup);
 
 // Sends one WebSocket message (opcode 1 text, 2 binary); false where the connection is gone.
 using Send = std::function<bool(int opcode, std::span<const uint8_t> bytes)>;
@@ -62,16 +66,9 @@ struct TurnFigures {
 // After the speech, frames go on this long: the mood is held a second, then fades.
 constexpr double kTailSeconds = 1.5;
 
-// Answers `line` (accepted: valid UTF-8, trimmed, within the line limit) in `conversation` and
+// Answers `line` (accepted: valid UTF-8, trimmed, within the line limit) in `session` and
 // streams the turn through `send`.
-TurnFigures streamTurn(Shared& shared, Conversation& conversation, const std::string& line,
+TurnFigures streamTurn(TalkSetup& setup, Session& session, const std::string& line,
                        const Send& send);
-
-// The sentences of a reply as they are spoken one by one: split after '.', '!' or '?' followed by a
-// space (or the end), leading spaces dropped; at least one.
-std::vector<std::string> spokenSentences(std::string_view text);
-
-// Opens a conversation: the animator with the shared scene's sets, idle on.
-Conversation openConversation(const Shared& shared);
 
 }  // namespace toon::web
