@@ -193,13 +193,17 @@ TEST_CASE("runTurn: what is settled while the voice speaks stays as the whole tr
   for (const auto& [track, until] : r.settles) {
     CHECK(until >= last);  // settled time never goes back
     last = until;
-    for (const fap::VisemeKey& k : track.keys) {
-      if (k.time > until) break;
-      // the key is in the whole track, the same
-      const auto it = std::find_if(whole.keys.begin(), whole.keys.end(),
-                                   [&](const fap::VisemeKey& w) { return w.time == k.time; });
-      REQUIRE(it != whole.keys.end());
-      CHECK(it->weight == k.weight);
+    // A frame before `until` is sampled from the keys before it and the first key at or after
+    // it: those are the whole track's, the same.
+    size_t i = 0;
+    for (; i < track.keys.size() && track.keys[i].time < until; ++i) {
+      REQUIRE(i < whole.keys.size());
+      CHECK(whole.keys[i].time == track.keys[i].time);
+      CHECK(whole.keys[i].weight == track.keys[i].weight);
+    }
+    if (i < track.keys.size() && i < whole.keys.size()) {
+      CHECK(whole.keys[i].time == track.keys[i].time);
+      CHECK(whole.keys[i].weight == track.keys[i].weight);
     }
   }
   CHECK(last > 0.5 * turn.value().spoken.utterance.seconds());

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "command.h"
+#include "toon/render/offscreen.h"
 
 namespace {
 
@@ -110,7 +111,11 @@ int main(int argc, char** argv) {
     }
     toon::cli::Args args("toonface " + words[0],
                          std::vector<std::string>(words.begin() + 1, words.end()));
-    return c->run(args);
+    const int status = c->run(args);
+    // (say warms the GL driver up while it speaks; a command that ends early must not exit
+    // under that thread)
+    toon::render::OffscreenContext::waitForWarmUp();
+    return status;
   }
   std::fprintf(stderr, "toonface: unknown command '%s'; `toonface --help` lists them\n",
                words[0].c_str());

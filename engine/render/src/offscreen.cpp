@@ -36,6 +36,11 @@ void OffscreenContext::warmUp() {
   if (!warming.valid()) warming = std::async(std::launch::async, [] { initialisedDisplay(); });
 }
 
+void OffscreenContext::waitForWarmUp() {
+  std::lock_guard<std::mutex> lock(warm_mutex);
+  if (warming.valid()) warming.wait();
+}
+
 fap::Result<std::unique_ptr<OffscreenContext>> OffscreenContext::create() {
   {
     std::lock_guard<std::mutex> lock(warm_mutex);

@@ -31,11 +31,15 @@ fap::VisemeTrack shifted(fap::VisemeTrack track, double seconds) {
 }
 
 void appendShifted(fap::VisemeTrack& track, const fap::VisemeTrack& piece, double seconds) {
+  // A sentence's first key anticipates its start (35 ms before its first sample), which lies
+  // inside the sentence before: those keys are left out, so the keys stay in time order (sampling
+  // searches them). Keys of the piece at one time (two phonemes at one sample) all stay, as they
+  // do in a track spoken whole.
+  const bool after = !track.keys.empty();
+  const double last = after ? track.keys.back().time : 0.0;
   for (fap::VisemeKey k : piece.keys) {
     k.time += seconds;
-    // A sentence's first key anticipates its start (35 ms before its first sample), which lies
-    // inside the sentence before: the keys must stay in increasing time (sampling searches them).
-    if (!track.keys.empty() && k.time <= track.keys.back().time) continue;
+    if (after && k.time <= last) continue;
     track.keys.push_back(k);
   }
 }

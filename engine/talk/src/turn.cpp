@@ -55,8 +55,10 @@ class Speaker {
       if (settle) {
         for (const speech::PhonemeEvent& p : events)
           phonemes_.push_back({p.name, static_cast<double>(p.sample) / rate_});
-        if (!phonemes_.empty() && !turn_.stopped && !listener_.settled(soFar(), settled_))
-          turn_.stopped = true;
+        if (!phonemes_.empty() && !turn_.stopped) {
+          const fap::VisemeTrack track = soFar();  // (sets settled_)
+          if (!listener_.settled(track, settled_)) turn_.stopped = true;
+        }
       }
       return !turn_.stopped && samples_ < limit_;
     };

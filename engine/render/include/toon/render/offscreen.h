@@ -16,8 +16,12 @@ class OffscreenContext {
   static fap::Result<std::unique_ptr<OffscreenContext>> create();
   // Starts EGL's initialisation — loading Mesa and LLVM, about a tenth of a second — on a thread of
   // its own, for a command with other work to do before it draws (speech, a face to load); the
-  // next create() waits for it. Harmless where nothing is drawn after all.
+  // next create() waits for it. Where nothing is drawn after all, waitForWarmUp() must be called
+  // before the process exits.
   static void warmUp();
+  // Waits for warmUp's thread, if one runs: a process that exits while it is still inside EGL's
+  // initialisation tears Mesa and LLVM down under it (a crash at exit, seen as a double free).
+  static void waitForWarmUp();
   ~OffscreenContext();
   OffscreenContext(const OffscreenContext&) = delete;
   OffscreenContext& operator=(const OffscreenContext&) = delete;

@@ -32,7 +32,7 @@ std::vector<lipsync::TimedPhoneme> timedPhonemes(const speech::Utterance& uttera
 fap::VisemeTrack shifted(fap::VisemeTrack track, double seconds);
 
 // `piece` moved `seconds` later and appended to `track` (a reply spoken sentence by sentence);
-// its keys at or before the track's last are left out, so the keys stay in increasing time.
+// its keys at or before the track's last key are left out, so the keys stay in time order.
 void appendShifted(fap::VisemeTrack& track, const fap::VisemeTrack& piece, double seconds);
 
 // `piece` played after what `whole` holds: its samples, phonemes and track keys moved on by the
