@@ -134,9 +134,41 @@ TEST_CASE("learn: a session's learned categories are capped, the oldest forgotte
   CHECK(b.bot.categoryCount() == before + 3);
   CHECK(b.say("k49") == "v");
   CHECK(b.say("k0") == "default");
-  // Another session's teaching counts for itself.
+  // Another session's teaching counts for itself, and is its own.
   Session other;
   b.bot.respond(other, "teach z1 zed");
-  CHECK(b.say("z1") == "zed");
+  CHECK(b.bot.respond(other, "z1").text == "zed");
+  CHECK(b.say("z1") == "default");
   CHECK(b.say("k49") == "v");
+}
+
+TEST_CASE("learn: what one session teaches, another does not hear; it goes with its session") {
+  // Rosie-style: a line teaches a category; a stranger asking the question must not be told.
+  const std::string teach = cat("* LIKES TO *",
+                                "<think><learn><category><pattern>WHAT DOES <eval><star/></eval> "
+                                "LIKE</pattern><template><eval><star/></eval> likes to "
+                                "<eval><star index=\"2\"/></eval>.</template></category></learn>"
+                                "</think>I will remember that.") +
+                            cat("*", "I do not know.");
+  TestBot t(teach);
+  Bot& bot = t.bot;
+  Session a, b;
+  CHECK(bot.respond(a, "Jessica likes to visit my secret lab at 42 Elm Street").text ==
+        "I will remember that.");
+  CHECK(bot.respond(b, "what does Jessica like").text == "I do not know.");
+  CHECK(bot.respond(a, "what does Jessica like").text ==
+        "Jessica likes to visit my secret lab at 42 Elm Street.");
+  // b teaches the same pattern its own way: each hears its own
+  bot.respond(b, "Jessica likes to swim");
+  CHECK(bot.respond(b, "what does Jessica like").text == "Jessica likes to swim.");
+  CHECK(bot.respond(a, "what does Jessica like").text ==
+        "Jessica likes to visit my secret lab at 42 Elm Street.");
+  // a's conversation ends: what it taught is gone, b's stays
+  bot.forgetSession(a);
+  CHECK(a.learned.empty());
+  Session c;
+  CHECK(bot.respond(c, "what does Jessica like").text == "I do not know.");
+  CHECK(bot.respond(b, "what does Jessica like").text == "Jessica likes to swim.");
+  bot.forgetSession(b);
+  CHECK(bot.respond(b, "what does Jessica like").text == "I do not know.");
 }

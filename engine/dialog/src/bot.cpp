@@ -521,6 +521,13 @@ LoadReport Bot::loadText(std::string_view aiml, const std::string& name) {
   return report;
 }
 
+void Bot::forgetSession(Session& session) {
+  for (const uint64_t id : session.learned)
+    impl_->forget(id);
+  impl_->freeForgotten();
+  session.learned.clear();
+}
+
 Reply Bot::respond(Session& session, std::string_view input) {
   Impl& b = *impl_;
   Reply reply;

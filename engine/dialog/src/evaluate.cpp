@@ -1,6 +1,7 @@
 // Template evaluation: every AIML 2.0 element the interpreter supports.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <algorithm>
+#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -430,7 +431,11 @@ std::string learn(const TNode& n, Eval& ev, Ctx& c, bool to_file) {
       if (!topic.empty()) xml += "<topic>" + patternAiml(topic) + "</topic>";
       xml += aimlText(tmpl) + "</category>";
     }
-    const uint64_t id = ev.bot.learnCategory(pattern, that, topic, std::move(tmpl));
+    // <learn> teaches this session alone; <learnf> every session (it goes into the bot's file).
+    static std::atomic<uint64_t> next_learner{1};
+    if (ev.session.learner == 0) ev.session.learner = next_learner++;
+    const uint64_t id = ev.bot.learnCategory(pattern, that, topic, std::move(tmpl),
+                                             to_file ? 0 : ev.session.learner);
     if (id == 0) {
       notice(ev, "the bot has learned " + std::to_string(limits.learned_nodes) +
                      " graph nodes; <learn> refused (limit)");
@@ -707,7 +712,7 @@ std::string answer(Eval& ev, const std::string& sentence, int depth) {
   bool too_long = false;
   size_t steps = 0;
   const Match m = ev.bot.match(
-      words, *ev.that, *ev.topic,
+      words, *ev.that, *ev.topic, ev.session.learner,
       std::min(limits.match_steps, limits.reply_match_steps - ev.match_steps), steps, too_long);
   ev.match_steps += steps;
   if (too_long) notice(ev, "matching took too many steps; gave up on one sentence (limit)");

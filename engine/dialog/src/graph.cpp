@@ -125,7 +125,8 @@ int Bot::Impl::addCategory(const std::vector<std::string>& pattern,
 
 uint64_t Bot::Impl::learnCategory(const std::vector<std::string>& pattern,
                                   const std::vector<std::string>& that,
-                                  const std::vector<std::string>& topic, TNode tmpl) {
+                                  const std::vector<std::string>& topic, TNode tmpl,
+                                  uint64_t learner) {
   static std::atomic<uint64_t> next_id{1};  // unique across bots: a session may meet several
   if (learned_nodes >= options.limits.learned_nodes) return 0;
   const size_t nodes_before = nodes.size();
@@ -149,6 +150,7 @@ uint64_t Bot::Impl::learnCategory(const std::vector<std::string>& pattern,
   c.file = "<learn>";
   c.line = 0;
   c.learned = id;
+  c.learner = learner;
   Learned l;
   l.node = node;
   l.category = static_cast<int32_t>(slot);
@@ -182,6 +184,18 @@ void Bot::Impl::forget(uint64_t id) {
   pending_free.push_back(static_cast<uint32_t>(l.category));
 }
 
+int32_t Bot::Impl::visibleCategory(uint32_t node, uint64_t learner) const {
+  int32_t at = nodes[node].category;
+  while (at >= 0) {
+    const Category& c = categories[static_cast<size_t>(at)];
+    if (c.learner == 0 || c.learner == learner) return at;
+    const auto it = learned.find(c.learned);
+    if (it == learned.end()) return -1;
+    at = it->second.below;  // another session's: what it hides
+  }
+  return -1;
+}
+
 void Bot::Impl::freeForgotten() {
   for (uint32_t slot : pending_free) {
     templates[categories[slot].tmpl] = TNode{};
@@ -198,6 +212,7 @@ struct Matcher {
   const Bot::Impl& bot;
   const std::vector<uint32_t>& ids;  // word ids of the path (kNoWord for unknown words)
   const std::vector<std::string>& words;
+  uint64_t learner;  // the session matching: others' learned categories are not there for it
   std::vector<size_t> part_end;  // for each position, where its part (input/that/topic) ends
   std::vector<Capture> caps;
   size_t steps = 0;
@@ -223,8 +238,10 @@ struct Matcher {
     }
     const GNode& n = bot.nodes[node];
     if (pos == ids.size() && n.category >= 0) {
-      out = n.category;
-      return true;
+      if (const int32_t seen = bot.visibleCategory(node, learner); seen >= 0) {
+        out = seen;
+        return true;
+      }
     }
     const bool word_here = pos < ids.size() && ids[pos] != kThatWord && ids[pos] != kTopicWord;
     // 1. $WORD
@@ -278,8 +295,8 @@ struct Matcher {
 }  // namespace
 
 Match Bot::Impl::match(const std::vector<std::string>& input, const std::vector<std::string>& that,
-                       const std::vector<std::string>& topic, size_t max_steps, size_t& steps,
-                       bool& too_long) {
+                       const std::vector<std::string>& topic, uint64_t learner, size_t max_steps,
+                       size_t& steps, bool& too_long) {
   std::vector<std::string> words;
   std::vector<uint32_t> ids;
   std::vector<size_t> part_end;
@@ -304,7 +321,7 @@ Match Bot::Impl::match(const std::vector<std::string>& input, const std::vector<
   add_part(that.empty() ? kUnknown : that, kTopicWord);
   add_part(topic.empty() ? kUnknown : topic, kNoWord);
 
-  Matcher m{*this, ids, words, part_end, {}, 0, max_steps, false};
+  Matcher m{*this, ids, words, learner, part_end, {}, 0, max_steps, false};
   Match result;
   int category = -1;
   const bool found = m.go(0, 0, category);

@@ -132,6 +132,7 @@ struct Category {
   std::string file;
   int line = 0;
   uint64_t learned = 0;  // the id <learn> gave it; 0 for a category from a file
+  uint64_t learner = 0;  // the session that taught it (Session::learner); 0: every session's
 };
 
 // Where a learned category sits: its graph node, and the categories it hides and that hide it
@@ -201,9 +202,13 @@ struct Bot::Impl {
                   const std::vector<std::string>& topic, std::string& path);
   // Adds a category taught by <learn> over whatever has its path, and returns its id (never 0),
   // or 0 where learning has added Limits::learned_nodes graph nodes already.
+  // `learner`: the session that sees it (Session::learner), 0 for every session (<learnf>).
   uint64_t learnCategory(const std::vector<std::string>& pattern,
                          const std::vector<std::string>& that,
-                         const std::vector<std::string>& topic, TNode tmpl);
+                         const std::vector<std::string>& topic, TNode tmpl, uint64_t learner);
+  // The category at graph node `node` that session `learner` sees: the node's own, or where that
+  // is another session's learned category, the one it hides; -1 where it sees none.
+  int32_t visibleCategory(uint32_t node, uint64_t learner) const;
   // Forgets a learned category (an unknown id is ignored): the one it replaced comes back.
   void forget(uint64_t id);
   // Frees the slots forgotten while answering, for later learning to reuse.
@@ -211,9 +216,10 @@ struct Bot::Impl {
   void loadLearnf(LoadReport& report);
   // Matches a path within `max_steps` graph steps; `steps` gets the steps taken and `too_long`
   // whether it gave up.
+  // Only categories session `learner` sees match (visibleCategory).
   Match match(const std::vector<std::string>& input, const std::vector<std::string>& that,
-              const std::vector<std::string>& topic, size_t max_steps, size_t& steps,
-              bool& too_long);
+              const std::vector<std::string>& topic, uint64_t learner, size_t max_steps,
+              size_t& steps, bool& too_long);
 
   // respond pipeline
   std::string fitWords(std::string_view s) const;  // pattern-fitting: upper case, no punctuation

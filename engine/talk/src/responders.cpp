@@ -19,6 +19,11 @@ base::Result<std::shared_ptr<SharedBot>> loadBot(const std::string& path,
   return shared;
 }
 
+BotResponder::~BotResponder() {
+  const std::lock_guard<std::mutex> lock(bot_->mutex);
+  bot_->bot.forgetSession(session_);
+}
+
 std::string BotResponder::name() const {
   return bot_->bot.property("name").value_or("bot");
 }

@@ -94,6 +94,9 @@ struct Session {
   std::string id = "toonface-user";
   // The categories this session taught with <learn>, oldest first, as the bot numbers them.
   std::deque<uint64_t> learned;
+  // Who this session is to what it <learn>s (AIML 2.0: <learn> teaches the bot for this client;
+  // <learnf> for all): its learned categories match its own input only. 0 until it learns.
+  uint64_t learner = 0;
 };
 
 class Bot {
@@ -114,6 +117,10 @@ class Bot {
 
   // Answers one input line: normalised, split into sentences, each matched and answered in turn.
   Reply respond(Session& session, std::string_view input);
+
+  // Forgets what `session` taught the bot (a conversation that ends: serve's sessions share one
+  // bot, and what a closed one learned would otherwise stay in its graph for good).
+  void forgetSession(Session& session);
 
   size_t categoryCount() const;
   // A bot property (<bot name>), or nullopt.

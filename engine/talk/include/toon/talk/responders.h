@@ -34,6 +34,10 @@ base::Result<std::shared_ptr<SharedBot>> loadBot(const std::string& path,
 class BotResponder final : public dialog::Responder {
  public:
   explicit BotResponder(std::shared_ptr<SharedBot> bot) : bot_(std::move(bot)) {}
+  // What the conversation taught the bot goes with it.
+  ~BotResponder() override;
+  BotResponder(const BotResponder&) = delete;
+  BotResponder& operator=(const BotResponder&) = delete;
   // The bot's "name" property, else "bot".
   std::string name() const override;
 
