@@ -35,7 +35,9 @@ target_compile_definitions(toonface PRIVATE TOON_SOURCE_DIR="${PROJECT_SOURCE_DI
   TOON_WASM_DIR="build-wasm/web" TOON_WASM_BUILD="tools/web-build")
 
 # The generator of the bundled faces (faces/models/*.glb).
-add_executable(facegen facegen/facegen.cpp)
+add_executable(facegen facegen/facegen.cpp facegen/maker.cpp facegen/builder.cpp facegen/skin.cpp
+  facegen/eyes.cpp facegen/brows.cpp facegen/ears.cpp facegen/nose.cpp facegen/mouth.cpp
+  facegen/hair.cpp)
 target_link_libraries(facegen PRIVATE toon::face toon_options)
 # Its topology turns on float comparisons: no fused multiply-adds, so -O1 (asan) and -O3 builds make
 # the same faces.
