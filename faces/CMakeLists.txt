@@ -17,7 +17,8 @@ toon_module(face SOURCES
   src/face_fit.cpp
   src/face_prepare.cpp
   src/feature_triangles.cpp
-  src/gltf_io.cpp
+  src/gltf_read.cpp
+  src/gltf_write.cpp
   src/json_depth.cpp
   src/morph_targets.cpp
   src/rig.cpp
