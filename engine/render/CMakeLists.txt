@@ -23,3 +23,28 @@ toon_module(render SOURCES
   src/window.cpp
   PUBLIC_DEPS toon::face
   PRIVATE_DEPS PkgConfig::EPOXY PkgConfig::GLFW PkgConfig::IMGUI ${CMAKE_DL_LIBS})
+
+# The renderer's GLSL lives in src/shaders/NAME.glsl; each becomes a C++ string, kNameGlsl in
+# shaders/NAME.glsl.h of the build folder (cel.vert.glsl: kCelVertGlsl), made again when the file
+# changes (file(CONFIGURE) rewrites a header only when its text changes).
+set(TOON_SHADERS cel.vert cel.frag)
+foreach(shader ${TOON_SHADERS})
+  set(glsl ${CMAKE_CURRENT_SOURCE_DIR}/src/shaders/${shader}.glsl)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${glsl})
+  file(READ ${glsl} TOON_GLSL_TEXT)
+  if(TOON_GLSL_TEXT MATCHES "\\)glsl\"")
+    message(FATAL_ERROR "${glsl} holds )glsl\", which ends the C++ string it is embedded in")
+  endif()
+  string(REPLACE "." ";" words ${shader})
+  set(TOON_GLSL_NAME "k")
+  foreach(word ${words} glsl)
+    string(SUBSTRING ${word} 0 1 first)
+    string(TOUPPER ${first} first)
+    string(SUBSTRING ${word} 1 -1 rest)
+    string(APPEND TOON_GLSL_NAME ${first}${rest})
+  endforeach()
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/shaders/${shader}.glsl.h
+    CONTENT "// Made from src/shaders/${shader}.glsl by engine/render/CMakeLists.txt; edit that file.\n#pragma once\ninline constexpr const char* @TOON_GLSL_NAME@ = R\"glsl(\n@TOON_GLSL_TEXT@)glsl\";\n"
+    @ONLY)
+endforeach()
+target_include_directories(toon_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
