@@ -32,6 +32,158 @@ struct Reader {
   }
 };
 
+// The next token as an integer in lo..hi; `what` names it in the error.
+fap::Result<int> integer(const Reader& r, text::Tokens& t, const char* what, int lo, int hi) {
+  const std::string_view tok = t.next();
+  const std::optional<int64_t> v = text::parseInteger(tok);
+  if (tok.empty() || !v || *v < lo || *v > hi) {
+    return r.error(t.column(), std::string("expected ") + what + " (" + std::to_string(lo) + ".." +
+                                   std::to_string(hi) + "), found " +
+                                   (tok.empty() ? "the end of the line" : text::quoted(tok)));
+  }
+  return static_cast<int>(*v);
+}
+
+// Ok where the line has no more tokens.
+fap::Status endOfLine(const Reader& r, text::Tokens& t) {
+  const std::string_view extra = t.next();
+  if (!extra.empty()) return r.error(t.column(), "unexpected " + text::quoted(extra));
+  return fap::Ok{};
+}
+
+// A point line (its first coordinate `x`, the token `word` at `word_column`, already read): three
+// coordinates appended to `current` (null: the line is not inside a curve).
+fap::Status readPoint(const Reader& r, text::Tokens& t, std::string_view word, int word_column,
+                      double x, const CurveSet& set, Curve* current) {
+  if (current == nullptr) return r.error(word_column, "a point outside any curve");
+  if (static_cast<int>(current->points.size()) >= set.samples) {
+    return r.error(word_column, "curve " + std::to_string(current->id) + " has more than " +
+                                    std::to_string(set.samples) + " points");
+  }
+  if (std::abs(x) > kMaxCoordinate) {
+    return r.error(word_column, "a coordinate beyond ±1000 m: " + text::quoted(word));
+  }
+  glm::dvec3 p{x, 0, 0};
+  for (int k = 1; k < 3; ++k) {
+    const std::string_view tok = t.next();
+    const std::optional<double> v = text::parseNumber(tok);
+    if (v && std::abs(*v) > kMaxCoordinate) {
+      return r.error(t.column(), "a coordinate beyond ±1000 m: " + text::quoted(tok));
+    }
+    if (!v) {
+      return r.error(t.column(), "expected a coordinate, found " +
+                                     (tok.empty() ? "the end of the line" : text::quoted(tok)));
+    }
+    p[k] = *v;
+  }
+  if (auto s = endOfLine(r, t); !s) return s.error();
+  current->points.push_back(p);
+  return fap::Ok{};
+}
+
+// The rest of a "curve ID open|closed [NAME]" line; `ids` holds the ids defined so far.
+fap::Result<Curve> readCurve(const Reader& r, text::Tokens& t, int word_column, const CurveSet& set,
+                             std::set<int>& ids) {
+  if (set.samples == 0) return r.error(word_column, "'samples' must come before the curves");
+  if (static_cast<int>(set.curves.size()) >= kMaxCurves) {
+    return r.error(word_column, "more than " + std::to_string(kMaxCurves) + " curves");
+  }
+  auto id = integer(r, t, "a curve id", 0, kMaxCurves - 1);
+  if (!id) return id.error();
+  if (!ids.insert(id.value()).second) {
+    return r.error(t.column(), "curve " + std::to_string(id.value()) + " is defined twice");
+  }
+  const std::string_view kind = t.next();
+  if (kind != "open" && kind != "closed") {
+    return r.error(t.column(), "expected 'open' or 'closed', found " +
+                                   (kind.empty() ? "the end of the line" : text::quoted(kind)));
+  }
+  Curve c;
+  c.id = id.value();
+  c.closed = kind == "closed";
+  c.name = std::string(t.next());
+  if (auto s = endOfLine(r, t); !s) return s.error();
+  return c;
+}
+
+// The rest of a "patch NAME [region R] [a A] [rows N] curves C0 C1 C2 C3" line; `grid` (rows ×
+// samples of the patches so far) grows by the patch's.
+fap::Result<Patch> readPatch(const Reader& r, text::Tokens& t, int word_column, const CurveSet& set,
+                             int64_t& grid) {
+  if (static_cast<int>(set.patches.size()) >= kMaxPatches) {
+    return r.error(word_column, "more than " + std::to_string(kMaxPatches) + " patches");
+  }
+  Patch p;
+  p.name = std::string(t.next());
+  if (p.name.empty()) return r.error(t.column(), "expected the patch's name");
+  bool have_curves = false;
+  for (std::string_view key = t.next(); !key.empty(); key = t.next()) {
+    if (key == "region") {
+      p.region = std::string(t.next());
+      if (p.region.empty()) return r.error(t.column(), "expected a region name");
+    } else if (key == "a") {
+      const std::string_view tok = t.next();
+      const std::optional<double> a = text::parseNumber(tok);
+      if (!a || !(*a > 0.0) || *a > 10.0) {
+        return r.error(t.column(), "expected a in (0, 10], found " + text::quoted(tok));
+      }
+      p.a = *a;
+    } else if (key == "rows") {
+      auto rows = integer(r, t, "rows", 1, 256);
+      if (!rows) return rows.error();
+      p.rows = rows.value();
+    } else if (key == "curves") {
+      for (int k = 0; k < 4; ++k) {
+        auto id = integer(r, t, "a curve id", 0, kMaxCurves - 1);
+        if (!id) return id.error();
+        const int column = t.column();
+        const Curve* c = set.curve(id.value());
+        if (c == nullptr) {
+          return r.error(column, "curve " + std::to_string(id.value()) + " is not defined");
+        }
+        if (k > 0 && c->closed != set.curve(p.curves[0])->closed) {
+          return r.error(column, "a patch's curves must be all open or all closed");
+        }
+        p.curves[static_cast<size_t>(k)] = id.value();
+      }
+      have_curves = true;
+    } else {
+      return r.error(t.column(), "expected region, a, rows or curves, found " + text::quoted(key));
+    }
+  }
+  if (!have_curves) return r.error(word_column, "the patch names no curves");
+  grid += static_cast<int64_t>(p.rows) * set.samples;
+  if (grid > kMaxPatchGrid) {
+    return r.error(word_column, "the patches' rows × samples add up to more than " +
+                                    std::to_string(kMaxPatchGrid));
+  }
+  if (p.region.empty()) p.region = p.name;
+  return p;
+}
+
+// The rest of a "landmark POINT curve ID sample J" line.
+fap::Result<Landmark> readLandmark(const Reader& r, text::Tokens& t, int word_column,
+                                   const CurveSet& set) {
+  if (static_cast<int>(set.landmarks.size()) >= kMaxLandmarks) {
+    return r.error(word_column, "more than " + std::to_string(kMaxLandmarks) + " landmarks");
+  }
+  const std::string_view name = t.next();
+  const std::optional<fap::FeaturePointId> fp = fap::featurePointByName(name);
+  if (!fp)
+    return r.error(t.column(), "expected a feature point (2.1 …), found " + text::quoted(name));
+  if (t.next() != "curve") return r.error(t.column(), "expected 'curve'");
+  auto id = integer(r, t, "a curve id", 0, kMaxCurves - 1);
+  if (!id) return id.error();
+  if (set.curve(id.value()) == nullptr) {
+    return r.error(t.column(), "curve " + std::to_string(id.value()) + " is not defined");
+  }
+  if (t.next() != "sample") return r.error(t.column(), "expected 'sample'");
+  auto j = integer(r, t, "a sample number", 0, set.samples - 1);
+  if (!j) return j.error();
+  if (auto s = endOfLine(r, t); !s) return s.error();
+  return Landmark{*fp, id.value(), j.value()};
+}
+
 }  // namespace
 
 const Curve* CurveSet::curve(int id) const {
@@ -53,56 +205,19 @@ fap::Result<CurveSet> parseCurveSet(std::string_view input, std::string_view fil
     text::Tokens t(*line);
     const std::string_view word = t.next();
     const int word_column = t.column();
-    auto integer = [&](const char* what, int lo, int hi) -> fap::Result<int> {
-      const std::string_view tok = t.next();
-      const std::optional<int64_t> v = text::parseInteger(tok);
-      if (tok.empty() || !v || *v < lo || *v > hi) {
-        return r.error(t.column(), std::string("expected ") + what + " (" + std::to_string(lo) +
-                                       ".." + std::to_string(hi) + "), found " +
-                                       (tok.empty() ? "the end of the line" : text::quoted(tok)));
-      }
-      return static_cast<int>(*v);
-    };
-    auto endOfLine = [&]() -> fap::Status {
-      const std::string_view extra = t.next();
-      if (!extra.empty()) return r.error(t.column(), "unexpected " + text::quoted(extra));
-      return fap::Ok{};
-    };
     if (!have_header) {
       if (word != "toonface-curves") {
         return r.error(word_column, "expected the header 'toonface-curves 1'");
       }
-      auto version = integer("the format version", 1, 1);
+      auto version = integer(r, t, "the format version", 1, 1);
       if (!version) return version.error();
-      if (auto s = endOfLine(); !s) return s.error();
+      if (auto s = endOfLine(r, t); !s) return s.error();
       have_header = true;
       continue;
     }
     // A point line: three numbers, inside a curve.
     if (const std::optional<double> x = text::parseNumber(word)) {
-      if (current == nullptr) return r.error(word_column, "a point outside any curve");
-      if (static_cast<int>(current->points.size()) >= set.samples) {
-        return r.error(word_column, "curve " + std::to_string(current->id) + " has more than " +
-                                        std::to_string(set.samples) + " points");
-      }
-      if (std::abs(*x) > kMaxCoordinate) {
-        return r.error(word_column, "a coordinate beyond ±1000 m: " + text::quoted(word));
-      }
-      glm::dvec3 p{*x, 0, 0};
-      for (int k = 1; k < 3; ++k) {
-        const std::string_view tok = t.next();
-        const std::optional<double> v = text::parseNumber(tok);
-        if (v && std::abs(*v) > kMaxCoordinate) {
-          return r.error(t.column(), "a coordinate beyond ±1000 m: " + text::quoted(tok));
-        }
-        if (!v) {
-          return r.error(t.column(), "expected a coordinate, found " +
-                                         (tok.empty() ? "the end of the line" : text::quoted(tok)));
-        }
-        p[k] = *v;
-      }
-      if (auto s = endOfLine(); !s) return s.error();
-      current->points.push_back(p);
+      if (auto s = readPoint(r, t, word, word_column, *x, set, current); !s) return s.error();
       continue;
     }
     if (current != nullptr && static_cast<int>(current->points.size()) != set.samples) {
@@ -115,105 +230,26 @@ fap::Result<CurveSet> parseCurveSet(std::string_view input, std::string_view fil
       const std::string_view name = t.next();
       if (name.empty()) return r.error(t.column(), "expected the expression's name");
       set.expression = std::string(name);
-      if (auto s = endOfLine(); !s) return s.error();
+      if (auto s = endOfLine(r, t); !s) return s.error();
     } else if (word == "samples") {
       if (set.samples != 0) return r.error(word_column, "a second 'samples' line");
-      auto m = integer("the samples per curve", 4, kMaxSamples);
+      auto m = integer(r, t, "the samples per curve", 4, kMaxSamples);
       if (!m) return m.error();
       set.samples = m.value();
-      if (auto s = endOfLine(); !s) return s.error();
+      if (auto s = endOfLine(r, t); !s) return s.error();
     } else if (word == "curve") {
-      if (set.samples == 0) return r.error(word_column, "'samples' must come before the curves");
-      if (static_cast<int>(set.curves.size()) >= kMaxCurves) {
-        return r.error(word_column, "more than " + std::to_string(kMaxCurves) + " curves");
-      }
-      auto id = integer("a curve id", 0, kMaxCurves - 1);
-      if (!id) return id.error();
-      if (!ids.insert(id.value()).second) {
-        return r.error(t.column(), "curve " + std::to_string(id.value()) + " is defined twice");
-      }
-      const std::string_view kind = t.next();
-      if (kind != "open" && kind != "closed") {
-        return r.error(t.column(), "expected 'open' or 'closed', found " +
-                                       (kind.empty() ? "the end of the line" : text::quoted(kind)));
-      }
-      Curve c;
-      c.id = id.value();
-      c.closed = kind == "closed";
-      c.name = std::string(t.next());
-      if (auto s = endOfLine(); !s) return s.error();
-      set.curves.push_back(std::move(c));
+      auto c = readCurve(r, t, word_column, set, ids);
+      if (!c) return c.error();
+      set.curves.push_back(std::move(c.value()));
       current = &set.curves.back();
     } else if (word == "patch") {
-      if (static_cast<int>(set.patches.size()) >= kMaxPatches) {
-        return r.error(word_column, "more than " + std::to_string(kMaxPatches) + " patches");
-      }
-      Patch p;
-      p.name = std::string(t.next());
-      if (p.name.empty()) return r.error(t.column(), "expected the patch's name");
-      bool have_curves = false;
-      for (std::string_view key = t.next(); !key.empty(); key = t.next()) {
-        if (key == "region") {
-          p.region = std::string(t.next());
-          if (p.region.empty()) return r.error(t.column(), "expected a region name");
-        } else if (key == "a") {
-          const std::string_view tok = t.next();
-          const std::optional<double> a = text::parseNumber(tok);
-          if (!a || !(*a > 0.0) || *a > 10.0) {
-            return r.error(t.column(), "expected a in (0, 10], found " + text::quoted(tok));
-          }
-          p.a = *a;
-        } else if (key == "rows") {
-          auto rows = integer("rows", 1, 256);
-          if (!rows) return rows.error();
-          p.rows = rows.value();
-        } else if (key == "curves") {
-          for (int k = 0; k < 4; ++k) {
-            auto id = integer("a curve id", 0, kMaxCurves - 1);
-            if (!id) return id.error();
-            const int column = t.column();
-            const Curve* c = set.curve(id.value());
-            if (c == nullptr) {
-              return r.error(column, "curve " + std::to_string(id.value()) + " is not defined");
-            }
-            if (k > 0 && c->closed != set.curve(p.curves[0])->closed) {
-              return r.error(column, "a patch's curves must be all open or all closed");
-            }
-            p.curves[static_cast<size_t>(k)] = id.value();
-          }
-          have_curves = true;
-        } else {
-          return r.error(t.column(),
-                         "expected region, a, rows or curves, found " + text::quoted(key));
-        }
-      }
-      if (!have_curves) return r.error(word_column, "the patch names no curves");
-      grid += static_cast<int64_t>(p.rows) * set.samples;
-      if (grid > kMaxPatchGrid) {
-        return r.error(word_column, "the patches' rows × samples add up to more than " +
-                                        std::to_string(kMaxPatchGrid));
-      }
-      if (p.region.empty()) p.region = p.name;
-      set.patches.push_back(std::move(p));
+      auto p = readPatch(r, t, word_column, set, grid);
+      if (!p) return p.error();
+      set.patches.push_back(std::move(p.value()));
     } else if (word == "landmark") {
-      if (static_cast<int>(set.landmarks.size()) >= kMaxLandmarks) {
-        return r.error(word_column, "more than " + std::to_string(kMaxLandmarks) + " landmarks");
-      }
-      const std::string_view name = t.next();
-      const std::optional<fap::FeaturePointId> fp = fap::featurePointByName(name);
-      if (!fp)
-        return r.error(t.column(), "expected a feature point (2.1 …), found " + text::quoted(name));
-      if (t.next() != "curve") return r.error(t.column(), "expected 'curve'");
-      auto id = integer("a curve id", 0, kMaxCurves - 1);
-      if (!id) return id.error();
-      if (set.curve(id.value()) == nullptr) {
-        return r.error(t.column(), "curve " + std::to_string(id.value()) + " is not defined");
-      }
-      if (t.next() != "sample") return r.error(t.column(), "expected 'sample'");
-      auto j = integer("a sample number", 0, set.samples - 1);
-      if (!j) return j.error();
-      if (auto s = endOfLine(); !s) return s.error();
-      set.landmarks.push_back({*fp, id.value(), j.value()});
+      auto l = readLandmark(r, t, word_column, set);
+      if (!l) return l.error();
+      set.landmarks.push_back(l.value());
     } else {
       return r.error(word_column,
                      "expected expression, samples, curve, patch, landmark or a point, found " +
