@@ -30,6 +30,7 @@ add_executable(toon_tests
   anim/animation.test.cpp
   anim/layers.test.cpp
   anim/animator.test.cpp
+  anim/fap_source.test.cpp
   webface/web_face.test.cpp
   fap/expression_sets.test.cpp
   expr/pde.test.cpp

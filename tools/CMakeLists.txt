@@ -23,8 +23,7 @@ add_executable(toonface
   toonface/cmd_shot.cpp
   toonface/cmd_visemes.cpp
   toonface/scene_arg.cpp
-  toonface/data_dir.cpp
-  toonface/load_stream.cpp)
+  toonface/data_dir.cpp)
 find_package(Eigen3 CONFIG QUIET)
 toon_require("Eigen (the blendshape baseline of bench deform)" "libeigen3-dev" Eigen3_FOUND)
 target_link_libraries(toonface PRIVATE toon::fap toon::face toon::dialog toon::render toon::app toon::web toon::expr Eigen3::Eigen

@@ -4,8 +4,8 @@
 #include <cstdio>
 
 #include "command.h"
-#include "load_stream.h"
 #include "scene_arg.h"
+#include "toon/anim/fap_source.h"
 #include "toon/base/json_string.h"
 #include "toon/fap/fap_table.h"
 #include "toon/fap/stream_stats.h"
@@ -58,10 +58,10 @@ void printShown(const std::array<size_t, N>& frames, const Table& table, bool js
 }
 
 // fap info as text.
-void printInfo(const std::string& path, const LoadedStream& loaded, const fap::StreamStats& st) {
+void printInfo(const std::string& path, const anim::FapStream& loaded, const fap::StreamStats& st) {
   const fap::Stream& s = loaded.stream;
   std::printf("file:      %s\n", path.c_str());
-  if (loaded.format == StreamFormat::fap) {
+  if (loaded.format == anim::FapSourceFormat::fap) {
     std::printf("format:    MPEG-4 ASCII FAP, version %s, name %s\n", s.version.c_str(),
                 s.name.c_str());
     std::printf("fps:       %g\n", s.fps);
@@ -88,10 +88,10 @@ void printInfo(const std::string& path, const LoadedStream& loaded, const fap::S
 }
 
 // fap info as one JSON object.
-void printInfoJson(const std::string& path, const LoadedStream& loaded,
+void printInfoJson(const std::string& path, const anim::FapStream& loaded,
                    const fap::StreamStats& st) {
   const fap::Stream& s = loaded.stream;
-  const bool is_fap = loaded.format == StreamFormat::fap;
+  const bool is_fap = loaded.format == anim::FapSourceFormat::fap;
   std::printf(
       "{\"file\": %s, \"format\": \"%s\", \"version\": %s, \"name\": %s, \"fps\": %g, "
       "\"frames\": %zu, \"duration\": %.3f,\n \"faps\": [",
@@ -121,7 +121,7 @@ int info(Args& args) {
   std::optional<std::string> path = args.shift();
   if (!args.finish()) return 2;
   if (!path) return usageError(args, "needs a FILE, or - for standard input (see --help)");
-  auto loaded = loadStream(*path);
+  auto loaded = anim::readFapStream(*path);
   if (!loaded) {
     printError(loaded.error());
     return 1;
@@ -144,7 +144,7 @@ int check(Args& args) {
   if (json) std::printf("[");
   for (size_t i = 0; i < paths.size(); ++i) {
     const std::string& path = paths[i];
-    auto loaded = loadStream(path);
+    auto loaded = anim::readFapStream(path);
     if (json) {
       std::printf("%s\n {\"file\": %s, \"ok\": %s", i == 0 ? "" : ",",
                   base::jsonString(path).c_str(), loaded ? "true" : "false");
@@ -174,29 +174,33 @@ int convert(Args& args) {
   std::optional<std::string> out = args.shift();
   if (!args.finish()) return 2;
   if (!in || !out) return usageError(args, "needs IN and OUT (see --help)");
-  StreamFormat out_format = streamFormat(*out);
+  anim::FapSourceFormat out_format = anim::fapSourceFormat(*out);
+  // An animation is read, never written: a stream has no keys to write.
+  if (out_format == anim::FapSourceFormat::animation) out_format = anim::FapSourceFormat::unknown;
   if (to) {
-    out_format = *to == "fap"    ? StreamFormat::fap
-                 : *to == "expr" ? StreamFormat::expression_lines
-                                 : StreamFormat::unknown;
-    if (out_format == StreamFormat::unknown) return usageError(args, "--to must be fap or expr");
+    out_format = *to == "fap"    ? anim::FapSourceFormat::fap
+                 : *to == "expr" ? anim::FapSourceFormat::expression_lines
+                                 : anim::FapSourceFormat::unknown;
+    if (out_format == anim::FapSourceFormat::unknown)
+      return usageError(args, "--to must be fap or expr");
   }
-  if (*out != "-" && out_format == StreamFormat::unknown) {
+  if (*out != "-" && out_format == anim::FapSourceFormat::unknown) {
     return usageError(args, *out + ": unknown format: expected a .fap or .expr file, or -");
   }
-  auto loaded = loadStream(*in, *fps);
+  auto loaded = anim::readFapStream(*in, *fps);
   if (!loaded) {
     printError(loaded.error());
     return 1;
   }
   // Standard output without --to takes the other format: a conversion changes it.
-  if (out_format == StreamFormat::unknown) {
-    out_format = loaded.value().format == StreamFormat::fap ? StreamFormat::expression_lines
-                                                            : StreamFormat::fap;
+  if (out_format == anim::FapSourceFormat::unknown) {
+    out_format = loaded.value().format == anim::FapSourceFormat::fap
+                     ? anim::FapSourceFormat::expression_lines
+                     : anim::FapSourceFormat::fap;
   }
   fap::Stream& s = loaded.value().stream;
   if (name) s.name = *name;
-  if (fap::Status saved = saveStream(*out, out_format, s); !saved) {
+  if (fap::Status saved = anim::writeFapStream(*out, out_format, s); !saved) {
     printError(saved.error());
     return 1;
   }

@@ -5,9 +5,9 @@
 #include <filesystem>
 
 #include "command.h"
-#include "load_stream.h"
 #include "scene_arg.h"
 #include "toon/anim/animator.h"
+#include "toon/anim/fap_source.h"
 #include "toon/app/player.h"
 #include "toon/app/take.h"
 #include "toon/app/talk.h"
@@ -59,28 +59,16 @@ int run(Args& args) {
   anim::Animator animator;
   animator.idle_on = idle;
   double fps = *fps_option;
-  if (file->ends_with(".anim")) {
-    auto a = anim::readAnimation(*file);
-    if (!a) {
-      std::fprintf(stderr, "%s\n", a.error().text().c_str());
-      return 1;
-    }
-    animator.base = std::move(a.value());
-  } else {
-    auto stream = loadStream(*file, fps);
-    if (!stream) {
-      std::fprintf(stderr, "%s\n", stream.error().text().c_str());
-      return 1;
-    }
-    const StreamFormat format = stream.value().format;
-    if (format == StreamFormat::fap) fps = stream.value().stream.fps;
-    if (format == StreamFormat::expression_lines && stream.value().stream.frames.size() == 1) {
-      // One expression: hold it.
-      animator.base = stream.value().stream.frames[0];
-    } else {
-      animator.base = std::move(stream.value().stream);
-    }
+  auto source = anim::readFapSource(*file, fps);
+  if (!source) {
+    std::fprintf(stderr, "%s\n", source.error().text().c_str());
+    return 1;
   }
+  // A .fap stream plays at its own rate.
+  if (source.value().format == anim::FapSourceFormat::fap) {
+    fps = std::get<fap::Stream>(source.value().source).fps;
+  }
+  animator.base = std::move(source.value().source);
   double duration = anim::duration(animator.base);
   if (std::holds_alternative<fap::Frame>(animator.base)) duration = hold_s;
   std::optional<app::Scene> scene = loadSceneOrSay(scene_args);
