@@ -14,7 +14,7 @@ toon_module(render SOURCES
   src/offscreen.cpp
   src/decode_image.cpp
   src/image.cpp
-  src/png.cpp
+  src/write_image.cpp
   src/temp_folder.cpp
   src/antialias.cpp
   src/renderer.cpp

@@ -438,7 +438,7 @@ TEST_CASE("render: a material's texture colours its mesh, and an undecodable ima
   // picture's right) samples the green texel.
   const std::vector<uint8_t> texels = {255, 0, 0, 0, 255, 0};
   const std::string path = std::filesystem::temp_directory_path() / "toon_texture.png";
-  REQUIRE(render::writePng(path, 2, 1, texels).ok());
+  REQUIRE(render::writeImage(path, render::Image{2, 1, texels}).ok());
   std::ifstream in(path, std::ios::binary);
   const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
                                          std::istreambuf_iterator<char>());
@@ -517,7 +517,7 @@ fap::Result<std::string> encode(const std::string& path, int frames, bool audio 
       return fap::Status(fap::Ok{});
     };
   }
-  auto sink = render::FrameSink::open(path, format);
+  auto sink = render::FrameSink::open(path, format, render::SinkKind::video);
   if (!sink) return sink.error();
   const std::vector<uint8_t> rgb(64 * 48 * 3, 128);
   for (int k = 0; k < frames; ++k) {
@@ -633,7 +633,8 @@ TEST_CASE("video: colours come back out of ffmpeg as they went in (the stream sa
     for (int x = 0; x < w; ++x)
       std::copy_n(quarter[(y >= h / 2) * 2 + (x >= w / 2)], 3, rgb.begin() + 3 * (y * w + x));
   {
-    auto sink = render::FrameSink::open(path, render::VideoFormat{w, h, 25.0, {}, {}});
+    auto sink = render::FrameSink::open(path, render::VideoFormat{w, h, 25.0, {}, {}},
+                                        render::SinkKind::video);
     REQUIRE(sink.ok());
     for (int k = 0; k < 3; ++k)
       REQUIRE(sink.value()->write(rgb).ok());
@@ -682,7 +683,7 @@ TEST_CASE("video: the format's prepare runs on every frame before the sink write
   const std::string target = (ffmpeg.dir / "out" / "take.mp4").string();
   render::VideoFormat format{4, 2, 25.0, {}, {}};
   format.prepare = [](std::vector<uint8_t>& frame) { std::fill(frame.begin(), frame.end(), 200); };
-  auto sink = render::FrameSink::open(target, format);
+  auto sink = render::FrameSink::open(target, format, render::SinkKind::video);
   REQUIRE(sink.ok());
   for (int k = 0; k < 3; ++k)
     REQUIRE(sink.value()->write(std::vector<uint8_t>(4 * 2 * 3, 10)).ok());
@@ -697,4 +698,29 @@ TEST_CASE("video: the format's prepare runs on every frame before the sink write
     for (int i = 8; i < 12; ++i)
       CHECK(piped[static_cast<size_t>(12 * k + i)] == 128);
   }
+}
+
+TEST_CASE("writeImage: the name picks PNG or JPEG, and a format given wins over the name") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("toonface-image-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const render::Image image{2, 2, std::vector<uint8_t>(12, 200)};
+  auto head = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::string bytes(4, '\0');
+    in.read(bytes.data(), 4);
+    return bytes;
+  };
+  REQUIRE(render::writeImage((dir / "a.png").string(), image).ok());
+  REQUIRE(render::writeImage((dir / "a.JPG").string(), image).ok());
+  REQUIRE(render::writeImage((dir / "b.jpg").string(), image, render::ImageFormat::png).ok());
+  CHECK(head(dir / "a.png") == "\x89PNG");
+  CHECK(head(dir / "a.JPG").substr(0, 2) == "\xFF\xD8");
+  CHECK(head(dir / "b.jpg") == "\x89PNG");
+  auto bad = render::writeImage((dir / "a.gif").string(), image);
+  REQUIRE(!bad.ok());
+  CHECK(bad.error().message.find("unknown picture format") != std::string::npos);
+  CHECK(!fs::exists(dir / "a.gif"));
+  fs::remove_all(dir);
 }

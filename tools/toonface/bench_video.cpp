@@ -154,7 +154,7 @@ int benchVideo(Args& args) {
     const auto start = Clock::now();
     render::VideoFormat format{options.width, options.height, kFps, {}, {}};
     format.write_audio = [&](const std::string& wav) { return audio::writeWav(wav, sound); };
-    auto sink = render::FrameSink::open(out, format);
+    auto sink = render::FrameSink::open(out, format, render::SinkKind::video);
     if (!sink) return fail(sink.error().text());
     for (const std::vector<uint8_t>& frame : kept) {
       if (fap::Status s = sink.value()->write(frame); !s) return fail(s.error().text());

@@ -36,7 +36,7 @@ fap::Result<OfflineResult> renderOffline(const Scene& scene, const Sampler& samp
   format.prepare = [&job, &aa, &scratch](std::vector<uint8_t>& frame) {
     render::finishPicture(frame, job.render.width, job.render.height, aa, scratch);
   };
-  auto sink = render::FrameSink::open(job.out, format);
+  auto sink = render::FrameSink::open(job.out, format, job.out_kind);
   if (!sink) return sink.error();
   // (a thread cannot have a GLX and an EGL context current at once under libglvnd, so a window's
   // own context serves when there is one)

@@ -75,6 +75,8 @@ fap::Result<TakeResult> writeTake(const Take& take, const std::string& path) {
   job.duration = take.duration;
   job.fps = take.fps;
   job.out = path;
+  job.out_kind =
+      format.value() == TakeFormat::video ? render::SinkKind::video : render::SinkKind::png_folder;
   job.sound = take.sound;
   job.render = take.render;
   job.label = take.label;

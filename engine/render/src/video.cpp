@@ -21,6 +21,7 @@
 #include <thread>
 
 #include "temp_folder.h"
+#include "toon/render/image.h"
 #include "toon/render/renderer.h"
 
 extern char** environ;
@@ -368,8 +369,8 @@ class PngFolderSink final : public FrameSink {
   fap::Status write(const std::vector<uint8_t>& rgb) override {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%05lld.png", static_cast<long long>(frames_));
-    if (fap::Status s =
-            writePng((fs::path(dir_) / name).string(), format_.width, format_.height, rgb);
+    if (fap::Status s = writeImage((fs::path(dir_) / name).string(),
+                                   Image{format_.width, format_.height, rgb}, ImageFormat::png);
         !s) {
       return s;
     }
@@ -474,7 +475,7 @@ bool isVideoPath(const std::string& path) {
 }
 
 fap::Result<std::unique_ptr<FrameSink>> FrameSink::open(const std::string& path,
-                                                        const VideoFormat& format) {
+                                                        const VideoFormat& format, SinkKind kind) {
   auto queued =
       [&format](
           fap::Result<std::unique_ptr<FrameSink>> sink) -> fap::Result<std::unique_ptr<FrameSink>> {
@@ -482,7 +483,7 @@ fap::Result<std::unique_ptr<FrameSink>> FrameSink::open(const std::string& path,
     return std::unique_ptr<FrameSink>(
         std::make_unique<QueuedSink>(std::move(sink.value()), format.prepare));
   };
-  if (!isVideoPath(path)) return queued(PngFolderSink::open(path, format));
+  if (kind == SinkKind::png_folder) return queued(PngFolderSink::open(path, format));
   if (!ffmpegAvailable()) {
     return fap::Error{path, 0, 0,
                       "ffmpeg is not installed (Debian package ffmpeg); give a folder instead of "

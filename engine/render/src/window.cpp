@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "toon/render/image.h"
+
 namespace toon::render {
 
 namespace {
@@ -145,7 +147,7 @@ void Window::show(Renderer& renderer, FrameCallback overlay, int left) {
     for (int y = 0; y < h; ++y)
       std::copy_n(rgb.begin() + static_cast<ptrdiff_t>(static_cast<size_t>(h - 1 - y) * row), row,
                   flipped.begin() + static_cast<ptrdiff_t>(static_cast<size_t>(y) * row));
-    screenshot_status_ = writePng(screenshot_path_, w, h, flipped);
+    screenshot_status_ = writeImage(screenshot_path_, Image{w, h, std::move(flipped)});
     screenshot_path_.clear();
   }
   glfwSwapBuffers(static_cast<GLFWwindow*>(window_));

@@ -14,6 +14,7 @@
 #include "toon/fap/result.h"
 #include "toon/fap/stream.h"
 #include "toon/render/renderer.h"
+#include "toon/render/video.h"
 
 namespace toon::app {
 
@@ -25,7 +26,8 @@ fap::Stream sampledStream(const Sampler& sample, double duration, double fps);
 struct OfflineJob {
   double duration = 1.0;  // seconds
   double fps = 25.0;      // frames per second: round(duration × fps) frames, k at k / fps
-  std::string out;        // x.mp4 (ffmpeg) or a folder of PNG frames
+  std::string out;        // x.mp4 (ffmpeg) or a folder of PNG frames, as out_kind says
+  render::SinkKind out_kind = render::SinkKind::video;
   const audio::Pcm* sound = nullptr;  // muxed into the video, or written beside the frames
   render::RenderOptions render;       // size, background
   std::string label = "render";       // the progress bar's

@@ -30,6 +30,10 @@ fap::Result<ImageFormat> imageFormat(const std::string& path);
 // PNG to standard output where `path` is "-".
 fap::Status writeImage(const std::string& path, const Image& image);
 
+// Writes the picture in `format` whatever the name of `path` (atomically; standard output where
+// `path` is "-"): for writers that choose the format themselves, as a video's PNG frames.
+fap::Status writeImage(const std::string& path, const Image& image, ImageFormat format);
+
 // Draws ASCII text with its top-left corner at (x, y), each font pixel `scale` pixels wide, clipped
 // to the image.
 void drawText(Image& image, int x, int y, std::string_view text, int scale, const uint8_t color[3]);

@@ -99,9 +99,4 @@ class Renderer {
   std::unique_ptr<Gl> gl_;
 };
 
-// Writes RGB pixels (width × height × 3, top row first) as writeImage does (PNG or JPEG by the
-// extension of `path`, "-" for standard output), atomically.
-fap::Status writePng(const std::string& path, int width, int height,
-                     const std::vector<uint8_t>& rgb);
-
 }  // namespace toon::render

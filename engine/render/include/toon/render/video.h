@@ -32,18 +32,24 @@ struct VideoFormat {
   std::function<void(std::vector<uint8_t>& frame)> prepare;
 };
 
-// Where frames go: an MP4 file (path ending in .mp4, .mkv or .mov) or a folder of PNGs
-// (frame_00000.png, …; audio.wav beside them). A video is made in a private temporary folder
-// beside its path (".NAME.tmp-XXXXXX", removed at the end, when the sink is dropped unfinished, and
-// on SIGINT, SIGTERM or SIGHUP) and renamed over the path by finish(); until then an old file there
-// stays as it was. Errors from ffmpeg carry the last lines it wrote to stderr. Frames are handed to
-// a thread of the sink's own that pipes or encodes them while the next one is drawn (two wait at
-// most), so an error may come back one or two frames late, or from finish().
+// What a frame sink writes: the caller chooses (app::takeFormat, by the name it was given).
+enum class SinkKind {
+  video,       // one video file through ffmpeg, its container named by the path (.mp4, .mkv, .mov)
+  png_folder,  // a folder of PNGs, frame_00000.png, …, and audio.wav beside them
+};
+
+// Where frames go: a video file or a folder of PNGs, as `kind` says. A video is made in a private
+// temporary folder beside its path (".NAME.tmp-XXXXXX", removed at the end, when the sink is
+// dropped unfinished, and on SIGINT, SIGTERM or SIGHUP) and renamed over the path by finish();
+// until then an old file there stays as it was. Errors from ffmpeg carry the last lines it wrote to
+// stderr. Frames are handed to a thread of the sink's own that pipes or encodes them while the next
+// one is drawn (two wait at most), so an error may come back one or two frames late, or from
+// finish().
 class FrameSink {
  public:
-  // Opens the sink; a video path without ffmpeg fails naming the Debian package.
+  // Opens a sink of `kind` at `path`; a video without ffmpeg fails naming the Debian package.
   static fap::Result<std::unique_ptr<FrameSink>> open(const std::string& path,
-                                                      const VideoFormat& format);
+                                                      const VideoFormat& format, SinkKind kind);
   virtual ~FrameSink() = default;
   // Appends one frame, width × height × 3 bytes, top row first (once the format's prepare has run
   // on it).
@@ -58,7 +64,8 @@ class FrameSink {
 // `rgb` is not width × height × 3 bytes).
 void rgbToYuv420(const std::vector<uint8_t>& rgb, int width, int height, std::vector<uint8_t>& yuv);
 
-// Whether a path names a video file rather than a folder of frames.
+// Whether a path names a video file (.mp4, .mkv or .mov) rather than a folder of frames: the
+// names app::takeFormat gives a video sink.
 bool isVideoPath(const std::string& path);
 
 // A one-line progress bar on stderr: where stderr is a terminal, drawn once the work has taken a

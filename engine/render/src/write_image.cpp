@@ -5,7 +5,6 @@
 
 #include "toon/base/atomic_file.h"
 #include "toon/render/image.h"
-#include "toon/render/renderer.h"
 
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #define STB_IMAGE_WRITE_STATIC
@@ -23,11 +22,6 @@ void appendTo(void* context, void* data, int size) {
 constexpr int kJpegQuality = 92;
 
 }  // namespace
-
-fap::Status writePng(const std::string& path, int width, int height,
-                     const std::vector<uint8_t>& rgb) {
-  return writeImage(path, Image{width, height, rgb});
-}
 
 fap::Result<ImageFormat> imageFormat(const std::string& path) {
   if (path == "-") return ImageFormat::png;
@@ -49,8 +43,12 @@ fap::Result<ImageFormat> imageFormat(const std::string& path) {
 fap::Status writeImage(const std::string& path, const Image& image) {
   const auto format = imageFormat(path);
   if (!format) return format.error();
+  return writeImage(path, image, format.value());
+}
+
+fap::Status writeImage(const std::string& path, const Image& image, ImageFormat format) {
   std::string bytes;
-  const int ok = format.value() == ImageFormat::png
+  const int ok = format == ImageFormat::png
                      ? stbi_write_png_to_func(appendTo, &bytes, image.width, image.height, 3,
                                               image.rgb.data(), image.width * 3)
                      : stbi_write_jpg_to_func(appendTo, &bytes, image.width, image.height, 3,
