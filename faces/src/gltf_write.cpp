@@ -4,13 +4,9 @@
 #include <tiny_gltf.h>
 
 #include <algorithm>
-#include <cmath>
-#include <cstring>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
-#include <map>
-#include <optional>
 #include <sstream>
 
 #include "gltf_file.h"
