@@ -23,8 +23,7 @@ add_executable(toonface
   toonface/cmd_shot.cpp
   toonface/cmd_visemes.cpp
   toonface/scene_arg.cpp
-  toonface/data_dir.cpp
-  toonface/load_stream.cpp)
+  toonface/data_dir.cpp)
 find_package(Eigen3 CONFIG QUIET)
 toon_require("Eigen (the blendshape baseline of bench deform)" "libeigen3-dev" Eigen3_FOUND)
 target_link_libraries(toonface PRIVATE toon::fap toon::face toon::dialog toon::render toon::app toon::web toon::expr Eigen3::Eigen
@@ -35,7 +34,9 @@ target_compile_definitions(toonface PRIVATE TOON_SOURCE_DIR="${PROJECT_SOURCE_DI
   TOON_WASM_DIR="build-wasm/web" TOON_WASM_BUILD="tools/web-build")
 
 # The generator of the bundled faces (faces/models/*.glb).
-add_executable(facegen facegen/facegen.cpp)
+add_executable(facegen facegen/facegen.cpp facegen/maker.cpp facegen/builder.cpp facegen/skin.cpp
+  facegen/eyes.cpp facegen/brows.cpp facegen/ears.cpp facegen/nose.cpp facegen/mouth.cpp
+  facegen/hair.cpp)
 target_link_libraries(facegen PRIVATE toon::face toon_options)
 # Its topology turns on float comparisons: no fused multiply-adds, so -O1 (asan) and -O3 builds make
 # the same faces.
