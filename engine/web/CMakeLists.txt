@@ -14,6 +14,9 @@ toon_module(web SOURCES
   src/server.cpp
   src/turn.cpp
   src/client.cpp
+  src/ws_frame.cpp
+  src/http_head.cpp
+  src/transport.cpp
   PUBLIC_DEPS toon::app toon::dialog toon::speech toon::lipsync toon::anim
   PRIVATE_DEPS ${TOON_CIVETWEB_LIB})
 target_include_directories(toon_web SYSTEM PRIVATE ${TOON_CIVETWEB_INCLUDE})
