@@ -162,7 +162,11 @@ set_tests_properties(web.serve web.serve_browser web.serve_load PROPERTIES TIMEO
 
 # toon::web: the protocol's encoding and its rejections, a turn streamed against the same turn
 # whole.
-add_executable(toon_web_tests main.cpp web/protocol.test.cpp web/turn.test.cpp)
+# serve's own transport: the WebSocket frame decoder, the HTTP head parser and the server on
+# loopback (their headers are toon_web's private ones).
+add_executable(toon_web_tests main.cpp web/protocol.test.cpp web/turn.test.cpp
+  web/ws_frame.test.cpp web/http_head.test.cpp web/transport.test.cpp)
 target_link_libraries(toon_web_tests PRIVATE toon::web doctest::doctest toon_options)
+target_include_directories(toon_web_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/web/src)
 target_compile_definitions(toon_web_tests PRIVATE TOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(toon_web_tests)
