@@ -36,6 +36,12 @@ foreach(line ${TOON_FUZZ_LINES})
     target_sources(${exe} PRIVATE ${PROJECT_SOURCE_DIR}/engine/web/src/protocol.cpp)
     target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR}/engine/web/include)
   endif()
+  # serve's transport: the frame decoder and the head parser alone (pure, over base).
+  if(target STREQUAL "fuzz_ws_frame" OR target STREQUAL "fuzz_http_head")
+    target_sources(${exe} PRIVATE ${PROJECT_SOURCE_DIR}/engine/web/src/ws_frame.cpp
+      ${PROJECT_SOURCE_DIR}/engine/web/src/http_head.cpp)
+    target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR}/engine/web/src)
+  endif()
 endforeach()
 if(TOON_FUZZ)
   # The fuzz libraries must carry the sanitizers' coverage too.
