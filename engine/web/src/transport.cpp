@@ -34,6 +34,7 @@ constexpr size_t kReadBytes = 16384;         // one read; a session's reads stop
 constexpr int kReadsPerEvent = 4;            // reads per readable event (fairness)
 constexpr int kTickMs = 50;                  // the timers' resolution
 constexpr int kListenBacklog = 512;
+constexpr size_t kMaxDiscardBytes = 65536;  // read after a request or our close, then cut
 
 Clock::duration seconds(double s) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
@@ -79,6 +80,7 @@ struct Conn {
   std::unique_ptr<WsDecoder> decoder;
   bool session = false;           // counted in sessions; opened was queued, closed will be
   bool head_request = false;      // HEAD: the answer has no body
+  size_t discarded = 0;           // bytes read and thrown away after the request or our close
   bool cut_when_written = false;  // the peer closed, or broke the protocol: cut once our close
                                   // frame is written
   uint32_t interest = 0;          // the epoll events asked for now
@@ -227,9 +229,16 @@ struct Transport::Impl {
         case Task::Kind::opened:
           if (handlers.opened) handlers.opened(c.id);
           break;
-        case Task::Kind::message:
-          if (handlers.message) handlers.message(c.id, task.opcode, task.payload);
+        case Task::Kind::message: {
+          bool gone = false;
+          {
+            const std::lock_guard<std::mutex> lock(mutex);
+            gone = c.gone || c.dropped || c.close_queued;
+          }
+          // (what a connection sent before it went is not worth a turn no one will see)
+          if (!gone && handlers.message) handlers.message(c.id, task.opcode, task.payload);
           break;
+        }
         case Task::Kind::closed:
           if (handlers.closed) handlers.closed(c.id);
           break;
@@ -410,7 +419,14 @@ struct Transport::Impl {
       }
       case Phase::answering:
       case Phase::lingering:
-        return true;  // (what a client sends after its request is not read)
+        // What a client sends after its request (or after our close) is not read; a little is
+        // let through so that the answer is not lost to a reset, more is cut.
+        c->discarded += bytes.size();
+        if (c->discarded > kMaxDiscardBytes) {
+          cut(c);
+          return false;
+        }
+        return true;
       case Phase::session:
       case Phase::closing:
         return onFrames(c, bytes) && flush(c);
