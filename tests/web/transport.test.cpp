@@ -57,6 +57,7 @@ class Client {
 
   bool connected() const { return connected_; }
   void setReceiveBuffer(int bytes) { setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &bytes, sizeof bytes); }
+  void shutdownWrite() { ::shutdown(fd_, SHUT_WR); }
   void write(std::string_view bytes) { ::send(fd_, bytes.data(), bytes.size(), MSG_NOSIGNAL); }
   // Everything until the peer ends the stream (or 10 s pass): what it sent.
   std::string readAll() {
@@ -230,6 +231,17 @@ TEST_CASE("transport: plain requests are answered from the handler, HEAD without
       "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n\r\n");
   CHECK(forbidden.readAll().rfind("HTTP/1.1 403 ", 0) == 0);
   CHECK(echo->transport->stats().http == 4);
+}
+
+TEST_CASE("transport: a client that shuts its side after the request still gets the answer") {
+  auto echo = startEcho({});
+  for (int k = 0; k < 5; ++k) {
+    Client c(echo->transport->port());
+    c.write("GET / HTTP/1.1\r\nHost: x\r\n\r\n");
+    c.shutdownWrite();
+    CHECK(c.readAll().find("<p>page</p>") != std::string::npos);
+  }
+  CHECK(waitFor([&] { return echo->transport->stats().connections == 0; }));
 }
 
 TEST_CASE("transport: a WebSocket session echoes, answers pings and closes cleanly") {

@@ -7,6 +7,7 @@
 // SIGTERM or SIGINT.
 //   toon_transport_server [--port N] [--max-sessions N] [--idle S] [--close S] [--head S]
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -61,8 +62,8 @@ int main(int argc, char** argv) {
   sigaddset(&stop, SIGINT);
   pthread_sigmask(SIG_BLOCK, &stop, nullptr);  // (every thread started below inherits it)
 
-  std::mutex voice;  // the stand-in for the process-wide synthesizer lock
-  Transport* t = nullptr;
+  std::mutex voice;                    // the stand-in for the process-wide synthesizer lock
+  std::atomic<Transport*> t{nullptr};  // (set once it listens, before any client knows the port)
   Transport::Handlers h;
   h.http = [](const toon::web::HttpRequest& r) {
     toon::web::HttpAnswer a;
@@ -91,19 +92,19 @@ int main(int argc, char** argv) {
       "{\"type\":\"hello\",\"protocol\":1,\"bot\":\"stand-in\",\"fps\":25,\"sample_rate\":22050,"
       "\"limits\":{\"line_bytes\":500,\"lines_per_second\":100,\"burst\":100,\"idle_seconds\":" +
       std::to_string(static_cast<int>(limits.idle_seconds)) + "}}";
-  h.opened = [&](ConnId id) { t->send(id, toon::web::kWsText, bytesOf(hello)); };
+  h.opened = [&](ConnId id) { t.load()->send(id, toon::web::kWsText, bytesOf(hello)); };
   std::atomic<uint16_t> turns{0};
   h.message = [&](ConnId id, int opcode, std::string_view payload) {
     std::string error;
     const auto line = toon::web::acceptedLine(opcode, payload, 500, error);
     if (!line) {
-      t->send(id, toon::web::kWsText, bytesOf(toon::web::errorMessage(error)));
+      t.load()->send(id, toon::web::kWsText, bytesOf(toon::web::errorMessage(error)));
       return;
     }
     const uint16_t turn = ++turns;
     const std::string reply =
         "{\"type\":\"reply\",\"turn\":" + std::to_string(turn) + ",\"text\":\"I heard you.\"}";
-    if (!t->send(id, toon::web::kWsText, bytesOf(reply))) return;
+    if (!t.load()->send(id, toon::web::kWsText, bytesOf(reply))) return;
     const std::lock_guard<std::mutex> lock(voice);
     std::vector<int16_t> pcm(4096, 0);
     std::array<int32_t, toon::fap::kFapCount> previous{};
@@ -115,13 +116,14 @@ int main(int argc, char** argv) {
       std::vector<uint8_t> faps;
       frame[0][10] = static_cast<int32_t>(k);
       toon::web::appendFaps(faps, turn, k, frame, previous);
-      if (!t->send(id, toon::web::kWsBinary, audio) || !t->send(id, toon::web::kWsBinary, faps))
+      if (!t.load()->send(id, toon::web::kWsBinary, audio) ||
+          !t.load()->send(id, toon::web::kWsBinary, faps))
         return;  // gone, or dropped for not reading
     }
     const std::string end = "{\"type\":\"end\",\"turn\":" + std::to_string(turn) +
                             ",\"samples\":" + std::to_string(kChunks * 4096) +
                             ",\"frames\":" + std::to_string(kChunks) + "}";
-    t->send(id, toon::web::kWsText, bytesOf(end));
+    t.load()->send(id, toon::web::kWsText, bytesOf(end));
   };
   h.full_text = toon::web::errorMessage(
       "the server is full (" + std::to_string(limits.max_sessions) + " sessions): try again later");
@@ -134,7 +136,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   t = started.value().get();
-  std::printf("http://127.0.0.1:%d/\n", t->port());
+  std::printf("http://127.0.0.1:%d/\n", started.value()->port());
   std::fflush(stdout);
   int signal = 0;
   sigwait(&stop, &signal);

@@ -81,6 +81,7 @@ struct Conn {
   bool session = false;           // counted in sessions; opened was queued, closed will be
   bool head_request = false;      // HEAD: the answer has no body
   size_t discarded = 0;           // bytes read and thrown away after the request or our close
+  bool peer_eof = false;          // the peer shut its side while we answer: not read again
   bool cut_when_written = false;  // the peer closed, or broke the protocol: cut once our close
                                   // frame is written
   uint32_t interest = 0;          // the epoll events asked for now
@@ -368,6 +369,7 @@ struct Transport::Impl {
   }
 
   bool reading(const Conn& c) const {
+    if (c.peer_eof) return false;
     if (c.phase != Phase::session && c.phase != Phase::closing) return true;
     return c.queued_messages.load() < limits.queued_messages;
   }
@@ -377,6 +379,11 @@ struct Transport::Impl {
     for (int k = 0; k < kReadsPerEvent && reading(*c); ++k) {
       const ssize_t n = ::recv(c->fd, read_buffer.data(), read_buffer.size(), 0);
       if (n == 0) {
+        if (c->phase == Phase::answering) {
+          // A client that shut its side after the request still gets the answer.
+          c->peer_eof = true;
+          return true;
+        }
         cut(c);  // the peer's end (or it vanished)
         return false;
       }
@@ -621,6 +628,10 @@ struct Transport::Impl {
       }
     }
     // Everything written.
+    if (c->phase == Phase::answering && c->peer_eof) {
+      cut(c);  // answered, and the peer has said all it will
+      return false;
+    }
     if (c->phase == Phase::answering) {
       ::shutdown(c->fd, SHUT_WR);
       c->http_out.clear();
