@@ -363,7 +363,7 @@ TEST_CASE("transport: a close the peer never answers is cut after close_seconds"
   CHECK(waitFor([&] { return echo->callsNow()[id] == "oc"; }));
 }
 
-TEST_CASE("transport: an idle session is told and closed; a quiet one is pinged") {
+TEST_CASE("transport: an idle session is told and closed, a quiet one pinged") {
   TransportLimits limits;
   limits.idle_seconds = 0.6;
   limits.ping_seconds = 0.2;
@@ -383,7 +383,7 @@ TEST_CASE("transport: an idle session is told and closed; a quiet one is pinged"
   CHECK(closeCode(payload) == 1000);
 }
 
-TEST_CASE("transport: a client that never reads is dropped; another is unaffected") {
+TEST_CASE("transport: a client that never reads is dropped, another unaffected") {
   TransportLimits limits;
   limits.send_queue_bytes = 256 << 10;
   auto echo = startEcho(limits);

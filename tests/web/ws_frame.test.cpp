@@ -98,7 +98,7 @@ TEST_CASE("ws_frame: a fragmented message is assembled, a ping between its fragm
   CHECK(events[1].payload == "one two three");
 }
 
-TEST_CASE("ws_frame: ping, pong and close are control events; nothing after a close is read") {
+TEST_CASE("ws_frame: ping, pong and close are control events, nothing after a close is read") {
   const std::string stream = wsClientFrame(kWsPing, "", kMask) +
                              wsClientFrame(kWsPong, "x", kMask) +
                              wsClientFrame(kWsClose, wsClosePayload(1001, "bye"), kMask) +
