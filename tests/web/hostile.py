@@ -145,6 +145,8 @@ class Normal:
         self.c.send('hello there')
         first = None
         while True:
+            if time.monotonic() - began > 60:
+                raise RuntimeError('a turn took over 60 s')
             op, p = self.c.recv()
             if op == 2 and p[:1] == b'\x02' and first is None:
                 first = time.monotonic() - began
