@@ -173,15 +173,16 @@ add_executable(toon_web_tests main.cpp web/protocol.test.cpp web/turn.test.cpp
   web/ws_frame.test.cpp web/http_head.test.cpp web/transport.test.cpp)
 target_link_libraries(toon_web_tests PRIVATE toon::web doctest::doctest toon_options)
 target_include_directories(toon_web_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/web/src)
-# The hostile-client suite (issue 33) against the transport with a stand-in turn; against today's
-# civetweb serve it is run by hand (`tests/web/hostile.py --serve build/bin/toonface`), where it
-# fails: serve is ported onto the transport next.
+# The hostile-client suite (issue 33) against toonface serve itself: each attack while a normal
+# client chats, whose p95 line → first FAP, GET / and new session must stay under 1 s (run alone:
+# it measures). tests/web/hostile.py --transport runs it against the transport with a stand-in
+# turn (toon_transport_server), by hand.
 add_executable(toon_transport_server web/transport_server.cpp)
 target_link_libraries(toon_transport_server PRIVATE toon::web toon_options)
 target_include_directories(toon_transport_server PRIVATE ${PROJECT_SOURCE_DIR}/engine/web/src)
-add_test(NAME web.hostile_transport COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/web/hostile.py
-  --transport $<TARGET_FILE:toon_transport_server>)
-set_tests_properties(web.hostile_transport PROPERTIES TIMEOUT 600)
+add_test(NAME web.hostile COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/web/hostile.py
+  --serve $<TARGET_FILE:toonface>)
+set_tests_properties(web.hostile PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
 target_compile_definitions(toon_web_tests PRIVATE TOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(toon_web_tests)
 

@@ -1,14 +1,6 @@
-# engine/web — `toonface serve`: the HTTP + WebSocket server (civetweb), sessions, the streaming
-# protocol; the chat page it serves is embedded from engine/web/page at build time.
-# (Debian's civetweb CMake package names a /usr/bin/civetweb the -dev package lacks: the library
-# and header are found directly.)
-find_path(TOON_CIVETWEB_INCLUDE civetweb.h)
-find_library(TOON_CIVETWEB_LIB civetweb)
-set(TOON_CIVETWEB_FOUND FALSE)
-if(TOON_CIVETWEB_INCLUDE AND TOON_CIVETWEB_LIB)
-  set(TOON_CIVETWEB_FOUND TRUE)
-endif()
-toon_require("civetweb (toonface serve's HTTP and WebSocket server)" "libcivetweb-dev" TOON_CIVETWEB_FOUND)
+# engine/web — `toonface serve`: its own HTTP + WebSocket transport (POSIX sockets, epoll: bounded
+# in every size, count and time a stranger controls), sessions, the streaming protocol; the chat
+# page it serves is embedded from engine/web/page at build time.
 toon_module(web SOURCES
   src/protocol.cpp
   src/server.cpp
@@ -17,9 +9,7 @@ toon_module(web SOURCES
   src/ws_frame.cpp
   src/http_head.cpp
   src/transport.cpp
-  PUBLIC_DEPS toon::talk toon::face toon::dialog toon::speech toon::lipsync toon::anim
-  PRIVATE_DEPS ${TOON_CIVETWEB_LIB})
-target_include_directories(toon_web SYSTEM PRIVATE ${TOON_CIVETWEB_INCLUDE})
+  PUBLIC_DEPS toon::talk toon::face toon::dialog toon::speech toon::lipsync toon::anim)
 
 set(TOON_PAGE_FILES ${CMAKE_CURRENT_BINARY_DIR}/page_files.cpp)
 add_custom_target(toon_page_files

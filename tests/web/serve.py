@@ -102,7 +102,7 @@ try:
         status, _, body = get(port, path)
         check(status in (400, 404) and b'root:' not in body and b'cmake_minimum' not in body,
               f'GET {path}: {status}, nothing served')
-    status, _, body = get(port, '/app.js%00')  # (civetweb decodes %00 and so ends the path there)
+    status, _, body = get(port, '/app.js%00')  # (a decoder could end the path at %00)
     check(status == 404 or body == get(port, '/app.js')[2], 'GET /app.js%00: nothing but app.js')
     check(get(port, '/', 'POST')[0] == 405, 'POST /: 405')
     check(get(port, '/', 'DELETE')[0] == 405, 'DELETE /: 405')
@@ -182,12 +182,17 @@ try:
     for what, send in [('a line of 501 bytes', lambda: c.send('a' * 501)),
                        ('invalid UTF-8', lambda: c.send(b'hello \xff\xfe')),
                        ('a binary message', lambda: c.frame(2, b'\x01\x02')),
-                       ('an empty line', lambda: c.send('   ')),
-                       ('a fragment', lambda: c.frame(1, b'hel', fin=False))]:
+                       ('an empty line', lambda: c.send('   '))]:
         send()
         m = c.json()
         check(m['type'] == 'error', f'{what}: an error ({m.get("message")})')
     check(c.turn('my name is Ada')[0]['type'] == 'reply', 'after the errors the session still answers')
+    # A line in fragments is one message (RFC 6455), answered as a whole.
+    c.frame(1, b'my name ', fin=False)
+    c.frame(0, b'is Ada')
+    reply, end = c.take()[:2]
+    check(end is not None and reply['you'] == 'my name is Ada',
+          f'a line sent in two fragments is answered as one ({reply})')
     # ---- too many lines at once: refused beyond the burst --------------------------------------
     e = wsclient.Client(port)
     e.json()

@@ -98,6 +98,11 @@ class Client:
     def turn(self, line):
         """Sends a line and takes its reply whole: (reply, end, audio bytes, FAP messages)."""
         self.send(line)
+        return self.take()
+
+    def take(self):
+        """Takes the next turn whole: (reply, end, audio bytes, FAP messages); (error, None, …)
+        where the server answered with an error."""
         reply, audio, faps, started = None, 0, [], time.monotonic()
         while True:
             op, p = self.recv()

@@ -56,7 +56,7 @@ base::Result<std::unique_ptr<Client>> Client::connect(const std::string& host, i
   // (the key need not be secret: the server only echoes its hash)
   const std::string request = "GET /ws HTTP/1.1\r\nHost: " + host + ":" + std::to_string(port) +
                               "\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
-                              "Sec-WebSocket-Key: dG9vbmZhY2UgYmVuY2ggc2U=\r\n"
+                              "Sec-WebSocket-Key: dG9vbmZhY2UgYmVuY2ghIQ==\r\n"
                               "Sec-WebSocket-Version: 13\r\n\r\n";
   if (!writeAll(c->fd_, request)) return base::plainError(where + ": the handshake failed");
   std::string head;

@@ -1,19 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "toon/web/server.h"
 
-#include <civetweb.h>
-
 #include <algorithm>
 #include <atomic>
-#include <cmath>
-#include <condition_variable>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <map>
-#include <set>
+#include <mutex>
 #include <system_error>
-#include <thread>
 #include <tuple>
 
 #include "page_files.h"
@@ -24,6 +18,8 @@
 #include "toon/speech/synthesizer.h"
 #include "toon/web/protocol.h"
 #include "toon/web/turn.h"
+#include "transport.h"
+#include "ws_frame.h"
 
 namespace toon::web {
 namespace {
@@ -35,18 +31,14 @@ constexpr size_t kMaxServedFileBytes = 64u << 20;
 
 struct File {
   std::string type;  // Content-Type
-  std::string bytes;
+  std::shared_ptr<const std::string> bytes;
 };
 
-// One WebSocket connection.
+// One WebSocket session: touched only by the handlers of its own id, which never run two at once.
 struct Connection {
-  std::optional<Session> session;
-  bool full = false;  // turned away: the server had max_sessions already
+  Session session;
   double tokens = 0;  // the rate limit's bucket
   Clock::time_point refilled;
-  Clock::time_point last;    // the last message (a pong aside); under Impl::mutex
-  bool idle_closed = false;  // the watchdog closed it; under Impl::mutex
-  mg_connection* conn = nullptr;
   int strikes = 0;
 };
 
@@ -57,55 +49,30 @@ struct Server::Impl {
   TalkSetup setup;
   std::map<std::string, File> files;  // URL path → what it serves; nothing else is served
   std::string csp;
-  mg_context* ctx = nullptr;
   int port = 0;
-  std::mutex mutex;  // stats, open and the connections' idle state
+  mutable std::mutex mutex;  // stats and the connections' map
   ServerStats stats;
-  std::set<Connection*> open;  // the sessions, for the watchdog
-  std::condition_variable stop;
-  bool stopping = false;
-  std::thread watchdog;
+  std::map<ConnId, std::unique_ptr<Connection>> connections;
+  // Last, so that it stops first: its threads call the handlers, which reach everything above.
+  std::unique_ptr<Transport> transport;
+  std::atomic<bool> ready{false};  // transport and port are set: sessions may open
 
-  ~Impl() {
-    {
-      const std::lock_guard<std::mutex> lock(mutex);
-      stopping = true;
-    }
-    stop.notify_all();
-    if (watchdog.joinable()) watchdog.join();
-    if (ctx != nullptr) mg_stop(ctx);
-  }
-
-  // Closes the sessions that sent nothing for idle_seconds (civetweb's own timeout only pings).
-  void watch() {
-    std::unique_lock<std::mutex> lock(mutex);
-    const auto idle = std::chrono::duration<double>(options.limits.idle_seconds);
-    while (!stop.wait_for(lock, std::chrono::milliseconds(200), [this] { return stopping; })) {
-      const Clock::time_point now = Clock::now();
-      for (Connection* c : open) {
-        if (c->idle_closed || now - c->last < idle) continue;
-        c->idle_closed = true;
-        const std::string why = errorMessage(
-            "closed after " + std::to_string(static_cast<int>(options.limits.idle_seconds)) +
-            " s without a line");
-        mg_websocket_write(c->conn, MG_WEBSOCKET_OPCODE_TEXT, why.data(), why.size());
-        const char close[] = {0x03, static_cast<char>(0xe8), 'i', 'd', 'l', 'e'};  // 1000 "idle"
-        mg_websocket_write(c->conn, MG_WEBSOCKET_OPCODE_CONNECTION_CLOSE, close, sizeof close);
-      }
-    }
-  }
-
-  bool hostAccepted(const mg_connection* conn) const {
+  bool hostAccepted(const HttpRequest& request) const {
     if (options.host != "127.0.0.1") return true;
     // A page from another site reaching this one through DNS rebinding names its own host.
-    const char* host = mg_get_header(conn, "Host");
-    if (host == nullptr) return false;
-    std::string_view h = host;
+    if (request.host.empty()) return false;
+    std::string_view h = request.host;
     if (const size_t colon = h.rfind(':'); colon != std::string_view::npos) {
       if (h.substr(colon + 1) != std::to_string(port)) return false;
       h = h.substr(0, colon);
     }
     return h == "127.0.0.1" || h == "localhost";
+  }
+
+  Connection* connection(ConnId id) {
+    const std::lock_guard<std::mutex> lock(mutex);
+    const auto it = connections.find(id);
+    return it == connections.end() ? nullptr : it->second.get();
   }
 };
 
@@ -115,79 +82,52 @@ std::span<const uint8_t> bytesOf(const std::string& s) {
   return {reinterpret_cast<const uint8_t*>(s.data()), s.size()};
 }
 
-bool sendWs(mg_connection* conn, int opcode, std::span<const uint8_t> bytes) {
-  return mg_websocket_write(conn, opcode, reinterpret_cast<const char*>(bytes.data()),
-                            bytes.size()) > 0;
+HttpAnswer answer(int status, std::string reason, std::string type, std::string body,
+                  const Server::Impl& impl) {
+  HttpAnswer a;
+  a.status = status;
+  a.reason = std::move(reason);
+  a.type = std::move(type);
+  a.body = std::move(body);
+  a.headers = {{"Content-Security-Policy", impl.csp},
+               {"X-Content-Type-Options", "nosniff"},
+               {"Referrer-Policy", "no-referrer"},
+               {"Cross-Origin-Opener-Policy", "same-origin"},
+               {"Cache-Control", "no-store"}};
+  return a;
 }
 
-void closeWs(mg_connection* conn, uint16_t code, std::string_view why) {
-  std::string payload;
-  payload += static_cast<char>(code >> 8);
-  payload += static_cast<char>(code & 0xff);
-  payload += why.substr(0, 120);
-  mg_websocket_write(conn, MG_WEBSOCKET_OPCODE_CONNECTION_CLOSE, payload.data(), payload.size());
+// The request target's path: the part before a query.
+std::string_view pathOf(std::string_view target) {
+  return target.substr(0, target.find('?'));
 }
 
-int answer(mg_connection* conn, int status, const char* reason, const std::string& type,
-           const std::string& body, const Server::Impl& impl, bool head) {
-  mg_printf(conn,
-            "HTTP/1.1 %d %s\r\nContent-Type: %s\r\nContent-Length: %zu\r\n"
-            "Content-Security-Policy: %s\r\nX-Content-Type-Options: nosniff\r\n"
-            "Referrer-Policy: no-referrer\r\nCross-Origin-Opener-Policy: same-origin\r\n"
-            "Cache-Control: no-store\r\nConnection: close\r\n\r\n",
-            status, reason, type.c_str(), body.size(), impl.csp.c_str());
-  if (!head) mg_write(conn, body.data(), body.size());
-  return status;
-}
-
-int onHttp(mg_connection* conn, void* data) {
-  auto& impl = *static_cast<Server::Impl*>(data);
+HttpAnswer onHttp(Server::Impl& impl, const HttpRequest& request) {
   {
     const std::lock_guard<std::mutex> lock(impl.mutex);
     ++impl.stats.http;
   }
-  const mg_request_info* ri = mg_get_request_info(conn);
-  const std::string method = ri->request_method != nullptr ? ri->request_method : "";
-  const bool head = method == "HEAD";
-  if (method != "GET" && !head)
-    return answer(conn, 405, "Method Not Allowed", "text/plain", "GET only\n", impl, false);
-  if (!impl.hostAccepted(conn))
-    return answer(conn, 403, "Forbidden", "text/plain", "unexpected Host\n", impl, head);
-  const char* uri = ri->local_uri_raw != nullptr ? ri->local_uri_raw : ri->local_uri;
-  const auto it = impl.files.find(uri != nullptr ? uri : "");
-  if (it == impl.files.end())
-    return answer(conn, 404, "Not Found", "text/plain", "not found\n", impl, head);
-  return answer(conn, 200, "OK", it->second.type, it->second.bytes, impl, head);
+  if (request.method != "GET" && request.method != "HEAD")
+    return answer(405, "Method Not Allowed", "text/plain", "GET only\n", impl);
+  if (!impl.hostAccepted(request))
+    return answer(403, "Forbidden", "text/plain", "unexpected Host\n", impl);
+  const auto it = impl.files.find(std::string(pathOf(request.target)));
+  if (it == impl.files.end()) return answer(404, "Not Found", "text/plain", "not found\n", impl);
+  HttpAnswer a = answer(200, "OK", it->second.type, "", impl);
+  a.shared_body = it->second.bytes;
+  return a;
 }
 
-int onWsConnect(const mg_connection* conn, void* data) {
-  auto& impl = *static_cast<Server::Impl*>(data);
-  if (!impl.hostAccepted(conn)) return 1;
+std::optional<HttpAnswer> onUpgrade(Server::Impl& impl, const HttpRequest& request) {
+  if (!impl.ready) return answer(503, "Service Unavailable", "text/plain", "starting\n", impl);
+  if (pathOf(request.target) != "/ws")
+    return answer(404, "Not Found", "text/plain", "not found\n", impl);
+  if (!impl.hostAccepted(request))
+    return answer(403, "Forbidden", "text/plain", "unexpected Host\n", impl);
   // A page of another site may not talk to the face (cross-site WebSocket hijacking).
-  if (const char* origin = mg_get_header(conn, "Origin"); origin != nullptr) {
-    const char* host = mg_get_header(conn, "Host");
-    if (host == nullptr || std::string(origin) != std::string("http://") + host) return 1;
-  }
-  auto* c = new Connection();
-  c->refilled = c->last = Clock::now();
-  c->tokens = impl.options.limits.burst;
-  {
-    const std::lock_guard<std::mutex> lock(impl.mutex);
-    if (impl.stats.sessions_now >= impl.options.limits.max_sessions) {
-      c->full = true;
-      ++impl.stats.refused;
-    } else {
-      ++impl.stats.sessions_now;
-      ++impl.stats.sessions;
-    }
-  }
-  if (!c->full) {
-    // (the responder's URL was checked when the server started: this does not fail)
-    if (auto s = openSession(impl.setup)) c->session.emplace(std::move(s.value()));
-  }
-  mg_set_user_connection_data(conn, c);
-  c->conn = const_cast<mg_connection*>(conn);  // civetweb's connect handler sees it const
-  return 0;
+  if (!request.origin.empty() && request.origin != "http://" + request.host)
+    return answer(403, "Forbidden", "text/plain", "another site's page\n", impl);
+  return std::nullopt;
 }
 
 std::string helloMessage(const Server::Impl& impl) {
@@ -209,22 +149,22 @@ std::string helloMessage(const Server::Impl& impl) {
          ",\"limits\":" + limits + "}";
 }
 
-void onWsReady(mg_connection* conn, void* data) {
-  auto& impl = *static_cast<Server::Impl*>(data);
-  auto* c = static_cast<Connection*>(mg_get_user_connection_data(conn));
-  if (c == nullptr) return;
-  if (c->full || !c->session) {
-    sendWs(conn, 1,
-           bytesOf(errorMessage("the server is full (" +
-                                std::to_string(impl.options.limits.max_sessions) +
-                                " sessions): try again later")));
-    closeWs(conn, 1013, "full");
+void onOpened(Server::Impl& impl, ConnId id) {
+  // (the responder's URL was checked when the server started: this does not fail)
+  auto session = openSession(impl.setup);
+  if (!session) {
+    impl.transport->close(id, 1011, "no session");
     return;
   }
-  sendWs(conn, 1, bytesOf(helloMessage(impl)));
-  const std::lock_guard<std::mutex> lock(impl.mutex);
-  c->last = Clock::now();
-  impl.open.insert(c);
+  auto c = std::make_unique<Connection>(Connection{
+      std::move(session.value()), static_cast<double>(impl.options.limits.burst), Clock::now(), 0});
+  {
+    const std::lock_guard<std::mutex> lock(impl.mutex);
+    impl.connections.emplace(id, std::move(c));
+    ++impl.stats.sessions_now;
+    ++impl.stats.sessions;
+  }
+  impl.transport->send(id, kWsText, bytesOf(helloMessage(impl)));
 }
 
 // Takes one token from the connection's bucket, refilled at lines_per_second up to burst.
@@ -239,41 +179,21 @@ bool withinRate(Connection& c, const Limits& limits) {
   return true;
 }
 
-int onWsData(mg_connection* conn, int bits, char* payload, size_t size, void* data) {
-  auto& impl = *static_cast<Server::Impl*>(data);
-  auto* c = static_cast<Connection*>(mg_get_user_connection_data(conn));
-  const int opcode = bits & 0x0f;
-  if (c == nullptr || !c->session || opcode == MG_WEBSOCKET_OPCODE_CONNECTION_CLOSE) return 0;
+void onMessage(Server::Impl& impl, ConnId id, int opcode, std::string_view payload) {
+  Connection* c = impl.connection(id);
+  if (c == nullptr) return;
   const Limits& limits = impl.options.limits;
-  if (opcode == MG_WEBSOCKET_OPCODE_PONG) return 1;
-  if (opcode == MG_WEBSOCKET_OPCODE_PING) return 1;
-  {
-    const std::lock_guard<std::mutex> lock(impl.mutex);
-    if (c->idle_closed) return 0;  // told it was closed: nothing more is answered
-    c->last = Clock::now();
-  }
+  Transport& t = *impl.transport;
   const auto refuse = [&](const std::string& why) {
     {
       const std::lock_guard<std::mutex> lock(impl.mutex);
       ++impl.stats.errors;
     }
-    sendWs(conn, 1, bytesOf(errorMessage(why)));
-    if (++c->strikes < limits.strikes) return 1;
-    closeWs(conn, 1008, "too many refused messages");
-    return 0;
+    t.send(id, kWsText, bytesOf(errorMessage(why)));
+    if (++c->strikes >= limits.strikes) t.close(id, 1008, "too many refused messages");
   };
-  if (size > limits.message_bytes) {
-    sendWs(conn, 1,
-           bytesOf(errorMessage("a message of " + std::to_string(size) + " bytes; at most " +
-                                std::to_string(limits.message_bytes))));
-    closeWs(conn, 1009, "message too big");
-    return 0;
-  }
-  // A fragment: FIN clear (0x80), or a continuation.
-  const int fragmented = (bits & 0x80) == 0 || opcode == 0 ? 0 : opcode;
   std::string error;
-  const std::optional<std::string> line =
-      acceptedLine(fragmented, std::string_view(payload, size), limits.line_bytes, error);
+  const std::optional<std::string> line = acceptedLine(opcode, payload, limits.line_bytes, error);
   if (!line) return refuse(error);
   if (!withinRate(*c, limits)) {
     char why[96];
@@ -281,47 +201,33 @@ int onWsData(mg_connection* conn, int bits, char* payload, size_t size, void* da
                   limits.lines_per_second);
     return refuse(why);
   }
-  // The turn runs on a thread of its own while this one waits: civetweb's worker threads have
-  // small stacks, and a reply's evaluation recurses (srai, up to Limits::srai_depth) — under ASan
-  // one deep reply overflowed a worker's stack. A new thread has the process's default (8 MiB).
-  TurnFigures f;
-  try {
-    std::thread turn([&] {
-      f = streamTurn(impl.setup, *c->session, *line,
-                     [conn](int op, std::span<const uint8_t> b) { return sendWs(conn, op, b); });
-    });
-    turn.join();
-  } catch (const std::system_error&) {
-    return refuse("the server cannot start a turn now (no threads left); try again");
-  }
+  // The turn runs here, on the transport's worker (a thread of its own with the default 8 MiB
+  // stack: a reply's evaluation recurses, up to dialog::Limits::srai_depth). Its messages are
+  // queued, never written under the voice's lock: a client that does not read is dropped by the
+  // transport (its send queue's bound) and the turn stops, others go on.
+  const TurnFigures f =
+      streamTurn(impl.setup, c->session, *line,
+                 [&t, id](int op, std::span<const uint8_t> b) { return t.send(id, op, b); });
   const std::lock_guard<std::mutex> lock(impl.mutex);
   if (f.delivered) ++impl.stats.turns;
   impl.stats.fap_bytes += f.fap_bytes;
   impl.stats.audio_bytes += f.audio_bytes;
-  return f.delivered ? 1 : 0;
 }
 
-void onWsClose(const mg_connection* conn, void* data) {
-  auto& impl = *static_cast<Server::Impl*>(data);
-  auto* c = static_cast<Connection*>(mg_get_user_connection_data(conn));
-  if (c == nullptr) return;
-  {
-    const std::lock_guard<std::mutex> lock(impl.mutex);
-    impl.open.erase(c);
-    if (!c->full) --impl.stats.sessions_now;
-  }
-  mg_set_user_connection_data(conn, nullptr);
-  delete c;
-}
-
-int quietLog(const mg_connection*, const char*) {
-  return 1;  // civetweb's own log lines (a client that went away) are not the user's business
+void onClosed(Server::Impl& impl, ConnId id) {
+  std::unique_ptr<Connection> gone;  // (its conversation forgets what it taught the bot)
+  const std::lock_guard<std::mutex> lock(impl.mutex);
+  const auto it = impl.connections.find(id);
+  if (it == impl.connections.end()) return;
+  gone = std::move(it->second);
+  impl.connections.erase(it);
+  --impl.stats.sessions_now;
 }
 
 base::Result<File> fileAt(const std::string& path, std::string type) {
   auto bytes = base::readFileBounded(path, kMaxServedFileBytes);
   if (!bytes) return bytes.error();
-  return File{std::move(type), std::move(bytes.value())};
+  return File{std::move(type), std::make_shared<const std::string>(std::move(bytes.value()))};
 }
 
 }  // namespace
@@ -369,10 +275,17 @@ base::Result<std::unique_ptr<Server>> Server::start(const ServeOptions& options,
   setup.turn.reply_bytes = options.limits.reply_bytes;
   setup.turn.speech_seconds = options.limits.speech_seconds;
 
+  impl->csp =
+      "default-src 'none'; script-src 'self' 'wasm-unsafe-eval'; connect-src 'self'; "
+      "img-src 'self' blob: data:; style-src 'self'; media-src 'self' blob:; base-uri 'none'; "
+      "form-action 'none'; frame-ancestors 'none'";
   if (options.page) {
-    impl->files["/"] = File{"text/html; charset=utf-8", pageHtml()};
-    impl->files["/app.js"] = File{"text/javascript; charset=utf-8", pageScript()};
-    impl->files["/app.css"] = File{"text/css; charset=utf-8", pageStyle()};
+    const auto text = [](std::string bytes) {
+      return std::make_shared<const std::string>(std::move(bytes));
+    };
+    impl->files["/"] = File{"text/html; charset=utf-8", text(pageHtml())};
+    impl->files["/app.js"] = File{"text/javascript; charset=utf-8", text(pageScript())};
+    impl->files["/app.css"] = File{"text/css; charset=utf-8", text(pageStyle())};
     const std::tuple<const char*, std::string, const char*> served[] = {
         {"/face.glb", options.face, "model/gltf-binary"},
         {"/wasm/toonface_face.js", wasm_js, "text/javascript; charset=utf-8"},
@@ -384,56 +297,36 @@ base::Result<std::unique_ptr<Server>> Server::start(const ServeOptions& options,
     }
   }
 
-  mg_init_library(0);
-  const std::string ports = options.host + ":" + std::to_string(options.port);
   const Limits& l = options.limits;
-  const std::string threads = std::to_string(l.max_sessions + 8);
-  // A quiet connection is pinged this often; its pong tells whether it has been idle too long.
-  const std::string ping_ms =
-      std::to_string(static_cast<int64_t>(std::clamp(l.idle_seconds / 4, 0.5, 30.0) * 1000));
-  const std::string request_ms = std::to_string(static_cast<int64_t>(l.request_seconds * 1000));
-  const std::string request_bytes = std::to_string(l.message_bytes + 4096);
-  const char* config[] = {"listening_ports",
-                          ports.c_str(),
-                          "num_threads",
-                          threads.c_str(),
-                          "websocket_timeout_ms",
-                          ping_ms.c_str(),
-                          "enable_websocket_ping_pong",
-                          "yes",
-                          "request_timeout_ms",
-                          request_ms.c_str(),
-                          "max_request_size",
-                          request_bytes.c_str(),
-                          "enable_keep_alive",
-                          "no",
-                          "enable_directory_listing",
-                          "no",
-                          "tcp_nodelay",
-                          "1",
-                          nullptr};
-  mg_callbacks callbacks{};
-  callbacks.log_message = quietLog;
-  mg_init_data init{&callbacks, impl.get(), config};
-  char error_text[256] = "";
-  unsigned error_code = 0;
-  mg_error_data error{&error_code, error_text, sizeof error_text};
-  impl->ctx = mg_start2(&init, &error);
-  if (impl->ctx == nullptr) {
-    return base::plainError("cannot listen on " + ports + ": " +
-                            (error_text[0] != '\0' ? error_text : "civetweb failed to start"));
-  }
-  mg_server_port port{};
-  if (mg_get_server_ports(impl->ctx, 1, &port) < 1) return base::plainError("no port to listen on");
-  impl->port = port.port;
-  impl->csp =
-      "default-src 'none'; script-src 'self' 'wasm-unsafe-eval'; connect-src 'self'; "
-      "img-src 'self' blob: data:; style-src 'self'; media-src 'self' blob:; base-uri 'none'; "
-      "form-action 'none'; frame-ancestors 'none'";
-  impl->watchdog = std::thread([p = impl.get()] { p->watch(); });
-  mg_set_request_handler(impl->ctx, "/", onHttp, impl.get());
-  mg_set_websocket_handler(impl->ctx, "/ws", onWsConnect, onWsReady, onWsData, onWsClose,
-                           impl.get());
+  TransportLimits tl;
+  tl.max_sessions = l.max_sessions;
+  tl.max_connections = std::max(512, 2 * l.max_sessions + 64);
+  tl.workers = l.max_sessions;
+  tl.message_bytes = l.message_bytes;
+  tl.head_bytes = l.message_bytes + 4096;
+  tl.head_seconds = l.request_seconds;
+  tl.idle_seconds = l.idle_seconds;
+  // A quiet session is pinged this often, so that a peer that vanished is found.
+  tl.ping_seconds = std::clamp(l.idle_seconds / 4, 0.5, 30.0);
+  Transport::Handlers h;
+  Impl* p = impl.get();
+  h.http = [p](const HttpRequest& r) { return onHttp(*p, r); };
+  h.upgrade = [p](const HttpRequest& r) { return onUpgrade(*p, r); };
+  h.opened = [p](ConnId id) { onOpened(*p, id); };
+  h.message = [p](ConnId id, int opcode, std::string_view payload) {
+    onMessage(*p, id, opcode, payload);
+  };
+  h.closed = [p](ConnId id) { onClosed(*p, id); };
+  h.full_text = errorMessage("the server is full (" + std::to_string(l.max_sessions) +
+                             " sessions): try again later");
+  h.idle_text = errorMessage("closed after " + std::to_string(static_cast<int>(l.idle_seconds)) +
+                             " s without a line");
+  // The port is known once it listens: until then (and the transport is kept) sessions wait.
+  auto transport = Transport::start(options.host, options.port, tl, std::move(h));
+  if (!transport) return transport.error();
+  impl->port = transport.value()->port();
+  impl->transport = std::move(transport.value());
+  impl->ready = true;
   return std::unique_ptr<Server>(new Server(std::move(impl)));
 }
 
@@ -446,8 +339,11 @@ int Server::port() const {
 }
 
 ServerStats Server::stats() const {
+  const Transport::Stats t = impl_->transport->stats();
   const std::lock_guard<std::mutex> lock(impl_->mutex);
-  return impl_->stats;
+  ServerStats s = impl_->stats;
+  s.refused = t.refused_full;
+  return s;
 }
 
 }  // namespace toon::web

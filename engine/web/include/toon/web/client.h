@@ -1,8 +1,7 @@
-// A small WebSocket client (RFC 6455, plain POSIX sockets with TCP_NODELAY: civetweb's own client
-// writes a frame's header and payload apart and so waits out delayed ACKs, 40 ms a line) of the
-// serve protocol, for the load test (`toonface bench serve`) and the tests: connect, send lines,
-// take the server's messages in order with the time each arrived.
-// SPDX-License-Identifier: GPL-3.0-or-later
+// A small WebSocket client (RFC 6455, plain POSIX sockets with TCP_NODELAY: a client that writes a
+// frame's header and payload apart waits out delayed ACKs, 40 ms a line) of the serve protocol, for
+// the load test (`toonface bench serve`) and the tests: connect, send lines, take the server's
+// messages in order with the time each arrived. SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
 #include <chrono>

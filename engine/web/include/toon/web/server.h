@@ -1,7 +1,7 @@
-// toon::web::Server: `toonface serve` — an HTTP + WebSocket server (civetweb) that serves the chat
-// page, the face and the WebAssembly module, and gives every WebSocket connection its own
-// conversation with the bot, streamed as reply text, audio chunks and FAP frames (protocol.h,
-// docs/web.md).
+// toon::web::Server: `toonface serve` — an HTTP + WebSocket server (its own transport,
+// src/transport.h) that serves the chat page, the face and the WebAssembly module, and gives every
+// WebSocket connection its own conversation with the bot, streamed as reply text, audio chunks
+// and FAP frames (protocol.h, docs/web.md).
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
