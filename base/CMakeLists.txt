@@ -4,6 +4,7 @@
 # Depends on nothing.
 toon_module(base SOURCES
   src/atomic_file.cpp
+  src/temporary.cpp
   src/bounded_file.cpp
   src/float_chars.cpp
   src/json_string.cpp

@@ -7,6 +7,7 @@ find_package(Eigen3 CONFIG QUIET)
 add_executable(toon_tests
   main.cpp
   base/atomic_file.test.cpp
+  base/temporary.test.cpp
   base/bounded_file.test.cpp
   base/float_chars.test.cpp
   base/text_reader.test.cpp

@@ -13,6 +13,7 @@
 #include <tuple>
 #include <vector>
 
+#include "toon/base/temporary.h"
 #include "toon/face/face.h"
 #include "toon/face/gltf_io.h"
 
@@ -1012,6 +1013,8 @@ int check(const std::string& dir) {
 }
 
 int main(int argc, char** argv) {
+  // A signal while a face is saved removes the save's temporary file; the old face stays.
+  toon::base::installTemporaryCleanup();
   if (argc == 3 && std::string(argv[1]) == "--check") return check(argv[2]);
   if (argc != 2) {
     std::fprintf(stderr, "usage: facegen OUT_DIR | --check DIR\n");

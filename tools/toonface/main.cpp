@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "command.h"
+#include "toon/base/temporary.h"
 
 namespace {
 
@@ -91,6 +92,9 @@ bool takeGlobalOptions(std::vector<std::string>& words) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // SIGINT, SIGTERM or SIGHUP during a save removes its temporaries (files, the video's or the
+  // frames' folder, ffmpeg with them) and ends the process by the signal; the target stays whole.
+  toon::base::installTemporaryCleanup();
   std::vector<std::string> words(argv + 1, argv + argc);
   if (!takeGlobalOptions(words)) return 2;
   if (words.empty() || words[0] == "--help" || words[0] == "-h" || words[0] == "help") {
