@@ -15,7 +15,6 @@ toon_module(render SOURCES
   src/decode_image.cpp
   src/image.cpp
   src/png.cpp
-  src/temp_folder.cpp
   src/antialias.cpp
   src/renderer.cpp
   src/ui_backend.cpp

@@ -13,8 +13,9 @@ namespace toon::app {
 
 fap::Result<TakeFormat> takeFormat(const std::string& path) {
   if (path.empty()) return fap::Error{path, 0, 0, "an empty output name"};
-  std::error_code ec;
-  if (path.back() == '/' || std::filesystem::is_directory(path, ec)) return TakeFormat::frames;
+  if (path.back() == '/') return TakeFormat::frames;
+  // The name's extension comes first: a folder (or FIFO, or device) called take.mp4 is refused by
+  // the video writer, not filled with frames.
   if (render::isVideoPath(path)) return TakeFormat::video;
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".wav") return TakeFormat::wav;
@@ -23,6 +24,8 @@ fap::Result<TakeFormat> takeFormat(const std::string& path) {
   if (ext == ".html") return TakeFormat::html;
   if (ext == ".tsv") return TakeFormat::cues_tsv;
   if (ext == ".json") return TakeFormat::cues_json;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return TakeFormat::frames;
   return fap::Error{path, 0, 0,
                     "unknown output format" + (ext.empty() ? std::string() : " '" + ext + "'") +
                         ": give .mp4, .mkv or .mov (video with sound), .wav (the sound), .fap "

@@ -9,9 +9,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <condition_variable>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -20,7 +22,8 @@
 #include <sstream>
 #include <thread>
 
-#include "temp_folder.h"
+#include "toon/base/atomic_file.h"
+#include "toon/base/temporary.h"
 #include "toon/render/renderer.h"
 
 extern char** environ;
@@ -148,6 +151,7 @@ class FfmpegSink final : public FrameSink {
       ::kill(pid_, SIGTERM);
       int status = 0;
       ::waitpid(pid_, &status, 0);
+      if (temp_) temp_->setChild(0);  // reaped: the folder's removal must not kill its pid again
     }
     if (err_ >= 0) ::close(err_);
   }
@@ -159,26 +163,25 @@ class FfmpegSink final : public FrameSink {
     s->width_ = f.width;
     s->height_ = f.height;
     // As base::writeFileAtomic does: a link is written through, to the file it leads to (the
-    // temporary folder goes beside that file, so the rename stays on one file system).
-    s->target_ = path;
-    struct stat link;
-    if (::lstat(path.c_str(), &link) == 0 && S_ISLNK(link.st_mode)) {
-      char real[PATH_MAX];
-      if (::realpath(path.c_str(), real) == nullptr) {
-        return fap::Error{path, 0, 0,
-                          systemError("is a symbolic link whose target cannot be reached, so it is "
-                                      "not replaced")};
-      }
-      s->target_ = real;
+    // temporary folder goes beside that file, so the rename stays on one file system), and a
+    // folder, a device or a FIFO there (or at the end of a link) is refused, not replaced.
+    auto target = base::saveTarget(path);
+    if (!target) return target.error();
+    s->target_ = target.value().path;
+    const fs::path t(s->target_);
+    const fs::path dir = t.parent_path().empty() ? fs::path(".") : t.parent_path();
+    auto temp =
+        base::Temporary::createFolder((dir / ("." + t.filename().string() + ".tmp-")).string());
+    if (!temp) {
+      return fap::Error{path, 0, 0,
+                        "cannot make a temporary folder beside it: " + temp.error().message};
     }
-    auto temp = TempFolder::create(s->target_);
-    if (!temp) return temp.error();
-    s->temp_ = std::move(temp.value());
+    s->temp_.emplace(std::move(temp.value()));
     const std::string ext = fs::path(path).extension().string();
-    s->part_ = s->temp_->file("part" + ext);
+    s->part_ = s->temp_->path() + "/part" + ext;
     std::string wav;
     if (f.write_audio) {
-      wav = s->temp_->file("audio.wav");
+      wav = s->temp_->path() + "/audio.wav";
       if (fap::Status st = f.write_audio(wav); !st) return st.error();
     }
     char fps[32];
@@ -297,9 +300,15 @@ class FfmpegSink final : public FrameSink {
           path_, 0, 0,
           howItEnded(status) + ": " + tail_.lastLines() + "; " + path_ + " is unchanged"};
     }
-    // A replaced video keeps its permission bits (a private 0600 take stays private).
-    struct stat old;
-    if (::stat(target_.c_str(), &old) == 0) ::chmod(part_.c_str(), old.st_mode & 07777);
+    // A replaced video keeps its permission bits (a private 0600 take stays private). What is
+    // there now is checked again: a FIFO or a folder put there while the video was made is not
+    // replaced either.
+    auto target = base::saveTarget(path_);
+    if (!target) return target.error();
+    if (target.value().path != target_) {
+      return fap::Error{path_, 0, 0, "changed while the video was made; not replaced"};
+    }
+    ::chmod(part_.c_str(), target.value().mode);
     if (::rename(part_.c_str(), target_.c_str()) != 0) {
       return fap::Error{path_, 0, 0, systemError("cannot rename the finished video into place")};
     }
@@ -337,7 +346,7 @@ class FfmpegSink final : public FrameSink {
 
   std::string path_, part_;
   std::string target_;  // the file replaced: path_, or the file a link at path_ leads to
-  std::unique_ptr<TempFolder> temp_;  // removed with its files once ~FfmpegSink stopped ffmpeg
+  std::optional<base::Temporary> temp_;  // removed with its files once ~FfmpegSink stopped ffmpeg
   int width_ = 0, height_ = 0;
   std::vector<uint8_t> yuv_;  // the frame as piped
   int64_t frames_ = 0;
@@ -347,42 +356,119 @@ class FfmpegSink final : public FrameSink {
   StderrTail tail_;
 };
 
-// Numbered PNG frames in a folder, the audio copied in beside them.
+// Whether `name` is a file a folder take writes: frame_NNNNN.png (five digits or more) or
+// audio.wav, or one of their temporaries ("NAME.tmp-XXXXXX", left by a save that was killed).
+bool isTakeFile(const std::string& name) {
+  std::string_view n = name;
+  if (const size_t at = n.rfind(".tmp-"); at != std::string_view::npos && n.size() == at + 11)
+    n = n.substr(0, at);
+  if (n == "audio.wav") return true;
+  if (!n.starts_with("frame_") || !n.ends_with(".png")) return false;
+  const std::string_view digits = n.substr(6, n.size() - 10);
+  return digits.size() >= 5 &&
+         std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// Why the folder `path` is not a take's, to be replaced: the first thing in it that is not a take's
+// file (a subfolder, a link, a file of another name); nothing where every entry is one.
+std::optional<std::string> notATake(const std::string& path) {
+  std::error_code ec;
+  for (fs::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string file = it->path().filename().string();
+    std::error_code type;
+    if (!isTakeFile(file) || it->is_symlink(type) || !it->is_regular_file(type)) {
+      return "holds " + file +
+             ", which is not a take's frame or sound; not replaced (give an empty folder, a "
+             "take's folder or a new name)";
+    }
+  }
+  if (ec) return "cannot read the folder: " + ec.message();
+  return std::nullopt;
+}
+
+// Numbered PNG frames in a folder, the audio beside them. The take is made in a fresh folder
+// beside the target (".NAME.tmp-XXXXXX", registered with base::Temporary so that a signal removes
+// it) and replaces the target folder at finish(), in one rename (an exchange where a folder is
+// there already; the older take's files are then removed with the temporary). A folder that holds
+// anything but a take's files (frame_NNNNN.png, audio.wav) is refused at open: nothing the user
+// put there is removed. A link to a folder is written through, as with files.
 class PngFolderSink final : public FrameSink {
  public:
   static fap::Result<std::unique_ptr<FrameSink>> open(const std::string& dir,
                                                       const VideoFormat& f) {
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) return fap::Error{dir, 0, 0, "cannot make the folder: " + ec.message()};
-    if (f.write_audio) {
-      if (fap::Status s = f.write_audio((fs::path(dir) / "audio.wav").string()); !s)
-        return s.error();
-    }
+    std::string name = dir;
+    while (name.size() > 1 && name.back() == '/')
+      name.pop_back();
+    auto target = base::saveTarget(name, true);
+    if (!target) return fap::Error{dir, 0, 0, target.error().message};
     std::unique_ptr<PngFolderSink> s(new PngFolderSink());
     s->dir_ = dir;
+    s->target_ = target.value();
+    if (s->target_.exists) {
+      if (auto why = notATake(s->target_.path)) return fap::Error{dir, 0, 0, *why};
+    }
+    const fs::path t(s->target_.path);
+    const fs::path parent = t.parent_path().empty() ? fs::path(".") : t.parent_path();
+    std::error_code made;
+    fs::create_directories(parent, made);  // as a new folder's parents were made before
+    if (made) return fap::Error{dir, 0, 0, "cannot make the folder: " + made.message()};
+    auto temp =
+        base::Temporary::createFolder((parent / ("." + t.filename().string() + ".tmp-")).string());
+    if (!temp) {
+      return fap::Error{dir, 0, 0,
+                        "cannot make a temporary folder beside it: " + temp.error().message};
+    }
+    s->temp_.emplace(std::move(temp.value()));
+    if (f.write_audio) {
+      if (fap::Status st = f.write_audio(s->temp_->path() + "/audio.wav"); !st) return st.error();
+    }
     s->format_ = f;
     return std::unique_ptr<FrameSink>(std::move(s));
   }
 
   fap::Status write(const std::vector<uint8_t>& rgb) override {
     char name[32];
-    std::snprintf(name, sizeof name, "frame_%05lld.png", static_cast<long long>(frames_));
-    if (fap::Status s =
-            writePng((fs::path(dir_) / name).string(), format_.width, format_.height, rgb);
-        !s) {
+    std::snprintf(name, sizeof name, "/frame_%05lld.png", static_cast<long long>(frames_));
+    if (fap::Status s = writePng(temp_->path() + name, format_.width, format_.height, rgb); !s) {
       return s;
     }
     ++frames_;
     return fap::Ok{};
   }
 
-  fap::Result<std::string> finish() override { return dir_; }
+  fap::Result<std::string> finish() override {
+    const std::string& tmp = temp_->path();
+    // Looked at again: what the user put in the folder while the take was made stays there.
+    if (auto why = notATake(target_.path); why && ::access(target_.path.c_str(), F_OK) == 0)
+      return fap::Error{dir_, 0, 0, *why};
+    ::chmod(tmp.c_str(), target_.mode);
+    // Exchanged with the older take (which the temporary's removal then takes away), or renamed
+    // into place where there is none; either way a reader sees one whole take.
+    if (::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, target_.path.c_str(), RENAME_EXCHANGE) == 0)
+      return dir_;
+    if (errno == ENOENT || errno == EINVAL) {
+      // No folder there (or a file system without exchange: the older take's files go first, and
+      // the emptied folder is replaced).
+      if (errno == EINVAL) {
+        std::error_code ec;
+        for (fs::directory_iterator it(target_.path, ec), end; !ec && it != end; it.increment(ec)) {
+          if (isTakeFile(it->path().filename().string())) fs::remove(it->path(), ec);
+        }
+      }
+      if (::rename(tmp.c_str(), target_.path.c_str()) == 0) {
+        temp_->release();
+        return dir_;
+      }
+    }
+    return fap::Error{dir_, 0, 0, systemError("cannot move the finished frames into place")};
+  }
 
  private:
   PngFolderSink() = default;
-  std::string dir_;
-  int64_t frames_ = 0;  // the next frame's number
+  std::string dir_;                      // as given
+  base::SaveTarget target_;              // the folder replaced (a link's target), and its modes
+  std::optional<base::Temporary> temp_;  // the frames on their way; the older take after finish
+  int64_t frames_ = 0;                   // the next frame's number
   VideoFormat format_;
 };
 
