@@ -99,6 +99,14 @@ add_test(NAME audio.device COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/audio.sh
   $<TARGET_FILE:toon_tests> $<TARGET_FILE:toonface>)
 set_tests_properties(audio.device PROPERTIES ENVIRONMENT
   "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+# Signals during every kind of save: a preloaded fsync that waits holds each save while its
+# temporary is there (test-only, no sanitizers: it is loaded into the toonface under test).
+add_library(toon_hold_fsync MODULE cli/hold_fsync.cpp)
+target_link_libraries(toon_hold_fsync PRIVATE ${CMAKE_DL_LIBS})
+add_test(NAME cli.signals COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/signals.sh $<TARGET_FILE:toonface>
+  $<TARGET_FILE:toon_hold_fsync> ${PROJECT_SOURCE_DIR}/../shared/mpeg4-samples)
+set_tests_properties(cli.signals PROPERTIES ENVIRONMENT
+  "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:verify_asan_link_order=0")
 # Faults met for real: ffmpeg killed mid-encode.
 add_test(NAME cli.faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults.sh $<TARGET_FILE:toonface>)
 set_tests_properties(cli.faults PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
