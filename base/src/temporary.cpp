@@ -48,7 +48,8 @@ void removeFolder(const char* folder) {
   if (fd >= 0) {
     alignas(8) char buf[8192];  // on the stack: a signal may interrupt anything
     for (;;) {
-      const ssize_t n = ::getdents64(fd, buf, sizeof buf);
+      // (typed: Emscripten's getdents64, for the WebAssembly build of base, takes a dirent*)
+      const ssize_t n = ::getdents64(fd, reinterpret_cast<struct dirent64*>(buf), sizeof buf);
       if (n <= 0) break;
       for (ssize_t at = 0; at < n;) {
         const auto* d = reinterpret_cast<const struct dirent64*>(buf + at);
