@@ -23,6 +23,26 @@ set -e
 [ $rc -eq 1 ] || fail "--check exits 1 on errors"
 grep -q 'broken.aiml:3: not well-formed' "$work/check" || fail "file:line of the error: $(cat "$work/check")"
 grep -q '1 categories' "$work/check" || fail "the rest still loads"
+# What loading alone cannot see: an <srai> to itself, a cycle, a bare echo, a pattern input never
+# meets after normalisation; warnings (exit 0), each at file:line.
+mkdir -p "$work/lint/aiml" "$work/lint/substitutions"
+printf '[[" whats "," what is "]]' >"$work/lint/substitutions/normal.substitution"
+cat >"$work/lint/aiml/lint.aiml" <<'AIML'
+<aiml>
+<category><pattern>TELL ME *</pattern><template><srai>TELL ME <star/></srai></template></category>
+<category><pattern>PING *</pattern><template><srai>PONG <star/></srai></template></category>
+<category><pattern>PONG *</pattern><template><srai>PING <star/></srai></template></category>
+<category><pattern>I AM *</pattern><template>You are <star/>?</template></category>
+<category><pattern>WHATS UP</pattern><template>Not much.</template></category>
+<category><pattern>I LIKE *</pattern><template>You like <person><star/></person>.</template></category>
+</aiml>
+AIML
+"$toonface" bot --check "$work/lint" >"$work/lint.out" || fail "--check exits 1 on warnings alone"
+grep >/dev/null 'lint.aiml:2: the category <srai>s to itself' "$work/lint.out" || fail "srai to itself: $(cat "$work/lint.out")"
+grep >/dev/null 'an <srai> cycle: PING \* (.*lint.aiml:3) -> PONG \*' "$work/lint.out" || fail "srai cycle: $(cat "$work/lint.out")"
+grep >/dev/null "lint.aiml:5: the template says the user's words (<star/>) without <person>" "$work/lint.out" || fail "bare echo: $(cat "$work/lint.out")"
+grep >/dev/null 'lint.aiml:6: the pattern.s "WHATS UP" can never match' "$work/lint.out" || fail "unreachable pattern: $(cat "$work/lint.out")"
+grep >/dev/null ' 4 warnings$' "$work/lint.out" || fail "the clean category is not flagged: $(cat "$work/lint.out")"
 # A bot's reply cannot drive the terminal: escape sequences and other controls print as spaces.
 mkdir -p "$work/esc/aiml"
 printf '<aiml><category><pattern>*</pattern><template>red&#x1b;[31m title&#x1b;]0;pwned&#x7;&#xc2;&#x9b; end</template></category></aiml>' >"$work/esc/aiml/esc.aiml"

@@ -233,7 +233,7 @@ TEST_CASE("template: input, request, response and that give the history") {
       cat("B *",
           "<input index=\"2\"/>|<request index=\"1\"/>|<response/>|<that/>|<that index=\"1,2\"/>"));
   b.say("a");
-  CHECK(b.say("b x. ") == "a|a|first. second|second|first");
+  CHECK(b.say("b x. ") == "a|a|first. second|second|first.");
 }
 
 TEST_CASE("template: learn adds categories in memory, with eval evaluated at once") {
@@ -478,14 +478,15 @@ TEST_CASE("load: a pattern that can never match is a problem at file:line") {
 
 TEST_CASE("template: request and response count back from the previous one, as Program AB") {
   // Program AB adds the request and the response to their histories after answering, so index 1
-  // is the previous request; <that/> is the previous reply's last sentence without the '.', '!'
-  // or '?' that split it (PreProcessor.sentenceSplit), other punctuation kept.
+  // is the previous request; <that/> is the previous reply's last sentence with the '.', '!' or
+  // '?' that ended it (Program AB's sentenceSplit drops them; issue 29: a sentence said back keeps
+  // its punctuation).
   TestBot b(cat("A", "First, yes. Second, no!") +
             cat("B *",
                 "<request/>|<request index=\"2\"/>|<response/>|<response index=\"2\"/>|<that/>|"
                 "<input/>") +
             cat("C", "<request/>|<request index=\"2\"/>|<response index=\"2\"/>"));
   b.say("a");
-  CHECK(b.say("b x") == "a||First, yes. Second, no!||Second, no|b x");
+  CHECK(b.say("b x") == "a||First, yes. Second, no!||Second, no!|b x");
   CHECK(b.say("c") == "b x|a|First, yes. Second, no!");
 }

@@ -18,6 +18,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (const auto& p : report.problems) {
     if (p.message.empty()) std::abort();
   }
+  for (const auto& p : bot.check()) {  // srai cycles, unreachable patterns, bare echoes
+    if (!p.warning || p.message.empty()) std::abort();
+  }
   toon::dialog::Session session;
   for (std::string_view input :
        {"hello", "what is your name", "my name is fuzz", "a b c d e f g", ""}) {

@@ -28,7 +28,10 @@ constexpr std::string_view kHelp =
     "  toonface bot --check DIR|FILE...       load bots and report files, categories, duplicate\n"
     "                                        paths, errors and warnings (file:line); exit 1 on\n"
     "                                        errors (a file lost), 0 on warnings alone (a\n"
-    "                                        category skipped); --duplicates lists the paths\n";
+    "                                        category skipped, an <srai> to itself or in a\n"
+    "                                        cycle, a pattern normalised input never meets, an\n"
+    "                                        echo of the user without <person>); --duplicates\n"
+    "                                        lists the paths\n";
 
 int check(const std::vector<std::string>& paths, bool verbose) {
   int failed = 0;
@@ -37,7 +40,10 @@ int check(const std::vector<std::string>& paths, bool verbose) {
   for (size_t i = 0; i < paths.size(); ++i) {
     const std::string& path = paths[i];
     dialog::Bot bot;
-    const dialog::LoadReport r = bot.load(path);
+    dialog::LoadReport r = bot.load(path);
+    // What loading alone does not see: srai cycles, patterns input never meets, bare echoes.
+    for (dialog::LoadProblem& p : bot.check())
+      r.problems.push_back(std::move(p));
     size_t errors = 0;
     for (const dialog::LoadProblem& p : r.problems)
       errors += p.warning ? 0 : 1;

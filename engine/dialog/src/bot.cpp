@@ -22,10 +22,6 @@
 namespace toon::dialog {
 namespace fs = std::filesystem;
 
-std::string LoadProblem::text() const {
-  return file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + message;
-}
-
 namespace {
 
 // Reads a bot file into `out`: a regular file of at most `cap` bytes. Returns "" or why not.
@@ -119,7 +115,12 @@ std::string stem(const fs::path& p) {
 
 }  // namespace
 
-std::string Bot::Impl::fitWords(std::string_view s) const {
+std::string Bot::Impl::fitWords(std::string_view raw) const {
+  // Typographic quotes and dashes fit as the ASCII ones do (’ is dropped as ' is).
+  const bool ascii = std::all_of(raw.begin(), raw.end(),
+                                 [](char ch) { return static_cast<unsigned char>(ch) < 0x80; });
+  const std::string folded = ascii ? std::string() : text::asciiPunctuation(raw);
+  const std::string_view s = ascii ? raw : std::string_view(folded);
   std::string out;
   out.reserve(s.size());
   for (size_t i = 0; i < s.size(); ++i) {
@@ -160,7 +161,7 @@ std::vector<std::string> Bot::Impl::patternTokens(std::string_view s) const {
   return out;
 }
 
-std::vector<std::string> Bot::Impl::sentences(std::string_view s) const {
+std::vector<std::string> Bot::Impl::sentences(std::string_view s, bool keep_ends) const {
   std::vector<std::string> out;
   size_t start = 0;
   for (size_t i = 0; i < s.size();) {
@@ -176,7 +177,15 @@ std::vector<std::string> Bot::Impl::sentences(std::string_view s) const {
       continue;
     }
     const std::string part = text::collapse(s.substr(start, i - start));
-    if (!part.empty()) out.push_back(part);
+    if (!part.empty()) {
+      out.push_back(part);
+    } else if (keep_ends && !out.empty()) {
+      out.back() += s.substr(i, hit);  // "Really?!", "Wait..." keep every mark
+      i += hit;
+      start = i;
+      continue;
+    }
+    if (keep_ends && !part.empty()) out.back() += s.substr(i, hit);
     i += hit;
     start = i;
   }
@@ -239,9 +248,29 @@ void Bot::Impl::loadSideFile(const std::string& path, LoadReport& report) {
       if (row.size() >= 2) map[text::upper(text::collapse(row[0]))] = row[1];
     }
   } else if (Substitutions* subs = subs_for(name); subs != nullptr) {
+    const Limits& limits = options.limits;
+    bool long_rule = false;
     for (const auto& row : rows) {
-      if (row.size() >= 2) subs->add(row[0], row[1]);
+      if (row.size() < 2) continue;
+      if (row[0].size() > limits.substitution_bytes || row[1].size() > limits.substitution_bytes) {
+        long_rule = true;
+        continue;
+      }
+      if (subs->size() >= limits.substitution_rules) {
+        report.problems.push_back({path, 0,
+                                   "more than " + std::to_string(limits.substitution_rules) + " " +
+                                       name + " substitutions (limit); the rest skipped",
+                                   true});
+        break;
+      }
+      subs->add(row[0], row[1]);
     }
+    if (long_rule)
+      report.problems.push_back({path, 0,
+                                 "a substitution longer than " +
+                                     std::to_string(limits.substitution_bytes) +
+                                     " bytes (limit); skipped",
+                                 true});
   } else if (ext == ".properties" || (ext == ".txt" && name == "properties")) {
     for (const auto& row : rows) {
       if (row.size() >= 2) properties[text::lower(row[0])] = row[1];
@@ -525,7 +554,12 @@ Reply Bot::respond(Session& session, std::string_view input) {
   Impl& b = *impl_;
   Reply reply;
   Eval ev{b, session, reply};
-  std::string in = text::sanitised(input);
+  // Typographic punctuation first, so that the normal substitutions (what’s → what is) apply.
+  std::string in = text::asciiPunctuation(text::sanitised(input));
+  // Quotes and brackets part words and carry nothing for matching: "“what's up”" is what's up.
+  for (char& c : in) {
+    if (c == '"' || c == '(' || c == ')' || c == '[' || c == ']' || c == '{' || c == '}') c = ' ';
+  }
   if (in.size() > b.options.limits.input_bytes) {
     in = std::string(base::utf8::cut(in, b.options.limits.input_bytes));
     reply.notices.push_back("input longer than " + std::to_string(b.options.limits.input_bytes) +
@@ -534,15 +568,45 @@ Reply Bot::respond(Session& session, std::string_view input) {
   const size_t keep = b.options.limits.history;
   session.requests.push_front(text::collapse(in));
   if (session.requests.size() > keep) session.requests.pop_back();
-  std::string out;
+  // A line of several sentences is one thought: each sentence is answered, but an answer from a
+  // catch-all category (pattern *, any <that>) is dropped when another sentence has a real one,
+  // and a category or a text that answers twice is said once.
+  struct Part {
+    std::string text;
+    int category = -1;
+    bool catch_all = false;
+  };
+  std::vector<Part> parts;
+  size_t bytes = 0;
   for (const std::string& sentence : b.sentences(b.normal.apply(in))) {
     const std::string fitted = b.fitWords(sentence);
     if (fitted.empty()) continue;
     session.inputs.push_front(fitted);
     if (session.inputs.size() > keep) session.inputs.pop_back();
-    const std::string answer_text = text::collapse(answer(ev, fitted, 0));
-    if (!answer_text.empty()) out += (out.empty() ? "" : " ") + answer_text;
-    if (out.size() > b.options.limits.reply_bytes || ev.stopped) break;  // cut below
+    ev.top_category = -1;
+    std::string answer_text = text::collapse(answer(ev, fitted, 0));
+    if (!answer_text.empty()) {
+      const int cat = ev.top_category;
+      const bool catch_all = cat >= 0 && b.categories[static_cast<size_t>(cat)].path.rfind(
+                                             "* <THAT> * <TOPIC> ", 0) == 0;
+      bytes += answer_text.size() + 1;
+      parts.push_back({std::move(answer_text), cat, catch_all});
+    }
+    if (bytes > b.options.limits.reply_bytes || ev.stopped) break;  // cut below
+  }
+  const bool any_real =
+      std::any_of(parts.begin(), parts.end(), [](const Part& p) { return !p.catch_all; });
+  std::string out;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const Part& p = parts[i];
+    if (p.catch_all && any_real) continue;
+    const bool again =
+        std::any_of(parts.begin(), parts.begin() + static_cast<ptrdiff_t>(i), [&](const Part& q) {
+          return (!q.catch_all || !any_real) &&
+                 (q.text == p.text || (q.category == p.category && p.category >= 0));
+        });
+    if (again) continue;
+    out += (out.empty() ? "" : " ") + p.text;
   }
   reply.text = text::collapse(out);
   if (reply.text.size() > b.options.limits.reply_bytes) {
@@ -552,7 +616,7 @@ Reply Bot::respond(Session& session, std::string_view input) {
   }
   b.freeForgotten();
   session.responses.push_front(reply.text);
-  session.reply_sentences.push_front(b.sentences(reply.text));
+  session.reply_sentences.push_front(b.sentences(reply.text, true));
   if (session.responses.size() > keep) session.responses.pop_back();
   if (session.reply_sentences.size() > keep) session.reply_sentences.pop_back();
   return reply;

@@ -711,6 +711,7 @@ std::string answer(Eval& ev, const std::string& sentence, int depth) {
       std::min(limits.match_steps, limits.reply_match_steps - ev.match_steps), steps, too_long);
   ev.match_steps += steps;
   if (too_long) notice(ev, "matching took too many steps; gave up on one sentence (limit)");
+  if (depth == 0) ev.top_category = m.category;
   if (m.category < 0) return "";
   Ctx c{m, {}, depth};
   return eval(ev.bot.templates[ev.bot.categories[static_cast<size_t>(m.category)].tmpl], ev, c);

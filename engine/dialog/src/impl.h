@@ -217,7 +217,9 @@ struct Bot::Impl {
 
   // respond pipeline
   std::string fitWords(std::string_view s) const;  // pattern-fitting: upper case, no punctuation
-  std::vector<std::string> sentences(std::string_view s) const;
+  // The sentences of a text, split at the splitters; `keep_ends`: each keeps the marks that
+  // ended it ("Really?"), else they are dropped (input, before pattern-fitting).
+  std::vector<std::string> sentences(std::string_view s, bool keep_ends = false) const;
   // A pattern's text as tokens: words upper case without punctuation; # _ ^ * $WORD and
   // "<set>name" kept.
   std::vector<std::string> patternTokens(std::string_view s) const;
@@ -237,6 +239,7 @@ struct Eval {
   int nesting = 0;         // elements being evaluated, one inside the other (Limits::eval_depth)
   size_t match_steps = 0;  // graph steps of all matches (Limits::reply_match_steps)
   bool stopped = false;    // a limit of the whole reply was hit: nothing more is evaluated
+  int top_category = -1;   // the category the last sentence matched (srai depth 0), or -1
   // The previous reply's last sentence as words, read once for the whole reply (<that>).
   std::optional<std::vector<std::string>> that{};
   // The topic predicate as words, read again after a <set name="topic">.

@@ -57,7 +57,27 @@ std::optional<Rows> parseJsonRows(std::string_view t, std::string& error, int& l
                                                               : h - '0');
             }
             i += 4;
-            base::utf8::append(cp, out);
+            // A pair of surrogates (\ud83d\udc4d, as JSON writes 👍) is one code point; a lone
+            // one is no character: U+FFFD.
+            if (cp >= 0xd800 && cp <= 0xdbff && i + 6 < t.size() && t[i + 1] == '\\' &&
+                t[i + 2] == 'u') {
+              unsigned low = 0;
+              bool hex = true;
+              for (int k = 3; k <= 6; ++k) {
+                const char h = t[i + static_cast<size_t>(k)];
+                const bool digit =
+                    (h >= '0' && h <= '9') || (h >= 'a' && h <= 'f') || (h >= 'A' && h <= 'F');
+                hex = hex && digit;
+                low = low * 16 + static_cast<unsigned>(h >= 'a'   ? h - 'a' + 10
+                                                       : h >= 'A' ? h - 'A' + 10
+                                                                  : h - '0');
+              }
+              if (hex && low >= 0xdc00 && low <= 0xdfff) {
+                cp = 0x10000 + ((cp - 0xd800) << 10) + (low - 0xdc00);
+                i += 6;
+              }
+            }
+            base::utf8::append(cp >= 0xd800 && cp <= 0xdfff ? 0xfffd : cp, out);
             break;
           }
           default:

@@ -10,6 +10,11 @@ namespace {
 unsigned char lowerByte(unsigned char c) {
   return (c >= 'A' && c <= 'Z') ? static_cast<unsigned char>(c + 32) : c;
 }
+// Marks that end a word as a blank does, for rules written " word ".
+bool endsWord(unsigned char c) {
+  return c == ',' || c == '.' || c == '!' || c == '?' || c == ';' || c == ':' || c == '"' ||
+         c == ')';
+}
 }  // namespace
 
 int Substitutions::child(int node, unsigned char c) const {
@@ -64,12 +69,24 @@ std::string Substitutions::apply(std::string_view input) const {
     int node = 0;
     int best_rule = -1;
     size_t best_len = 0;
+    bool best_before_mark = false;
     for (size_t k = i; k < s.size(); ++k) {
-      node = child(node, lowerByte(static_cast<unsigned char>(s[k])));
+      const unsigned char c = lowerByte(static_cast<unsigned char>(s[k]));
+      if (k > i && endsWord(c)) {
+        // A rule ending in a blank ends before a mark too: "colour?" is " colour " and a "?".
+        const int blank = child(node, ' ');
+        if (blank != 0 && nodes_[static_cast<size_t>(blank)].rule >= 0) {
+          best_rule = nodes_[static_cast<size_t>(blank)].rule;
+          best_len = k - i;
+          best_before_mark = true;
+        }
+      }
+      node = child(node, c);
       if (node == 0) break;
       if (nodes_[static_cast<size_t>(node)].rule >= 0) {
         best_rule = nodes_[static_cast<size_t>(node)].rule;
         best_len = k - i + 1;
+        best_before_mark = false;
       }
     }
     if (best_rule < 0) {
@@ -77,7 +94,12 @@ std::string Substitutions::apply(std::string_view input) const {
       continue;
     }
     const std::string& to = to_[static_cast<size_t>(best_rule)];
-    if (ends_blank_[static_cast<size_t>(best_rule)] && best_len > 1) {
+    if (best_before_mark) {
+      std::string_view emit(to);
+      if (!emit.empty() && text::isBlank(emit.back())) emit.remove_suffix(1);
+      out += emit;
+      i += best_len;  // the mark is the next character
+    } else if (ends_blank_[static_cast<size_t>(best_rule)] && best_len > 1) {
       // Leave the rule's trailing blank in the text for the next rule to start on.
       std::string_view emit(to);
       if (!emit.empty() && text::isBlank(emit.back())) emit.remove_suffix(1);

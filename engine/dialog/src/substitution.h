@@ -20,7 +20,8 @@ class Substitutions {
   // Applies the rules to " text ", in one pass from left to right: at each position the longest
   // rule that matches is replaced, and the text it produced is not matched again. A rule's
   // trailing blank is left for the next rule to start on, so " i am " and " you " both apply in
-  // "i am you". Returns the result without the padding blanks.
+  // "i am you". A rule ending in a blank also ends before , . ! ? ; : " ) ("colour?" meets
+  // " colour "), the mark kept. Returns the result without the padding blanks.
   std::string apply(std::string_view text) const;
 
  private:

@@ -147,7 +147,11 @@ size_t unicodeSpace(std::string_view s, size_t i, bool& blank) {
     return len;
   }
   blank = false;
-  if (cp == 0x200b || cp == 0x200c || cp == 0x200d || cp == 0x2060 || cp == 0xfeff) return len;
+  // Joiners, the byte-order mark and the emoji variation selectors (U+FE0E, U+FE0F: "❤️" is
+  // U+2764 U+FE0F) change no word.
+  if (cp == 0x200b || cp == 0x200c || cp == 0x200d || cp == 0x2060 || cp == 0xfeff ||
+      cp == 0xfe0e || cp == 0xfe0f)
+    return len;
   return 0;
 }
 
@@ -169,6 +173,66 @@ std::string sanitised(std::string_view s) {
     } else {
       out.append(s.substr(i, len));
       i += len;
+    }
+  }
+  return out;
+}
+
+std::string asciiPunctuation(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (size_t i = 0; i < s.size();) {
+    const auto b = static_cast<unsigned char>(s[i]);
+    if (b != 0xc2 && b != 0xca && b != 0xe2) {  // the lead bytes of the characters below
+      out += s[i++];
+      continue;
+    }
+    uint32_t cp = 0;
+    const size_t len = base::utf8::decode(s, i, cp);
+    if (len == 0) {
+      out += s[i++];
+      continue;
+    }
+    i += len;
+    switch (cp) {
+      case 0x2018:  // ‘
+      case 0x2019:  // ’
+      case 0x201b:  // ‛
+      case 0x2032:  // ′
+      case 0x02bc:  // ʼ
+        out += '\'';
+        break;
+      case 0x201c:  // “
+      case 0x201d:  // ”
+      case 0x201e:  // „
+      case 0x201f:  // ‟
+      case 0x2033:  // ″
+      case 0x00ab:  // «
+      case 0x00bb:  // »
+      case 0x2039:  // ‹
+      case 0x203a:  // ›
+        out += '"';
+        break;
+      case 0x2026:  // …
+        out += "...";
+        break;
+      case 0x2012:  // ‒
+      case 0x2013:  // –
+      case 0x2014:  // —
+      case 0x2015:  // ―
+      case 0x2212:  // −
+        out += " - ";
+        break;
+      case 0x2010:  // ‐
+      case 0x2011:  // ‑
+        out += '-';
+        break;
+      case 0x00bf:  // ¿
+      case 0x00a1:  // ¡
+        out += ' ';
+        break;
+      default:
+        out.append(s.substr(i - len, len));
     }
   }
   return out;

@@ -39,4 +39,9 @@ size_t unicodeSpace(std::string_view s, size_t i, bool& blank);
 // Invalid UTF-8 replaced by '?', control characters by spaces: what the bot may safely read.
 std::string sanitised(std::string_view s);
 
+// Typographic punctuation as the ASCII people type for it, so that one pattern catches both:
+// ’ ‘ ‛ ′ ʼ → ', “ ” „ ‟ ″ « » ‹ › → ", … → "...", – — ― ‒ − → " - ", ‐ ‑ → -, and the Spanish
+// ¿ ¡ (which open a sentence) → a space. Everything else is kept byte for byte.
+std::string asciiPunctuation(std::string_view s);
+
 }  // namespace toon::dialog::text

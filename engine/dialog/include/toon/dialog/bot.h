@@ -14,6 +14,8 @@
 #include <string_view>
 #include <vector>
 
+#include "toon/base/result.h"
+
 namespace toon::dialog {
 
 // Bounds that keep any AIML (and any user) from hanging, crashing or flooding the face; hitting
@@ -38,9 +40,11 @@ struct Limits {
   size_t learned_nodes = 1000000;    // graph nodes learning may add to a bot, all sessions
   size_t learnf_bytes = 1000000;     // learnf.aiml stops growing here
   // Loading.
-  int template_depth = 64;        // nested elements in a template (ALICE, Rosie: ≤ 12)
-  size_t file_bytes = 16u << 20;  // one AIML or side file (ALICE's largest: 0.8 MB)
-  size_t bot_bytes = 256u << 20;  // all the files of one load
+  int template_depth = 64;            // nested elements in a template (ALICE, Rosie: ≤ 12)
+  size_t file_bytes = 16u << 20;      // one AIML or side file (ALICE's largest: 0.8 MB)
+  size_t bot_bytes = 256u << 20;      // all the files of one load
+  size_t substitution_rules = 20000;  // rules of one table (normal, person, …); the rest skipped
+  size_t substitution_bytes = 256;    // one rule's "from" or "to"; a longer rule is skipped
 };
 
 struct Options {
@@ -53,15 +57,15 @@ struct Options {
   std::optional<std::time_t> now;
 };
 
-// A problem met while loading: the file, its 1-based line where known, and what is wrong.
-struct LoadProblem {
-  std::string file;
-  int line = 0;
-  std::string message;
+// A problem met while loading: a base::Error (the file, its 1-based line where known, what is
+// wrong; text() is "file:line: message") that may be only a warning.
+struct LoadProblem : base::Error {
+  LoadProblem() = default;
+  LoadProblem(std::string in_file, int at_line, std::string what, bool is_warning = false)
+      : base::Error{std::move(in_file), at_line, 0, std::move(what)}, warning(is_warning) {}
   // A warning: one category skipped or unable to match, all else loaded (bot --check exits 0 on
   // warnings alone); an error loses a whole file or more.
   bool warning = false;
-  std::string text() const;  // "file:line: message"
 };
 
 struct LoadReport {
@@ -114,6 +118,12 @@ class Bot {
 
   // Answers one input line: normalised, split into sentences, each matched and answered in turn.
   Reply respond(Session& session, std::string_view input);
+
+  // What loading alone does not find, as warnings at file:line: a category that <srai>s to
+  // itself or through a cycle (stars standing for any words), a pattern that normalised input can
+  // never meet ("WHATS UP" where "whats" becomes "what is"), a template that says the user's
+  // words (<star/> of a wildcard) without <person>. For `bot --check`; costs one match per <srai>.
+  std::vector<LoadProblem> check() const;
 
   size_t categoryCount() const;
   // A bot property (<bot name>), or nullopt.
