@@ -26,6 +26,8 @@ add_executable(toon_tests
   dialog/limits.test.cpp
   dialog/llm_responder.test.cpp
   dialog/conversation.test.cpp
+  dialog/first_conversation.test.cpp
+  dialog/spoken_text.test.cpp
   dialog/responder.test.cpp
   anim/animation.test.cpp
   anim/layers.test.cpp

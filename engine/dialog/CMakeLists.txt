@@ -11,6 +11,8 @@ toon_module(dialog SOURCES
   src/aiml_responder.cpp
   src/bot.cpp
   src/chat_stream.cpp
+  src/check.cpp
+  src/conversation_set.cpp
   src/date_time.cpp
   src/evaluate.cpp
   src/graph.cpp

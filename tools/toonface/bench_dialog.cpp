@@ -10,7 +10,9 @@
 
 #include "bench.h"
 #include "data_dir.h"
+#include "toon/base/bounded_file.h"
 #include "toon/dialog/bot.h"
+#include "toon/dialog/conversation_set.h"
 
 namespace toon::cli {
 namespace {
@@ -70,12 +72,84 @@ std::vector<std::string> mixedInputs() {
   return out;
 }
 
+// How bad a reply is, for the worst exchanges: a default, then empty, an echo, a miss.
+int badness(const std::string& why) {
+  if (why == "a default reply") return 0;
+  if (why == "empty") return 1;
+  if (why.rfind("echoes", 0) == 0) return 2;
+  return 3;
+}
+
+// The bundled bot over the first-conversation sets in `dir`: the share of acceptable replies
+// (seeds 1 to 3 together), the part written for and the held-out part apart, and the 20 worst
+// exchanges of seed 1.
+int conversationShares(BenchReport& table, const std::string& dir) {
+  std::vector<dialog::ConversationSet> sets;
+  for (const char* name : {"first_conversations.txt", "first_conversations_heldout.txt"}) {
+    const std::string path = dir + "/" + name;
+    if (!std::filesystem::exists(path)) {
+      table.line("  conversations: (not found: %s)\n", path.c_str());
+      continue;
+    }
+    auto text = base::readFileBounded(path, 4u << 20);
+    if (!text) {
+      std::fprintf(stderr, "%s\n", text.error().text().c_str());
+      return 1;
+    }
+    auto set = dialog::parseConversationSet(text.value(), path);
+    if (!set) {
+      std::fprintf(stderr, "%s\n", set.error().text().c_str());
+      return 1;
+    }
+    sets.push_back(std::move(set.value()));
+  }
+  if (sets.empty()) return 0;
+  table.line("  first conversations, the bundled bot (seeds 1-3): acceptable replies\n");
+  struct Worst {
+    std::string file;
+    dialog::ConversationExchange exchange;
+  };
+  std::vector<Worst> worst;
+  for (const dialog::ConversationSet& set : sets) {
+    size_t lines = 0, good = 0;
+    for (uint32_t seed : {1u, 2u, 3u}) {
+      dialog::Options options;
+      options.seed = seed;
+      dialog::Bot bot(options);
+      bot.load(bundledBotPath());
+      dialog::ConversationScore score = dialog::scoreConversations(bot, set);
+      lines += score.lines;
+      good += score.acceptable;
+      if (seed == 1) {
+        for (const dialog::ConversationExchange& e : score.exchanges)
+          if (!e.why.empty())
+            worst.push_back({std::filesystem::path(set.file).filename().string(), e});
+      }
+    }
+    const char* part = set.held_out ? "held-out" : "written for";
+    const double share = lines == 0 ? 0.0 : 100.0 * static_cast<double>(good) / lines;
+    table.figure(figureKey(std::string("conversation ") + part + " acceptable pct"), share);
+    table.line("  %-15s %5zu lines  %5.1f %% acceptable\n", part, set.lineCount(), share);
+  }
+  std::stable_sort(worst.begin(), worst.end(), [](const auto& a, const auto& b) {
+    return badness(a.exchange.why) < badness(b.exchange.why);
+  });
+  table.line("  the %zu worst exchanges (seed 1):\n", std::min<size_t>(worst.size(), 20));
+  for (size_t i = 0; i < worst.size() && i < 20; ++i) {
+    const dialog::ConversationExchange& e = worst[i].exchange;
+    table.line("    %s:%d: %s\n      => %s  [%s]\n", worst[i].file.c_str(), e.line->line,
+               e.line->input.c_str(), e.reply.c_str(), e.why.c_str());
+  }
+  return 0;
+}
+
 }  // namespace
 
 int benchDialog(Args& args) {
   const std::string shared = dataDir() + "/../shared/corpora/aiml";
   const std::optional<std::string> rosie_opt = args.option("--rosie");
   const std::optional<std::string> alice_opt = args.option("--alice");
+  const std::optional<std::string> talk_opt = args.option("--conversations");
   if (!args.finish()) return 2;
   struct Set {
     std::string name, path;
@@ -140,7 +214,7 @@ int benchDialog(Args& args) {
     table.line("  %-15s %12.1f %12.1f %12.1f\n", s.name.c_str(), us[us.size() / 2],
                us[us.size() * 99 / 100], us.back());
   }
-  return 0;
+  return conversationShares(table, talk_opt.value_or(dataDir() + "/tests/dialog"));
 }
 
 }  // namespace toon::cli
