@@ -2,6 +2,7 @@
 # Writes the bundled toonface bot (our own words) as AIML 2.0 files.
 # usage: botgen.py [FOLDER]   (default: engine/dialog/bots/toon beside this script)
 import os, sys, json
+import re as _re0
 root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'engine', 'dialog', 'bots', 'toon')
 for d in ['aiml','sets','substitutions','system']:  # (no maps: git keeps no empty folder)
     os.makedirs(os.path.join(root,d), exist_ok=True)
@@ -9,19 +10,137 @@ for d in ['aiml','sets','substitutions','system']:  # (no maps: git keeps no emp
 def esc(s): return s.replace('&','&amp;').replace('<','&lt;').replace('>','&gt;')
 def mood(e, i=None):
     return '<oob><emotion%s>%s</emotion></oob>' % ('' if i is None else ' intensity="%s"' % i, e)
+# Where a <star/> is not an echo of the user's words: it is read, not said.
+_quiet = {'person', 'person2', 'srai', 'set', 'think'}
+def person_echoes(template):
+    """Every <star/> the bot says goes through <person> (issue 29): "I am angry at my boss" is
+    echoed as "angry at your boss", never "angry at my boss"."""
+    out, stack, pos = [], [], 0
+    for m in _re0.finditer(r'<(/?)([a-z]+)([^>]*?)(/?)>', template):
+        out.append(template[pos:m.start()]); pos = m.end()
+        closing, name, selfclosing = m.group(1), m.group(2), m.group(4)
+        tag = m.group(0)
+        if name == 'star' and selfclosing and not any(t in _quiet for t in stack):
+            tag = '<person>%s</person>' % tag
+        elif not selfclosing:
+            if closing:
+                if stack and stack[-1] == name: stack.pop()
+            else:
+                stack.append(name)
+        out.append(tag)
+    out.append(template[pos:])
+    return ''.join(out)
 def cat(pattern, template, that=None):
     t = '<that>%s</that>' % that if that else ''
-    return '  <category><pattern>%s</pattern>%s<template>%s</template></category>\n' % (pattern, t, template)
+    if fitted(pattern) != pattern:
+        pattern = fitted(pattern)
+        _renamed.add(pattern)
+    return '  <category><pattern>%s</pattern>%s<template>%s</template></category>\n' % (pattern, t, person_echoes(template))
 def rnd(*items): return '<random>' + ''.join('<li>%s</li>' % i for i in items) + '</random>'
 def srai(p): return '<srai>%s</srai>' % p
+
+# The normal substitutions (issue 29): contractions with and without the apostrophe (typographic
+# quotes are ASCII before these run), chat spellings and common typos, and emoji as words, so that
+# one pattern catches what people type. Emoji rules have no blanks: they apply inside a word too.
+contractions = {"i'm":"i am","you're":"you are","we're":"we are","they're":"they are","he's":"he is","she's":"she is",
+ "it's":"it is","that's":"that is","what's":"what is","where's":"where is","who's":"who is","how's":"how is",
+ "when's":"when is","why's":"why is","there's":"there is","here's":"here is","let's":"let us",
+ "don't":"do not","doesn't":"does not","didn't":"did not","can't":"cannot","won't":"will not","isn't":"is not",
+ "aren't":"are not","wasn't":"was not","weren't":"were not","haven't":"have not","hasn't":"has not",
+ "hadn't":"had not","wouldn't":"would not","couldn't":"could not","shouldn't":"should not","mustn't":"must not",
+ "ain't":"is not","i've":"i have","you've":"you have","we've":"we have","they've":"they have",
+ "i'll":"i will","you'll":"you will","we'll":"we will","they'll":"they will","it'll":"it will","he'll":"he will","she'll":"she will",
+ "i'd":"i would","you'd":"you would","we'd":"we would","they'd":"they would","y'all":"you all",
+ "what're":"what are","who're":"who are","name's":"name is","how'd":"how did","c'mon":"come on"}
+# Without the apostrophe only where the word is no other word ("ill", "were", "well", "its" is).
+bare = {"im","youre","theyre","hes","shes","its","thats","whats","wheres","whos","hows","theres","heres","lets"
+ ,"dont","doesnt","didnt","cant","wont","isnt","arent","wasnt","werent","havent","hasnt","wouldnt","couldnt","shouldnt","aint","ive","youve","theyve","youll","theyll","itll","youd","yall"}
+chat = {"u":"you","ur":"your","r":"are","ya":"you","yu":"you","yuo":"you","pls":"please","plz":"please","pleas":"please","plese":"please",
+ "thx":"thanks","thnx":"thanks","thanx":"thanks","thanq":"thank you","ty":"thank you","tysm":"thank you so much","tyvm":"thank you very much",
+ "thankyou":"thank you","thank u":"thank you","wat":"what","wut":"what","wht":"what","waht":"what","whta":"what","wot":"what",
+ "y":"why","hw":"how","hru":"how are you","wbu":"what about you","hbu":"how about you","wyd":"what are you doing",
+ "idk":"i do not know","dunno":"do not know","idc":"i do not care","tbh":"to be honest","btw":"by the way","imo":"in my opinion",
+ "gonna":"going to","wanna":"want to","gotta":"got to","gimme":"give me","lemme":"let me","kinda":"kind of","sorta":"sort of",
+ "cuz":"because","coz":"because","cos":"because","bc":"because","becuase":"because","becasue":"because","beacuse":"because","becoz":"because",
+ "wiht":"with","wtih":"with","wit":"with","w/":"with","hlep":"help","hepl":"help","halp":"help","homwork":"homework","homewrok":"homework","hw2":"homework",
+ "teh":"the","adn":"and","nd":"and","n":"and","alot":"a lot","realy":"really","rly":"really","rlly":"really","srsly":"seriously",
+ "definately":"definitely","freind":"friend","frend":"friend","freinds":"friends","frens":"friends","wierd":"weird","thier":"their",
+ "tommorow":"tomorrow","tomorow":"tomorrow","tmrw":"tomorrow","tmr":"tomorrow","2moro":"tomorrow","2day":"today","2nite":"tonight","tonite":"tonight",
+ "nite":"night","gn":"good night","gm":"good morning","gr8":"great","gud":"good","gd":"good","noice":"nice","luv":"love","lov":"love",
+ "hapy":"happy","happpy":"happy","sadd":"sad","lonley":"lonely","lonly":"lonely","tird":"tired","tierd":"tired","angy":"angry","scraed":"scared",
+ "jok":"joke","jokee":"joke","riddel":"riddle","storey":"story","naem":"name","nmae":"name","yor":"your","yr":"your",
+ "sry":"sorry","srry":"sorry","soz":"sorry","np":"no problem","nvm":"never mind","ofc":"of course","k":"okay","kk":"okay","okey":"okay","oki":"okay","okie":"okay",
+ "ppl":"people","bday":"birthday","b4":"before","gf":"girlfriend","bf":"boyfriend","bro":"brother","sis":"sister","mom":"mum","mommy":"mum","mummy":"mum",
+ "cya":"see you","cu":"see you","l8r":"later","ttyl":"talk to you later","brb":"be right back","gtg":"got to go","g2g":"got to go",
+ "hii":"hi","hiii":"hi","hiiii":"hi","heyy":"hey","heyyy":"hey","heyyyy":"hey","helo":"hello","hellooo":"hello","helloo":"hello",
+ "yess":"yes","yesss":"yes","yup":"yes","ya ya":"yes","yea":"yeah","ye":"yeah","noo":"no","nooo":"no","nah":"no","mhm":"yes",
+ "omg":"oh my god","omfg":"oh my god","wtf":"what","lmao":"lol","lmfao":"lol","rofl":"lol","lolol":"lol","lool":"lol",
+ "hahah":"haha","hahaha":"haha","hahahaha":"haha","ahah":"haha","ahaha":"haha","hehe":"haha","hehehe":"haha","hihi":"haha","xd":"haha",
+ "favourite":"favorite","fave":"favorite","fav":"favorite","colour":"color","colours":"colors","mr.":"mr","mrs.":"mrs","dr.":"dr","e.g.":"for example",
+ ":)":"smiley",":-)":"smiley",":d":"haha",":-d":"haha",":(":"sadface",":-(":"sadface",";)":"winky",":p":"haha","<3":"heart",":'(":"sadface"}
+# Emoji become one word each, a word people do not type otherwise, so that reductions can take it
+# off a line ("I got the job 🎉") and a line of it alone gets its own answer (emoji_words below).
+emoji = {"😀":"smiley","😃":"smiley","😄":"smiley","😁":"smiley","😊":"smiley","🙂":"smiley","☺":"smiley","😇":"smiley",
+ "🥰":"heart","😍":"heart","😘":"heart","❤":"heart","💕":"heart","💖":"heart","💗":"heart","♥":"heart",
+ "😂":"haha","🤣":"haha","😆":"haha","😅":"haha","😹":"haha",
+ "😢":"sadface","😭":"sadface","☹":"sadface","🙁":"sadface","😞":"sadface","😔":"sadface","😟":"sadface","🥺":"sadface","💔":"sadface","😿":"sadface",
+ "😡":"angryface","😠":"angryface","🤬":"angryface","😤":"angryface","😱":"scaredface","😨":"scaredface","😰":"scaredface","😬":"scaredface",
+ "😮":"wowface","😲":"wowface","😯":"wowface","🤯":"wowface","🔥":"wowface","🤔":"hmm",
+ "😴":"tiredface","🥱":"tiredface","😩":"tiredface","😫":"tiredface","🤒":"sickface","🤢":"sickface","🤮":"sickface","😷":"sickface",
+ "😉":"winky","😎":"winky","👍":"thumbsup","👌":"thumbsup","💯":"thumbsup","👎":"thumbsdown","👋":"wave","🙏":"thanks",
+ "🎉":"yay","🥳":"yay","🎊":"yay","✨":"","😐":"meh","😑":"meh","🙄":"meh"}
+normal = []
+for a, b in contractions.items():
+    normal.append([' %s ' % a, ' %s ' % b])
+    if a.replace("'", '') in bare:
+        normal.append([' %s ' % a.replace("'", ''), ' %s ' % b])
+for a, b in chat.items():
+    normal.append([' %s ' % a, ' %s ' % b])
+for a, b in emoji.items():
+    normal.append([a, ' %s ' % b if b else ' '])
+assert len(normal) < 2000 and len(set(x[0] for x in normal)) == len(normal), 'normal substitutions'
+
+def normalised(text):
+    """What the bot's normal substitutions make of a text (Substitutions::apply: one pass, the
+    longest rule at each position, case aside, a rule's trailing blank left for the next)."""
+    s, out, i = ' ' + text + ' ', [], 0
+    low = s.lower()
+    while i < len(s):
+        best = None
+        for n in range(min(_longest, len(s) - i), 0, -1):
+            if low[i:i+n] in _rules:
+                best = n; break
+        if best is None:
+            out.append(s[i]); i += 1; continue
+        to = _rules[low[i:i+best]]
+        if low[i+best-1] == ' ' and best > 1:
+            out.append(to[:-1] if to.endswith(' ') else to); i += best - 1
+        else:
+            out.append(to); i += best
+    return ' '.join(''.join(out).split())
+_rules = {a.lower(): b for a, b in normal}
+_longest = max(len(a) for a in _rules)
+# What the user said last that the bot can come back to ("what did I just say?", "tell me more").
+said = '<think><set name="said"><input/></set></think>'
+_renamed = set()  # patterns written as the normalised form of another
+def fitted(pattern):
+    """A pattern as the input it must meet: normalised like the input (WHATS UP → WHAT IS UP), so
+    that no category is written that can never match."""
+    parts = _re0.split(r'(<set>[^<]*</set>|<bot [^>]*/>)', pattern)
+    return ''.join(p if p.startswith('<') else normalised(p).upper() if p.strip() else p for p in parts).strip()
 seen = {}
 def write(name, cats):
     import re
+    kept = []
     for c in cats:
         m = re.match(r'  <category><pattern>(.*?)</pattern>(?:<that>(.*?)</that>)?<template>', c)
         key = (m.group(1), m.group(2) or '*', topic_of.get(id(c), '*'))
+        if key in seen and key[0] in _renamed:
+            continue  # WHATS UP, written as WHAT IS UP, which is there already
         assert key not in seen, 'duplicate category %r in %s (first in %s)' % (key, name, seen[key])
         seen[key] = name
+        kept.append(c)
+    cats = kept
     with open(os.path.join(root,'aiml',name),'w') as f:
         f.write('<?xml version="1.0" encoding="UTF-8"?>\n<!-- The toonface bot, written for toonface. GPL-3.0-or-later. -->\n<aiml version="2.0">\n')
         f.write(''.join(cats)); f.write('</aiml>\n')
@@ -38,7 +157,7 @@ for p in ['GOOD AFTERNOON']: g.append(cat(p, 'Good afternoon! ' + srai('TOONYGRE
 for p in ['GOOD EVENING','EVENING']: g.append(cat(p, 'Good evening! ' + srai('TOONYGREETING')))
 g.append(cat('HELLO *', srai('HELLO') ))
 g.append(cat('HI *', srai('HI')))
-g.append(cat('TOONYGREETING', '<condition name="name"><li value="unknown">' + rnd('Hello! I am Toony, a cartoon face. If you like, tell me your name: my name is ...', 'Hi there! I am Toony. Tell me about your day, or ask me what I can do.', 'Hey! Nice to see a new face. I am Toony. You can say call me ... and I will remember.') + '</li><li>' + rnd('Hello again, <get name="name"/>!', 'Hi, <get name="name"/>! Good to see you.', 'Hey <get name="name"/>, welcome back!') + '</li></condition>' + mood('joy','0.6')))
+g.append(cat('TOONYGREETING', '<condition name="name"><li value="unknown">' + rnd('Hello! I am Toony, a cartoon face. If you like, tell me your name, and I will remember it.', 'Hi there! I am Toony. Tell me about your day, or ask me what I can do.', 'Hey! Nice to see a new face. I am Toony. You can say call me ... and I will remember.') + '</li><li>' + rnd('Hello again, <get name="name"/>!', 'Hi, <get name="name"/>! Good to see you.', 'Hey <get name="name"/>, welcome back!') + '</li></condition>' + mood('joy','0.6')))
 for p in ['BYE','GOODBYE','GOOD BYE','BYE BYE','SEE YOU','SEE YOU LATER','SEE YA','LATER','CIAO FOR NOW','GOOD NIGHT','NIGHT','FAREWELL','I HAVE TO GO','I MUST GO','I AM LEAVING','I AM GOING NOW','TALK TO YOU LATER','TTYL','CATCH YOU LATER','SO LONG','QUIT','EXIT']:
     g.append(cat(p, srai('TOONYFAREWELL')))
 g.append(cat('TOONYFAREWELL', rnd('Goodbye<condition name="name"><li value="unknown"></li><li>, <get name="name"/></li></condition>! Come back and make faces with me soon.', 'Bye! I will keep my eyes open for you.', 'See you later! I will practise my smile while you are gone.') + mood('sadness','0.3')))
@@ -162,7 +281,7 @@ for group, ws in words.items():
     for w in ws:
         W = w.upper()
         feeling_words.append(w)
-        f.append(cat('TOONYFEEL ' + W, '<think><set name="feeling">' + w + '</set><set name="topic">FEELINGS</set></think>' + rnd(*[r.format(w=w) for r in replies]) + mood(emo, level)))
+        f.append(cat('TOONYFEEL ' + W, said + '<think><set name="feeling">' + w + '</set><set name="topic">FEELINGS</set></think>' + rnd(*[r.format(w=w) for r in replies]) + mood(emo, level)))
         for form in forms:
             if form.startswith('I AM ') and group == 'calm' and w in ('so so','meh','not bad'):
                 pass
@@ -195,7 +314,7 @@ for group, ws in words.items():
      'confused':'Let us think about it together. So <person><star index="2"/></person>?',
     }[group]
     for form in ['I AM <set>%s</set> BECAUSE *','I FEEL <set>%s</set> BECAUSE *','I AM FEELING <set>%s</set> BECAUSE *','I AM SO <set>%s</set> BECAUSE *','I AM <set>%s</set> THAT *','I FEEL <set>%s</set> THAT *']:
-        f.append(cat(form % setname, '<think><set name="feeling"><star/></set><set name="topic">FEELINGS</set></think>' + because + mood(emo, level)))
+        f.append(cat(form % setname, said + '<think><set name="feeling"><star/></set><set name="topic">FEELINGS</set></think>' + because + mood(emo, level)))
     for form in ['I AM <set>%s</set> ABOUT *','I FEEL <set>%s</set> ABOUT *','I AM FEELING <set>%s</set> ABOUT *']:
         f.append(cat(form % setname, srai('TOONYFEEL <star/>')))
 # How much, and when: said the same as the plain form.
@@ -206,7 +325,7 @@ for lead in ['I AM','I FEEL','I AM FEELING','I AM NOT','I DO NOT FEEL']:
         f.append(cat(lead + ' * ' + when, srai(lead + ' <star/>')))
 for p in ['I FEEL *','I AM FEELING *','FEELING *','I FEEL LIKE *']:
     f.append(cat(p, srai('TOONYFEEL <star/>')))
-f.append(cat('I AM *', rnd('Why do you say you are <star/>?', 'You are <star/>? Tell me more.', 'How long have you been <star/>?')))
+f.append(cat('I AM *', said + rnd('Why do you say you are <star/>?', 'You are <star/>? Tell me more.', 'How long have you been <star/>?')))
 f.append(cat('I AM NOT *', rnd('Why not?', 'I see. What are you, then?', 'Not <star/>? Tell me more.')))
 f.append(cat('I DO NOT FEEL *', srai('I AM NOT <star/>')))
 f.append(cat('TOONYFEEL *', rnd('Thank you for telling me how you feel.', 'I see. How long have you felt like that?', 'Thank you for telling me. Do you want to say more about it?') + mood('joy','0.2')))
@@ -302,10 +421,10 @@ total += write('jokes.aiml', j)
 
 # ---------------- likes
 l = []
-l.append(cat('I LIKE <set>food</set>', '<think><set name="favoritefood"><star/></set></think>' + rnd('Yum, <star/>! I cannot eat, but it sounds delicious.', '<sentence><star/></sentence> is a fine choice.') + mood('joy','0.6')))
-l.append(cat('I LIKE <set>animal</set>', '<think><set name="favoriteanimal"><star/></set></think>' + rnd('<star/> are lovely. Do you have one at home?', 'I like <star/> too. They have great faces.') + mood('joy','0.6')))
-l.append(cat('I LIKE <set>color</set>', '<think><set name="favoritecolor"><star/></set></think><sentence><star/></sentence> is a beautiful colour. I could paint my eyes <star/>.' + mood('joy','0.5')))
-l.append(cat('I LIKE *', '<think><set name="like"><star/></set></think>' + rnd('What do you like about <star/>?', 'Tell me more about <star/>.', '<sentence><star/></sentence>! That sounds fun.') + mood('joy','0.4')))
+l.append(cat('I LIKE <set>food</set>', said + '<think><set name="favoritefood"><star/></set></think>' + rnd('Yum, <star/>! I cannot eat, but it sounds delicious.', '<sentence><star/></sentence> is a fine choice.') + mood('joy','0.6')))
+l.append(cat('I LIKE <set>animal</set>', said + '<think><set name="favoriteanimal"><star/></set></think>' + rnd('<star/> are lovely. Do you have one at home?', 'I like <star/> too. They have great faces.') + mood('joy','0.6')))
+l.append(cat('I LIKE <set>color</set>', said + '<think><set name="favoritecolor"><star/></set></think><sentence><star/></sentence> is a beautiful colour. I could paint my eyes <star/>.' + mood('joy','0.5')))
+l.append(cat('I LIKE *', said + '<think><set name="like"><star/></set></think>' + rnd('What do you like about <star/>?', 'Tell me more about <star/>.', '<sentence><star/></sentence>! That sounds fun.') + mood('joy','0.4')))
 l.append(cat('I LOVE *', srai('I LIKE <star/>')))
 l.append(cat('I REALLY LIKE *', srai('I LIKE <star/>')))
 l.append(cat('I ENJOY *', srai('I LIKE <star/>')))
@@ -317,8 +436,12 @@ l.append(cat('MY FAVOURITE COLOUR IS *', srai('I LIKE <star/>')))
 l.append(cat('I DO NOT LIKE *', rnd('Fair enough, not everyone likes <star/>.', 'What is it about <star/> that you do not like?') + mood('disgust','0.3')))
 l.append(cat('I HATE *', srai('I DO NOT LIKE <star/>')))
 l.append(cat('I DISLIKE *', srai('I DO NOT LIKE <star/>')))
-for p in ['WHAT DO I LIKE','DO YOU KNOW WHAT I LIKE','WHAT ARE MY FAVORITE THINGS','WHAT IS MY FAVORITE FOOD','WHAT IS MY FAVORITE COLOR','WHAT IS MY FAVOURITE COLOUR']:
-    l.append(cat(p, '<condition><li name="favoritefood" value="*">You like <get name="favoritefood"/>.</li><li name="favoritecolor" value="*">Your favourite colour is <get name="favoritecolor"/>.</li><li name="like" value="*">You told me you like <get name="like"/>.</li><li>You have not told me yet. What do you like?</li></condition>'))
+for p in ['WHAT DO I LIKE','DO YOU KNOW WHAT I LIKE','WHAT ARE MY FAVORITE THINGS','WHAT DO I LOVE']:
+    l.append(cat(p, '<condition><li name="like" value="*">You told me you like <get name="like"/>.</li><li name="favoritefood" value="*">You like <get name="favoritefood"/>.</li><li name="favoritecolor" value="*">Your favourite colour is <get name="favoritecolor"/>.</li><li>You have not told me yet. What do you like?</li></condition>'))
+for p in ['WHAT IS MY FAVORITE FOOD','WHAT FOOD DO I LIKE']:
+    l.append(cat(p, '<condition><li name="favoritefood" value="*">You like <get name="favoritefood"/>.</li><li>You have not told me yet. What is your favourite food?</li></condition>'))
+for p in ['WHAT IS MY FAVORITE COLOR','WHAT COLOR DO I LIKE']:
+    l.append(cat(p, '<condition><li name="favoritecolor" value="*">Your favourite colour is <get name="favoritecolor"/>.</li><li>You have not told me yet. What is your favourite colour?</li></condition>'))
 likes_me = {'WHAT DO YOU LIKE':'I like making faces, hearing about your day, and a good pun.',
  'WHAT IS YOUR FAVORITE COLOR':'Blue, like my eyes.','WHAT IS YOUR FAVOURITE COLOUR':'Blue, like my eyes.',
  'WHAT IS YOUR FAVORITE FOOD':'Electricity, served warm.','WHAT IS YOUR FAVOURITE FOOD':'Electricity, served warm.',
@@ -389,7 +512,7 @@ total += write('toonface.aiml', t)
 
 # ---------------- small talk and reductions
 s = []
-yesno = {'YES':rnd('Good!','Great, yes it is.','Yes! Lovely.'),'YEAH':rnd('Great.','Cool.','Yeah!'),'YEP':'Okay!','SURE':rnd('Sure thing.','Okay then.'),'OF COURSE':'Of course.','NO':rnd('Okay, no problem.','All right, no.','Fair enough, no it is.'),'NOPE':rnd('Alright.','Okay, nope.'),'NAH':'Fair enough.','MAYBE':'Maybe is a fine answer.','I DO NOT KNOW':'That is all right. Nobody knows everything.','I DONT KNOW':'That is all right. Nobody knows everything.','OK':'Okay.','OKAY':'Okay!','ALRIGHT':'Alright!','COOL':'Cool!','NICE':'Nice!','WOW':'Wow indeed!','REALLY':'Really really.','WHY':'Because faces are more fun than text.','WHY NOT':'Good question. Why not indeed?','HOW':'Carefully, one feature point at a time.','WHAT':'Sorry, did I say something odd?','HMM':'Thinking hard?','UH':'No rush.','UM':'No rush.'}
+yesno = {'YES':rnd('Good!','Great, yes it is.','Yes! Lovely.'),'YEAH':rnd('Great.','Cool.','Yeah!'),'YEP':'Okay!','SURE':rnd('Sure thing.','Okay then.'),'OF COURSE':'Of course.','NO':rnd('Okay, no problem.','All right, no.','Fair enough, no it is.'),'NOPE':rnd('Alright.','Okay, nope.'),'NAH':'Fair enough.','MAYBE':'Maybe is a fine answer.','I DO NOT KNOW':'That is all right. Nobody knows everything.','I DONT KNOW':'That is all right. Nobody knows everything.','OK':'Okay.','OKAY':'Okay!','ALRIGHT':'Alright!','COOL':'Cool!','NICE':'Nice!','WOW':'Wow indeed!','REALLY':'Really really.','WHY':rnd('Good question! I said it because I believe it, but I am only a cartoon face. What do you think?', 'Because that is how it looks from inside my screen. What do you think?', 'Because faces are more fun than text.'),'WHY NOT':'Good question. Why not indeed?','HOW':'Carefully, one feature point at a time.','WHAT':'Sorry, did I say something odd?','HMM':'Thinking hard?','UH':'No rush.','UM':'No rush.'}
 for p,r in yesno.items(): s.append(cat(p, r))
 s.append(cat('YES', 'Wonderful, <get name="name"/>!' + mood('joy','0.6'), 'DO YOU LIKE ME'))
 small = {
@@ -437,8 +560,7 @@ for lead in ['PLEASE','OK','OKAY','WELL','SO','UM','UH','HEY','OH','AND','BUT','
     s.append(cat(lead + ' *', '<sr/>'))
 for tail in ['PLEASE','TOONY','THEN','NOW','AGAIN','TOO']:
     s.append(cat('* ' + tail, '<sr/>'))
-for a,b in [('CAN YOU TELL ME *','<star/>'),('COULD YOU TELL ME *','<star/>'),('DO YOU KNOW *','<star/>'),('I WANT TO KNOW *','<star/>'),('TELL ME *','TELL ME <star/>'),('I THINK *','<star/>'),('I BELIEVE *','<star/>'),('I WONDER *','<star/>'),('WHAT ABOUT *','TELL ME ABOUT <star/>'),('HOW ABOUT *','TELL ME ABOUT <star/>'),('WHATS *','WHAT IS <star/>'),('WHERES *','WHERE IS <star/>'),('WHOS *','WHO IS <star/>'),('HOWS *','HOW IS <star/>'),('WHAT IS YOUR *','WHAT IS YOUR <star/>')]:
-    if a.startswith('WHAT IS YOUR'): continue
+for a,b in [('CAN YOU TELL ME *','TELL ME <star/>'),('COULD YOU TELL ME *','TELL ME <star/>'),('TELL ME *','<star/>'),('DO YOU KNOW *','<star/>'),('I WANT TO KNOW *','<star/>'),('I THINK *','<star/>'),('I BELIEVE *','<star/>'),('I WONDER *','<star/>'),('WHAT ABOUT *','TELL ME ABOUT <star/>'),('HOW ABOUT *','TELL ME ABOUT <star/>')]:
     s.append(cat(a, srai(b)))
 s.append(cat('TELL ME ABOUT *', rnd('I do not know much about <star/>. What do you know about it?', '<sentence><star/></sentence>? Tell me what you think about it.')))
 s.append(cat('WHAT IS *', rnd('I am not sure what <star/> is. Can you explain?', 'Good question. What do you think <star/> is?')))
@@ -448,7 +570,7 @@ s.append(cat('WHY *', rnd('Why do you think?', 'That is a good question. I am no
 s.append(cat('CAN YOU *', rnd('I am not sure I can <star/>. I am a face who talks.', 'Maybe one day I will <star/>.')))
 s.append(cat('DO YOU *', rnd('I am not sure I <star/>. Do you?', 'Hmm, I have not thought about whether I <star/>.')))
 s.append(cat('ARE YOU *', rnd('Am I <star/>? I am a cartoon face, mostly.', 'Maybe a little <star/>.')))
-s.append(cat('I HAVE *', 'You have <star/>? Tell me more.'))
+s.append(cat('I HAVE *', said + 'You have <star/>? Tell me more.'))
 s.append(cat('I WANT *', 'Why do you want <star/>?'))
 s.append(cat('I NEED *', 'What would you do with <star/>?'))
 s.append(cat('I CAN *', 'That is great, you can <star/>!' + mood('joy','0.4')))
@@ -555,7 +677,11 @@ for T, d in topics.items():
     enter = '<think><set name="topic">' + T + '</set></think>' + d['opinion'] + ' ' + q + mood('joy','0.5')
     tp.append(cat('TOONYTOPIC ' + T, enter))
     for w in d['words']:
-        for form in ['LET US TALK ABOUT %s','CAN WE TALK ABOUT %s','I WANT TO TALK ABOUT %s','TALK ABOUT %s','TALK TO ME ABOUT %s','DO YOU LIKE %s','WHAT DO YOU THINK ABOUT %s','WHAT DO YOU THINK OF %s','TELL ME ABOUT %s','I LIKE %s','I LOVE %s','I ENJOY %s','DO YOU KNOW ABOUT %s','WHAT ABOUT %s','HOW ABOUT %s']:
+        for form in ['I LIKE %s','I LOVE %s','I ENJOY %s','I REALLY LIKE %s']:
+            tp.append(cat(form % w, said + '<think><set name="like">' + w.lower() + '</set></think><sentence>' + w.lower() + '</sentence>, lovely! ' + srai('TOONYTOPIC ' + T)))
+        for form in ['WHAT %s DO YOU LIKE','WHAT KIND OF %s DO YOU LIKE','WHAT SORT OF %s DO YOU LIKE','WHICH %s DO YOU LIKE']:
+            tp.append(cat(form % w, srai('TOONYTOPIC ' + T)))
+        for form in ['LET US TALK ABOUT %s','CAN WE TALK ABOUT %s','I WANT TO TALK ABOUT %s','TALK ABOUT %s','TALK TO ME ABOUT %s','DO YOU LIKE %s','WHAT DO YOU THINK ABOUT %s','WHAT DO YOU THINK OF %s','TELL ME ABOUT %s','DO YOU KNOW ABOUT %s','WHAT ABOUT %s','HOW ABOUT %s']:
             tp.append(cat(form % w, srai('TOONYTOPIC ' + T)))
     # the answer to the topic's question, whatever it is
     tp.append(cat('*', '<think><set name="' + T.lower() + '"><star/></set></think>' + rnd(*d['ans']) + mood('joy','0.5'), qn))
@@ -783,6 +909,188 @@ for k, (pats, answers) in self_q.items():
 me = [x for x in me if _key(x) not in seen]
 total += write('self.aiml', me)
 
+# ---------------- a first conversation (issue 29): news, history, small talk, other languages
+cv = []
+def add(pats, template, that=None):
+    for p in pats:
+        k = _key(cat(p, template, that))
+        if k not in seen and all(_key(x) != k for x in cv):
+            cv.append(cat(p, template, that))
+# Meeting and leaving.
+add(['NICE TO MEET YOU','NICE TO MEET YOU TOO','PLEASED TO MEET YOU','GOOD TO MEET YOU','NICE MEETING YOU','GLAD TO MEET YOU','NICE TO MEET YOU *','PLEASED TO MEET YOU *','LOVELY TO MEET YOU'],
+    'Nice to meet you too<condition name="name"><li value="unknown"></li><li>, <get name="name"/></li></condition>! What would you like to talk about?' + mood('joy','0.7'))
+add(['BYE *','GOODBYE *','SEE YOU *','GOOD NIGHT *','TALK TO YOU *','CATCH YOU *','TAKE CARE','TAKE CARE *','TALK SOON','BYE FOR NOW','GOT TO GO','I GOT TO GO','I HAVE GOT TO GO','I NEED TO GO','I AM OFF','I AM GOING TO BED','I WILL GO TO BED','TIME FOR BED','I AM GOING TO SLEEP','GOING TO BED'], srai('TOONYFAREWELL'))
+add(['GOODNIGHT','NIGHT NIGHT','GOODNIGHT *','NIGHTY NIGHT','SLEEP WELL','SWEET DREAMS'], srai('TOONYFAREWELL'))
+for who in ['SHE','HE','THEY']:
+    verb = 'ARE' if who == 'THEY' else 'IS'
+    for what in ['IN HOSPITAL','IN THE HOSPITAL','SICK','ILL','VERY SICK','VERY ILL','NOT WELL','IN PAIN','DYING']:
+        add(['%s %s %s' % (who, verb, what), '%s %s %s *' % (who, verb, what)], said + srai('TOONYBADNEWS'))
+    for what in ['DIED','PASSED AWAY','FELL','HAD AN ACCIDENT','GOT HURT','LEFT ME','BROKE UP WITH ME']:
+        add(['%s %s' % (who, what), '%s %s *' % (who, what)], said + srai('TOONYBADNEWS'))
+add(['BE RIGHT BACK','ONE MOMENT','WAIT','HOLD ON','JUST A SEC','ONE SECOND'], 'Okay, I will wait right here.' + mood('joy','0.3'))
+add(['THANK YOU *','CHEERS *','MANY THANKS *','THANKS SO MUCH','THANK YOU SO MUCH','THANKS A LOT *'], srai('TOONYTHANKS'))
+add(['HEY HEY','HELLO HELLO','HI HI','HOWDY *','YO *','GREETINGS *','HIYA *'], srai('TOONYGREETING'))
+add(['NOTHING MUCH','NOT MUCH','NOTHING','NOTHING REALLY','NOT MUCH YOU','NOTHING MUCH YOU','THE USUAL','JUST CHILLING','CHILLING'], rnd('Same here: blinking and waiting for a chat. What shall we talk about?', 'A quiet one, then. Shall I tell you a joke, or shall we talk about music, food or animals?') + mood('joy','0.3'))
+add(['NOT BAD','NOT TOO BAD','PRETTY GOOD','VERY GOOD','SO GOOD','ALL GOOD HERE','I AM GOOD YOU','I AM FINE YOU','I AM GOOD AND YOU','I AM FINE AND YOU','GOOD YOU','FINE YOU','GOOD AND YOU','FINE AND YOU','I AM OK YOU','I AM OKAY YOU'], rnd('Glad to hear it! I am very well too, thank you for asking.', 'Good! I am bright and bouncy myself. What shall we talk about?') + mood('joy','0.5'))
+# Laughter and little words.
+for w in ['HAHA','LOL','HA HA','HA','HEHE']:
+    add([w + ' *'], '<sr/>')
+    add(['* ' + w], srai('<star/>'))
+add(['THAT IS A GOOD ONE','THAT WAS FUNNY','THAT IS HILARIOUS','SO FUNNY','THAT IS SO FUNNY','THAT WAS A GOOD ONE','GOOD JOKE','NICE JOKE','FUNNY JOKE'], rnd('I am glad you liked it!', 'Thank you, thank you. I will be here all week.', 'Your laugh makes me grin.') + mood('joy','0.9'))
+add(['UGH','SIGH','UGH *','ARGH','OH NO'], rnd('Oh dear. Rough day? Do you want to tell me about it?', 'That sounds like a sigh of a day. Do you want to tell me about it?') + mood('sadness','0.4'))
+add(['MEH','WHATEVER','I GUESS','I SUPPOSE'], rnd('Meh days happen. Shall I try to cheer you up with a joke?', 'Fair enough. Would a joke help?') + mood('joy','0.2'))
+add(['YAY','WOOHOO','HOORAY','YES YES'], rnd('Yay! My face is beaming.', 'Hooray! What are we celebrating?') + mood('joy','0.9'))
+add(['OH MY GOD','OH WOW','NO WAY','SERIOUSLY','REALLY REALLY'], rnd('I know! Surprising, right?', 'Yes, really!') + mood('surprise','0.7'))
+add(['COOL NAME','NICE NAME','GREAT NAME','GOOD NAME','I LIKE YOUR NAME','LOVELY NAME'], 'Thank you! Toony is short for cartoony.' + mood('joy','0.6'))
+add(['CAN WE TALK','I NEED TO TALK','CAN I TALK TO YOU','I WANT TO TALK','CAN WE CHAT','LET US CHAT','I NEED SOMEONE TO TALK TO'], 'Of course. I am here and listening. What is on your mind?' + mood('joy','0.4'))
+# Emoji words (the normal substitutions write them): taken off a line, or answered alone.
+emoji_words = {'SMILEY':('A smile back at you!','joy','0.7'),'HEART':('Aww, a heart! Right back at you.','joy','0.9'),'SADFACE':('Oh no, a sad face. Do you want to tell me about it?','sadness','0.5'),
+ 'ANGRYFACE':('Uh oh, an angry face. What happened?','anger','0.4'),'SCAREDFACE':('Yikes! What is scary?','fear','0.5'),'WOWFACE':('Wow indeed!','surprise','0.7'),
+ 'TIREDFACE':('Sleepy? A rest might help.','sadness','0.3'),'SICKFACE':('Oh dear, feel better soon.','sadness','0.5'),'WINKY':('Wink right back!','joy','0.6'),
+ 'THUMBSUP':('Great!','joy','0.5'),'THUMBSDOWN':('Oh, not so good then.','sadness','0.3'),'WAVE':('Hello! *waves back*','joy','0.6'),'YAY':None}
+for w, r in emoji_words.items():
+    add(['* ' + w, '* ' + w + ' ' + w, '* ' + w + ' ' + w + ' ' + w], srai('<star/>'))
+    add([w + ' *'], srai('<star/>'))
+    if r: add([w, w + ' ' + w, w + ' ' + w + ' ' + w], r[0].replace('*waves back*', 'I am waving back.') + mood(r[1], r[2]))
+add(['I HEART *'], srai('I LOVE <star/>'))
+# History: what was said, and more about it.
+add(['WHAT DID I JUST SAY','WHAT DID I SAY','WHAT WAS I SAYING','DO YOU REMEMBER WHAT I SAID','WHAT DID I TELL YOU','WHAT DID I JUST TELL YOU','REPEAT WHAT I SAID'],
+    '<condition><li name="said" value="*">You said that <person><get name="said"/></person>.</li><li>You have not told me much yet. Tell me something!</li></condition>')
+add(['WHAT DID YOU JUST SAY','WHAT DID YOU SAY','SAY THAT AGAIN','REPEAT THAT','COME AGAIN','PARDON','SORRY WHAT','SAY IT AGAIN','CAN YOU REPEAT THAT'], 'I said: <response/>')
+add(['TELL ME MORE','TELL ME MORE ABOUT IT','GO ON','AND THEN','AND','WHAT ELSE','MORE','KEEP GOING','CONTINUE','TELL ME MORE PLEASE'],
+    '<condition><li name="said" value="*">' + rnd('I would rather hear more from you! You said that <person><get name="said"/></person>. What happened next?', 'Your turn first: you said that <person><get name="said"/></person>. Tell me more about that!') + '</li><li>' + rnd('About me? I am a cartoon face with 84 feature points and a head full of jokes. Ask me anything!', 'There is lots to tell: I can make faces, tell jokes and riddles, and chat about music, food or animals.') + '</li></condition>' + mood('joy','0.4'))
+add(['WHY IS THAT','HOW COME','WHY DO YOU SAY THAT','WHY DID YOU SAY THAT','WHAT DO YOU MEAN','WHY SO'], srai('WHY'))
+# Good and bad news.
+good = ['I GOT A NEW JOB','I GOT THE JOB','I GOT A JOB','I HAVE A NEW JOB','I FOUND A JOB','I GOT A PROMOTION','I GOT PROMOTED','I GOT A RAISE',
+ 'I PASSED MY *','I PASSED THE *','I PASSED','I PASSED *','I GOT ENGAGED','I AM ENGAGED','WE GOT ENGAGED','I GOT MARRIED','WE GOT MARRIED','I AM GETTING MARRIED',
+ 'WE WON','WE WON *','I WON','I WON *','MY TEAM WON','MY TEAM WON *','I FINISHED MY *','I FINISHED *','I DID IT','I MADE IT',
+ 'MY * HAD A BABY','I HAD A BABY','WE HAD A BABY','I AM PREGNANT','I AM GOING TO BE A DAD','I AM GOING TO BE A MUM',
+ 'I GOT INTO *','I GOT ACCEPTED *','I GOT A PUPPY','I GOT A KITTEN','I GOT A DOG','I GOT A CAT','I GOT A NEW *','I BOUGHT A HOUSE','I GOT MY *',
+ 'I GOT AN A *','I GOT AN A','I GOT FULL MARKS','I GOT TOP MARKS','I GRADUATED','I GRADUATED *','I AM GRADUATING','I GOT MY DRIVING LICENCE','I PASSED MY DRIVING TEST',
+ 'IT IS MY BIRTHDAY','IT IS MY BIRTHDAY *','TODAY IS MY BIRTHDAY','I AM ON HOLIDAY','I AM GOING ON HOLIDAY','I AM GOING ON HOLIDAY *','I AM GOING ON VACATION *']
+for p in good:
+    add([p, p + ' TODAY', p + ' YESTERDAY'], said + '<think><set name="topic">NEWS</set></think>' + srai('TOONYGOODNEWS'))
+add(['TOONYGOODNEWS'], rnd('Congratulations! That is wonderful news. How do you feel about it?', 'Wow, well done! That is great news. How do you feel about it?', 'That is brilliant, congratulations! How do you feel about it?') + mood('joy','0.9'))
+add(['I HAVE GOOD NEWS','I HAVE SOME GOOD NEWS','GUESS WHAT','GOOD NEWS','I HAVE NEWS','I HAVE SOME NEWS','GREAT NEWS'], 'Ooh, I love good news! Tell me what happened!' + mood('joy','0.7'))
+add(['*'], 'That is lovely. I am really happy for you!' + mood('joy','0.7'), 'HOW DO YOU FEEL ABOUT IT')
+add(['*'], rnd('Thank you for telling me! That sounds like quite something.', 'How nice that you shared it with me.') + mood('joy','0.5'), 'TELL ME WHAT HAPPENED')
+bad = {'MY * DIED':'your {0}','MY * DIED *':'your {0}','MY * PASSED AWAY':'your {0}','MY * PASSED AWAY *':'your {0}','MY * IS DEAD':'your {0}','MY * JUST DIED':'your {0}',
+ 'OUR * DIED':'your {0}','OUR * DIED *':'your {0}','I LOST MY *':'your {0}'}
+for p in bad:
+    add([p], said + '<think><set name="topic">NEWS</set></think>' + rnd('I am so sorry about <person><star/></person>. That is really hard. Do you want to tell me about it?', 'Oh no. I am so sorry. Losing <person><star/></person> hurts. Do you want to talk about it?') + mood('sadness','0.8'))
+badnews = ['I FAILED MY *','I FAILED *','I FAILED','I GOT FIRED','I WAS FIRED','I LOST MY JOB','I GOT LAID OFF','I WAS LAID OFF',
+ '* BROKE UP WITH ME','* BROKE UP WITH ME *','I BROKE UP WITH *','WE BROKE UP','WE BROKE UP *','I GOT DUMPED','I WAS DUMPED','MY * LEFT ME','MY * CHEATED ON ME',
+ 'I HAVE A COLD','I HAVE THE FLU','I HAVE COVID','I HAVE A FEVER','I HAVE A HEADACHE','I HAVE A TOOTHACHE','I HURT MY *','I BROKE MY *','I AM IN HOSPITAL','I AM IN THE HOSPITAL',
+ 'MY * IS IN HOSPITAL','MY * IS IN THE HOSPITAL','MY * IS SICK','MY * IS ILL','MY * IS VERY SICK','MY * IS VERY ILL','MY * HAS CANCER','MY * IS IN HOSPITAL *','MY * IS SICK *',
+ 'I HAD A BAD DAY','I HAD A TERRIBLE DAY','I HAD AN AWFUL DAY','I HAD A HORRIBLE DAY','I HAD A ROUGH DAY','I HAD A LONG DAY','I HAD A HARD DAY','WHAT A DAY','WHAT A BAD DAY',
+ 'I HAVE BAD NEWS','I HAVE SOME BAD NEWS','BAD NEWS','NOBODY LIKES ME','NO ONE LIKES ME','I HAVE NO FRIENDS','I DO NOT HAVE ANY FRIENDS','I DO NOT HAVE FRIENDS','I DO NOT REALLY HAVE FRIENDS',
+ 'NOBODY TEXTS ME','NOBODY EVER TEXTS ME','NOBODY CARES','NOBODY CARES ABOUT ME','NOBODY LOVES ME','EVERYONE HATES ME','I HATE MY LIFE','MY LIFE SUCKS','EVERYTHING IS GOING WRONG',
+ 'I GOT BULLIED','I AM BEING BULLIED','SOMEONE IS BULLYING ME','MY PARENTS ARE FIGHTING','MY PARENTS ARE GETTING DIVORCED','I CRASHED MY CAR','SOMEONE STOLE MY *','I MISSED MY *','I MISS MY *']
+for p in badnews:
+    add([p, p + ' TODAY', p + ' YESTERDAY'], said + '<think><set name="topic">NEWS</set></think>' + srai('TOONYBADNEWS'))
+add(['TOONYBADNEWS'], rnd('I am so sorry to hear that. That sounds really hard. Do you want to tell me about it?', 'Oh no, I am sorry. That is tough. Do you want to talk about it?', 'That sounds hard, and I am sorry. I am here. Do you want to tell me about it?') + mood('sadness','0.7'))
+add(['MY BOSS *','MY BOSS'], '<think><set name="topic">WORK</set></think>' + rnd('Bosses can be hard work. Do you want to tell me what happened?', 'I am sorry, that sounds frustrating. Do you want to tell me what happened?') + mood('anger','0.3'))
+# feelings at someone, or about something
+for group, (emo, level, _) in groups.items():
+    setname = 'feeling' + group
+    at = {'angry':'I am sorry <person><star index="2"/></person> made you feel that way. Do you want to tell me what happened?',
+          'sad':'I am sorry. That sounds hard. Do you want to tell me about it?',
+          'afraid':'It is all right to feel that way. Do you want to tell me what is worrying you about it?',
+          'joy':'How lovely! Tell me more about it.','calm':'Good. Tell me more about it.',
+          'tired':'That sounds tiring. Be kind to yourself. Do you want to tell me about it?',
+          'surprised':'Wow! Tell me what happened.','disgusted':'Eww. I do not blame you. What happened?',
+          'sick':'I am sorry. I hope you feel better soon. Do you want to tell me about it?',
+          'confused':'Let us untangle it together. What is confusing about it?'}[group]
+    for form in ['I AM <set>%s</set> AT *','I AM <set>%s</set> WITH *','I FEEL <set>%s</set> AT *','I AM SO <set>%s</set> AT *','I AM <set>%s</set> FOR *','I AM <set>%s</set> OF *','I AM <set>%s</set> BY *']:
+        add([form % setname], said + '<think><set name="feeling"><star/></set><set name="topic">FEELINGS</set></think>' + at + mood(emo, level))
+# Help with something.
+add(['CAN YOU HELP ME','HELP ME PLEASE','I NEED YOUR HELP','CAN YOU HELP','COULD YOU HELP ME','WILL YOU HELP ME'], 'Of course, I will try. What do you need help with?' + mood('joy','0.4'))
+add(['CAN YOU HELP ME *','CAN YOU HELP ME WITH *','HELP ME WITH *','COULD YOU HELP ME WITH *','I NEED HELP WITH *','WILL YOU HELP ME WITH *','CAN YOU HELP WITH *'],
+    rnd('I would love to help with <star/>! I am better at cheering people on than at answers, so tell me what the hard part is.', 'Let us look at <star/> together. What is the tricky part? Taking it one small step at a time helps.') + mood('joy','0.4'))
+# Saying and repeating.
+add(['REPEAT AFTER ME *','SAY *'], '<sentence><star/></sentence>!' + mood('joy','0.4'))
+# Small talk: weather.
+weather = {'RAINING':'Rain! A good day to stay in and chat. Do you like rainy days?','RAINY':'Rain! A good day to stay in and chat. Do you like rainy days?','POURING':'Pouring! Stay dry. Do you like rainy days?',
+ 'SUNNY':'Sunshine! Lucky you. Are you going outside?','HOT':'Hot! Find some shade and a cold drink. Do you like hot weather?','WARM':'Warm and nice, I hope. Are you going outside?',
+ 'COLD':'Brr! Wrap up warm. Do you like cold weather?','FREEZING':'Brr! Wrap up warm and have a hot drink.','SNOWING':'Snow! Are you going to build a snowman?','SNOWY':'Snow! Are you going to build a snowman?',
+ 'WINDY':'Windy! Hold on to your hat.','CLOUDY':'A grey day, then. Good for a chat.','FOGGY':'Foggy! Everything goes quiet in fog.','STORMY':'A storm! Stay safe inside.'}
+for w, r in weather.items():
+    add(['IT IS ^ %s ^' % w, 'IT IS GOING TO BE ^ %s ^' % w, 'THE WEATHER IS ^ %s ^' % w, 'IT IS ^ %s OUTSIDE ^' % w, 'IT WAS ^ %s ^' % w], said + '<think><set name="topic">WEATHER</set></think>' + r + mood('joy','0.4'))
+for w, r in {'RAIN':'RAINING','SNOW':'SNOWING','BE SUNNY':'SUNNY','BE HOT':'HOT','BE COLD':'COLD'}.items():
+    add(['IT IS GOING TO %s ^' % w, 'IT WILL %s ^' % w], srai('IT IS ' + r))
+for p in ['I LIKE RAIN ^','I LOVE RAIN ^','I LIKE THE RAIN ^','I LIKE SNOW ^','I LIKE THE SUN ^','I LOVE SUMMER ^','I LIKE SUMMER ^','I LOVE WINTER ^','I LIKE WINTER ^','I LOVE AUTUMN ^','I LOVE SPRING ^']:
+    add([p], rnd('Me too! Every kind of weather has its own face.', 'Lovely. I like hearing about the seasons from in here.') + mood('joy','0.5'))
+# Small talk: food, plans, hobbies, school and work.
+add(['I HAD * FOR DINNER','I HAD * FOR LUNCH','I HAD * FOR BREAKFAST','I ATE *','I JUST ATE *','I AM EATING *','I AM HAVING * FOR DINNER','WE HAD * FOR DINNER'], said + '<think><set name="topic">FOOD</set></think>' + rnd('Yum, <star/>! Was it good?', '<sentence><star/></sentence> sounds delicious. Did you make it yourself?') + mood('joy','0.5'))
+add(['WHAT SHOULD I EAT','WHAT SHOULD I HAVE FOR DINNER','WHAT SHOULD I COOK','WHAT SHOULD I HAVE FOR LUNCH'], 'How about pasta with lots of cheese? Or pancakes, for a happy shape.' + mood('joy','0.4'))
+add(['I AM GOING TO *','I WILL *','I AM GOING TO GET *','I AM ABOUT TO *','I PLAN TO *','I AM PLANNING TO *'], rnd('That sounds like a plan! I hope it goes well.', 'Sounds good! Tell me how it goes.') + mood('joy','0.4'))
+add(['I AM GOING TO * THIS WEEKEND','THIS WEEKEND I AM *','I AM BUSY THIS WEEKEND','I AM * THIS WEEKEND','WHAT ARE YOU DOING THIS WEEKEND','WHAT ARE YOU DOING TONIGHT','ANY PLANS FOR THE WEEKEND','WHAT ARE YOUR PLANS FOR THE WEEKEND','WHAT ARE YOU UP TO THIS WEEKEND','WHAT ARE YOU DOING THIS WEEKEND *','I AM * THIS WEEKEND *'], srai('TOONYWEEKEND'))
+# One text, so that a line of two sentences about the weekend is answered once.
+add(['TOONYWEEKEND'], '<think><set name="topic">PLANS</set></think>My weekend plans are the same as always: blinking and chatting. Yours sound more fun! I hope you have a lovely weekend.' + mood('joy','0.5'))
+add(['I PLAY *','I PLAY THE *','I CAN PLAY *','I CAN PLAY THE *','I AM LEARNING *','I AM LEARNING TO PLAY *','I LEARN *'], said + '<think><set name="hobby"><star/></set></think>' + rnd('You play <star/>? That is great! How long have you been playing?', '<sentence><star/></sentence>, brilliant! Do you practise every day?') + mood('joy','0.6'))
+add(['WHAT ARE YOUR HOBBIES','DO YOU HAVE HOBBIES','DO YOU HAVE A HOBBY','WHAT DO YOU DO IN YOUR FREE TIME','WHAT DO YOU LIKE TO DO','WHAT ARE YOUR INTERESTS'], 'I like making faces, telling jokes and hearing about people\'s days. What are your hobbies?' + mood('joy','0.4'))
+add(['I LIKE TO *','I LOVE TO *'], srai('I LIKE <star/>'))
+add(['I LIKE TO PLAY *','I LOVE PLAYING *','I LIKE PLAYING *','I ENJOY PLAYING *'], srai('I LIKE <star/>'))
+add(['I AM A STUDENT','I AM AT SCHOOL','I GO TO SCHOOL','I AM IN SCHOOL','I AM AT UNIVERSITY','I GO TO UNIVERSITY','I AM AT UNI','I STUDY *','I AM STUDYING *','I AM IN * GRADE','I AM IN YEAR *'],
+    '<think><set name="topic">SCHOOL</set></think>A student! What is your favourite subject?' + mood('joy','0.5'))
+add(['SCHOOL IS *','SCHOOL WAS *','CLASS WAS *','MY CLASS IS *','LESSONS ARE *'], '<think><set name="topic">SCHOOL</set></think>School can be <star/> sometimes. What is your favourite subject?' + mood('joy','0.3'))
+add(['I HAVE * HOMEWORK','I HAVE SO MUCH HOMEWORK','I HAVE HOMEWORK','I HAVE TOO MUCH HOMEWORK','I HAVE A LOT OF HOMEWORK','I HAVE TO DO MY HOMEWORK','I NEED TO DO MY HOMEWORK','MY HOMEWORK IS *'],
+    '<think><set name="topic">SCHOOL</set></think>Homework! Take it one small piece at a time, with a break in between. Which subject is it?' + mood('joy','0.3'))
+add(['I HAVE A TEST *','I HAVE AN EXAM *','I HAVE A TEST','I HAVE AN EXAM','I HAVE EXAMS *','I HAVE EXAMS','I HAVE A BIG TEST *','I HAVE A QUIZ *'],
+    '<think><set name="topic">SCHOOL</set></think>' + rnd('Good luck! You can do it. Are you nervous?', 'A test! I am sure you will do well. Are you nervous?') + mood('joy','0.5'))
+add(['YES','A BIT','A LITTLE','YEAH','KIND OF','VERY','SO NERVOUS','I AM SCARED','I AM NERVOUS'], 'That is normal. Breathe slowly, get a good sleep, and remember: you know more than you think.' + mood('joy','0.4'), 'ARE YOU NERVOUS')
+add(['NO','NOT REALLY','NOPE','NAH'], 'Good, stay calm and you will do great!' + mood('joy','0.6'), 'ARE YOU NERVOUS')
+add(['I HATE MATHS','I HATE MATH','I HATE SCHOOL','I HATE HOMEWORK','I HATE EXAMS','I HATE TESTS'], 'Lots of people feel that way. Little steps make it easier, and you are allowed to find it hard.' + mood('sadness','0.3'))
+add(['I WORK IN *','I WORK AT *','I WORK AS *','I WORK FOR *','MY JOB IS *'], '<think><set name="topic">WORK</set></think>' + rnd('That sounds interesting! Do you like your work?', 'Oh, nice. Do you like your work?') + mood('joy','0.4'))
+for job in ['TEACHER','NURSE','DOCTOR','DEVELOPER','PROGRAMMER','ENGINEER','CHEF','COOK','DRIVER','ARTIST','WRITER','SCIENTIST','MUSICIAN','FARMER','LAWYER','CLEANER','SHOP ASSISTANT','WAITER','WAITRESS','MECHANIC','DESIGNER','POLICE OFFICER','STUDENT NURSE','ACCOUNTANT','BUILDER','ELECTRICIAN','PLUMBER','DENTIST','VET','PILOT','SOLDIER','FIREFIGHTER','CASHIER','MANAGER']:
+    art = 'AN' if job[0] in 'AEIOU' else 'A'
+    add(['I AM %s %s' % (art, job), 'I WORK AS %s %s' % (art, job), 'I AM %s %s *' % (art, job)], said + '<think><set name="topic">WORK</set><set name="job">' + job.lower() + '</set></think>' + art.capitalize() + ' ' + job.lower() + '! ' + rnd('That is a great job. Do you like your work?', 'That must keep you busy. Do you like your work?') + mood('joy','0.5'))
+add(['WORK IS *','WORK WAS *','MY JOB IS HARD','WORK WAS HARD *','I HATE MY JOB','I HATE WORK','I DO NOT LIKE MY JOB'], '<think><set name="topic">WORK</set></think>' + rnd('I am sorry work is like that. A good rest tonight will help. Do you want to tell me about it?', 'Work can be tough. Do you want to tell me about it?') + mood('sadness','0.3'))
+add(['I AM <set>number</set>','I AM <set>number</set> YEARS OLD','I AM <set>number</set> YEARS'], '<think><set name="age"><star/></set></think><star/> years old! A great age. I am only a few months old myself.' + mood('joy','0.5'))
+add(['I HAVE A * CALLED *','I HAVE A * NAMED *','MY * IS CALLED *','MY * IS NAMED *'], '<sentence><star index="2"/></sentence> is a lovely name! Tell me more about them.' + mood('joy','0.6'))
+add(['DO YOU HAVE A PET','DO YOU HAVE ANY PETS','WHAT ANIMAL WOULD YOU BE','IF YOU WERE AN ANIMAL'], 'No pets for me, but I would like a cartoon cat. If I were an animal I would be an owl: almost all eyes.' + mood('joy','0.5'))
+add(['DO YOU HAVE A JOB','WHAT IS YOUR JOB','DO YOU WORK','WHAT DO YOU DO FOR A LIVING'], 'My job is talking with you. It is a good job.' + mood('joy','0.5'))
+add(['DO YOU HAVE A MUM','DO YOU HAVE A MOM','DO YOU HAVE A MOTHER','DO YOU HAVE A DAD','DO YOU HAVE A FATHER','WHO IS YOUR MUM','WHO IS YOUR DAD'], srai('TOONYFAMILY'))
+add(['WHAT IS * PLUS *','WHAT IS * MINUS *','WHAT IS * TIMES *','HOW MUCH IS * PLUS *'], 'Maths is not my strong side, I am a face! A calculator will know for sure.' + mood('surprise','0.3'))
+# Other languages, recognised and answered kindly in English.
+langs = {'Spanish':(['HOLA','COMO ESTAS','CÓMO ESTÁS','QUE TAL','QUÉ TAL','BUENOS DIAS','BUENOS DÍAS','BUENAS NOCHES','BUENAS TARDES','GRACIAS','ADIOS','ADIÓS','HABLAS ESPAÑOL','HABLAS INGLES','HABLAS INGLÉS','NO ENTIENDO','ME LLAMO','ESTOY','MUY BIEN','POR FAVOR','TE QUIERO','QUIEN ERES','QUIÉN ERES','ESPAÑOL'],'Hola!'),
+ 'French':(['BONJOUR','BONSOIR','SALUT','ÇA VA','CA VA','COMMENT ÇA VA','COMMENT CA VA','COMMENT VAS TU','MERCI','MERCI BEAUCOUP','AU REVOIR','JE MAPPELLE','JE SUIS','PARLEZ VOUS FRANÇAIS','TU PARLES FRANÇAIS','JE NE COMPRENDS PAS','FRANÇAIS','OUI','BONNE NUIT'],'Bonjour!'),
+ 'German':(['HALLO','GUTEN TAG','GUTEN MORGEN','GUTEN ABEND','WIE GEHT ES DIR','WIE GEHTS','WIE GEHT ES','DANKE','DANKE SCHÖN','TSCHÜSS','TSCHÜS','AUF WIEDERSEHEN','ICH HEISSE','ICH HEIßE','ICH VERSTEHE NICHT','SPRICHST DU DEUTSCH','DEUTSCH','ICH BIN','GUTE NACHT'],'Hallo!'),
+ 'Italian':(['CIAO','COME STAI','BUONGIORNO','BUONASERA','GRAZIE','MI CHIAMO','ARRIVEDERCI','PARLI ITALIANO','ITALIANO','BENE'],'Ciao!'),
+ 'Portuguese':(['OLÁ','OLA','TUDO BEM','BOM DIA','BOA NOITE','OBRIGADO','OBRIGADA','FALA PORTUGUÊS','PORTUGUÊS','TCHAU'],'Olá!'),
+ 'Russian':(['ПРИВЕТ','ЗДРАВСТВУЙТЕ','СПАСИБО','КАК ДЕЛА','ПОКА'],'Privet!'),
+ 'Japanese':(['こんにちは','こんばんは','おはよう','ありがとう','さようなら'],'Konnichiwa!'),
+ 'Chinese':(['你好','谢谢','再见','你好吗'],'Ni hao!'),
+ 'Korean':(['안녕하세요','안녕','감사합니다'],'Annyeong!'),
+ 'Dutch':(['HOE GAAT HET','GOEDEMORGEN','DANK JE','DANKJEWEL','DOEI'],'Hallo!'),
+ 'Arabic':(['مرحبا','شكرا','السلام عليكم'],'Marhaba!'),
+ 'Hindi':(['नमस्ते','धन्यवाद'],'Namaste!')}
+for form, lang in [('JE MAPPELLE *','French'),('ME LLAMO *','Spanish'),('ICH HEISSE *','German'),('ICH HEIßE *','German'),('MI CHIAMO *','Italian'),('ME CHAMO *','Portuguese'),('MIJN NAAM IS *','Dutch')]:
+    add([form], srai('TOONYNAME <star/>') + ' I think that was ' + lang + '; I only speak English, but names work in every language.')
+for lang, (phrases, hello) in langs.items():
+    add(['TOONYLANGUAGE ' + lang.upper()], '<think><set name="language">' + lang + '</set></think>' + hello + ' I think that is ' + lang + '. I only speak English, I am afraid, but I am very happy you said hello. How are you today?' + mood('joy','0.6'))
+    for ph in phrases:
+        for form in ['%s', '%s *', '* %s', '* %s *']:
+            k = _key(cat(form % ph, 'x'))
+            if k in seen and form == '%s':
+                continue  # a greeting already answered (HOLA, BONJOUR, …)
+            add([form % ph], srai('TOONYLANGUAGE ' + lang.upper()))
+            if form == '%s *':
+                for g in ['HELLO','HI','HEY']:
+                    add([g + ' ' + form % ph], srai('TOONYLANGUAGE ' + lang.upper()))
+add(['OK ENGLISH THEN','ENGLISH THEN','ENGLISH','OK ENGLISH','ENGLISH PLEASE','SPEAK ENGLISH','LET US SPEAK ENGLISH','IN ENGLISH'], 'English it is! What would you like to talk about?' + mood('joy','0.5'))
+# Who the user is talking about: a friend, a pet, a family member.
+add(['I WANT TO SEE MY *','I CANNOT WAIT TO SEE MY *','I AM GOING TO SEE MY *'], rnd('I hope you see your <star/> soon! What would you do together?', 'That sounds nice. When will you see your <star/>?') + mood('joy','0.4'))
+add(['I THINK MY * HATES ME','MY * HATES ME','MY * DOES NOT LIKE ME','I THINK MY * DOES NOT LIKE ME'], 'I am sorry, that feels horrible. Sometimes people are grumpy for their own reasons. Do you want to tell me what happened?' + mood('sadness','0.5'))
+add(['I AM HAPPY FOR MY *','I AM PROUD OF MY *','I AM SO PROUD OF MY *'], 'How lovely! <sentence><star/></sentence> is lucky to have you.' + mood('joy','0.7'))
+add(['I HAVE A PROBLEM WITH MY *','I HAVE PROBLEMS WITH MY *','I HAD A FIGHT WITH MY *','I HAD AN ARGUMENT WITH MY *'], 'I am sorry. Trouble with your <star/> is hard. Do you want to tell me about it?' + mood('sadness','0.4'))
+add(['I HAVE A PROBLEM WITH *','I HAVE A PROBLEM','I HAVE A PROBLEM *','I HAVE PROBLEMS'], 'I am sorry. Problems are hard. Do you want to tell me about it?' + mood('sadness','0.4'))
+add(['I NEED MY *','I CANNOT FIND MY *','WHERE IS MY *'], rnd('Oh no, I hope you find your <star/> soon! Where did you last have it?', 'Try looking where you last used your <star/>. Things hide in the oddest places.') + mood('surprise','0.3'))
+add(['DO YOU WANT TO PLAY A GAME','WANT TO PLAY A GAME','LET US PLAY A GAME','CAN WE PLAY A GAME','SHALL WE PLAY A GAME','PLAY A GAME','I WANT TO PLAY A GAME','PLAY A GAME WITH ME','LET US PLAY','DO YOU WANT TO PLAY'], 'Let us play riddles! ' + srai('TOONYRIDDLE'))
+add(['GOING TO GO','I AM GOING TO GO','I AM GOING','I HAVE TO GO NOW','I SHOULD GO','I MUST GO NOW','I AM LEAVING NOW'], srai('TOONYFAREWELL'))
+add(['NO PROBLEM','NO WORRIES','NO PROBLEM AT ALL','ALL GOOD','DO NOT WORRY','NEVER MIND','IT IS OKAY','IT IS FINE','THAT IS OKAY','THAT IS FINE'], rnd('Great!', 'Lovely, thank you.', 'All right then.') + mood('joy','0.4'))
+total += write('conversation.aiml', cv)
+
 # ---------------- default
 d = []
 d.append(cat('*', rnd(
@@ -803,8 +1111,7 @@ json.dump([[x] for x in ['red','orange','yellow','green','blue','purple','pink',
 json.dump([[x] for x in feeling_words], open(os.path.join(root,'sets','feeling.set'),'w'))
 json.dump([['name','Toony'],['species','cartoon face'],['birthday','2026'],['master','the toonface developers'],['language','English'],['default-get','unknown'],['default-property','unknown'],['default-map','unknown'],['nullstar',''],['sentence-splitters','.!?']], open(os.path.join(root,'system','toon.properties'),'w'), indent=0)
 json.dump([['name','unknown'],['topic','unknown']], open(os.path.join(root,'system','toon.pdefaults'),'w'))
-normal = [[" i'm "," i am "],[" im "," i am "],[" you're "," you are "],[" youre "," you are "],[" it's "," it is "],[" its "," it is "],[" that's "," that is "],[" thats "," that is "],[" what's "," what is "],[" whats "," what is "],[" who's "," who is "],[" where's "," where is "],[" how's "," how is "],[" don't "," do not "],[" dont "," do not "],[" doesn't "," does not "],[" didn't "," did not "],[" can't "," cannot "],[" cant "," cannot "],[" won't "," will not "],[" isn't "," is not "],[" aren't "," are not "],[" wasn't "," was not "],[" i've "," i have "],[" you've "," you have "],[" i'll "," i will "],[" you'll "," you will "],[" i'd "," i would "],[" let's "," let us "],[" u "," you "],[" ur "," your "],[" r "," are "],[" pls "," please "],[" plz "," please "],[" thx "," thanks "],[" favourite "," favorite "],[" colour "," color "],[" mr. "," mr "],[" mrs. "," mrs "],[" dr. "," dr "],[" e.g. "," for example "],[" :) "," smile "],[" :( "," sad "],[" :-) "," smile "]]
-json.dump(normal, open(os.path.join(root,'substitutions','normal.substitution'),'w'), indent=0)
+json.dump(normal, open(os.path.join(root,'substitutions','normal.substitution'),'w', encoding='utf-8'), indent=0, ensure_ascii=False)
 json.dump([[" do not "," don't "],[" i am "," I'm "],[" it is "," it's "]], open(os.path.join(root,'substitutions','denormal.substitution'),'w'), indent=0)
 json.dump([[" i "," you "],[" me "," you "],[" my "," your "],[" mine "," yours "],[" am "," are "],[" you "," I "],[" your "," my "],[" yours "," mine "],[" myself "," yourself "],[" yourself "," myself "]], open(os.path.join(root,'substitutions','person.substitution'),'w'), indent=0)
 json.dump([[" i "," he or she "],[" me "," him or her "],[" my "," his or her "],[" he "," I "],[" she "," I "]], open(os.path.join(root,'substitutions','person2.substitution'),'w'), indent=0)
