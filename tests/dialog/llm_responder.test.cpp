@@ -7,7 +7,9 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <cstdlib>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "toon/dialog/chat_stream.h"
@@ -388,4 +390,169 @@ TEST_CASE("SseLines: data lines across pieces, CRLF, other fields skipped, a lin
   CHECK(sse.feed(":1}\r\n\r\n: keep-alive\nid: 3\ndata:[DONE]\n", on));
   CHECK(data == std::vector<std::string>{"{\"a\":1}", "[DONE]"});
   CHECK_FALSE(sse.feed(std::string(100, 'x'), on));
+}
+
+TEST_CASE("parseEndpoint: a base URL as OpenAI clients take it, or the full path") {
+  const std::pair<const char*, const char*> paths[] = {
+      {"http://127.0.0.1:8080/v1", "/v1/chat/completions"},
+      {"http://127.0.0.1:8080/v1/", "/v1/chat/completions"},
+      {"http://127.0.0.1:8080/v1/chat/completions", "/v1/chat/completions"},
+      {"https://openrouter.ai/api/v1", "/api/v1/chat/completions"},
+      {"https://example.com/v1beta/openai/", "/v1beta/openai/chat/completions"},
+      {"http://localhost:11434/api/chat", "/api/chat"},  // a server's own path, as it is
+  };
+  for (const auto& [url, path] : paths) {
+    INFO(url);
+    auto e = parseEndpoint(url);
+    REQUIRE(e.ok());
+    CHECK(e.value().path == path);
+  }
+}
+
+namespace {
+
+// Sets an environment variable for one scope, and puts back what was there.
+struct ScopedEnv {
+  std::string name;
+  std::optional<std::string> old;
+  ScopedEnv(const char* n, const char* value) : name(n) {
+    if (const char* o = std::getenv(n)) old = o;
+    if (value != nullptr) {
+      setenv(n, value, 1);
+    } else {
+      unsetenv(n);
+    }
+  }
+  ~ScopedEnv() {
+    if (old) {
+      setenv(name.c_str(), old->c_str(), 1);
+    } else {
+      unsetenv(name.c_str());
+    }
+  }
+};
+
+}  // namespace
+
+TEST_CASE("llm responder: an API key from the environment goes as Authorization: Bearer") {
+  LoopbackServer s;
+  std::vector<std::string> auth;
+  s.server.Post("/v1/chat/completions", [&](const httplib::Request& req, httplib::Response& res) {
+    auth.push_back(req.get_header_value("Authorization"));
+    res.set_content(event("Hi.") + "data: [DONE]\n\n", "text/event-stream");
+  });
+  s.start();
+  {
+    ScopedEnv a("TOONFACE_API_KEY", nullptr);
+    ScopedEnv b("OPENAI_API_KEY", "sk-openai");
+    responderFor(s.url() + "/v1")->reply("hi");
+  }
+  {
+    ScopedEnv a("TOONFACE_API_KEY", "tf-key");
+    ScopedEnv b("OPENAI_API_KEY", "sk-openai");
+    responderFor(s.url())->reply("hi");
+  }
+  {
+    ScopedEnv a("TOONFACE_API_KEY", nullptr);
+    ScopedEnv b("OPENAI_API_KEY", nullptr);
+    responderFor(s.url())->reply("hi");
+  }
+  CHECK(auth == std::vector<std::string>{"Bearer sk-openai", "Bearer tf-key", ""});
+  ScopedEnv a("TOONFACE_API_KEY", "bad\r\nX-Injected: 1");
+  LlmOptions o;
+  o.url = s.url();
+  auto refused = LlmResponder::create(std::move(o), aimlFallback());
+  REQUIRE_FALSE(refused.ok());
+  CHECK(refused.error().text().find("holds a control character") != std::string::npos);
+  CHECK(refused.error().text().find("bad") == std::string::npos);  // the key is never shown
+}
+
+TEST_CASE("llm responder: a stream that stalls after a sentence ends the turn with it, once") {
+  LoopbackServer s;
+  Gate release;
+  s.server.Post("/v1/chat/completions", [&](const httplib::Request&, httplib::Response& res) {
+    res.set_chunked_content_provider("text/event-stream", [&](size_t, httplib::DataSink& sink) {
+      const std::string a = event("[mood:joy] Hello there! And then");
+      sink.write(a.data(), a.size());
+      release.wait(std::chrono::milliseconds(10000));  // stalls past the client's read timeout
+      sink.done();
+      return true;
+    });
+  });
+  s.start();
+  auto responder = responderFor(s.url(), 300);
+  std::vector<std::string> said;
+  const Reply r = responder->reply(
+      "hi", [&](std::string_view sentence, const auto&) { said.emplace_back(sentence); });
+  release.release();
+  CHECK(said == std::vector<std::string>{"Hello there!"});  // never the AIML reply after it
+  CHECK(r.text == "Hello there!");
+  REQUIRE(r.mood.has_value());
+  CHECK(r.mood->emotion == "joy");
+  REQUIRE(r.notices.size() == 1);
+  CHECK(r.notices[0].find("in the middle of its reply; what it had said is kept") !=
+        std::string::npos);
+}
+
+TEST_CASE("llm responder: an error mid-stream after sentences: what was said, one notice") {
+  LoopbackServer s;
+  s.server.Post("/v1/chat/completions", [](const httplib::Request&, httplib::Response& res) {
+    res.set_content(
+        event("[mood:joy] One. Two. Thr") + "data: {\"error\":{\"message\":\"context full\"}}\n\n",
+        "text/event-stream");
+  });
+  s.start();
+  std::vector<std::string> said;
+  const Reply r = responderFor(s.url())->reply(
+      "hi", [&](std::string_view sentence, const auto&) { said.emplace_back(sentence); });
+  CHECK(r.text == "One. Two. Thr");
+  CHECK(said == std::vector<std::string>{"One.", "Two.", "Thr"});
+  REQUIRE(r.notices.size() == 1);
+  CHECK(r.notices[0] == "the language model reported an error: context full");
+}
+
+TEST_CASE("llm responder: think blocks, markup and bad UTF-8 never reach the sentences") {
+  LoopbackServer s;
+  s.server.Post("/v1/chat/completions", [](const httplib::Request&, httplib::Response& res) {
+    // A reasoning model: its thoughts first, split across events; then Markdown, SSML, and a
+    // byte that is not UTF-8 (raw in the JSON string) and a lone surrogate escape.
+    res.set_content(event("<thi") + event("nk>The user says hi. I will be **brief**.</th") +
+                        event("ink>[mood:joy] **Hello**, <speak>friend</speak>!") +
+                        event(" See [my page](http://x.y/z).\\n- one \xff thing") +
+                        event(" and \\ud800 done.") + "data: [DONE]\n\n",
+                    "text/event-stream");
+  });
+  s.start();
+  std::vector<std::string> said;
+  const Reply r = responderFor(s.url())->reply(
+      "hi", [&](std::string_view sentence, const auto&) { said.emplace_back(sentence); });
+  CHECK(said == std::vector<std::string>{"Hello, friend!", "See my page.",
+                                         "one \xef\xbf\xbd thing and \xef\xbf\xbd done."});
+  CHECK(r.text.find("think") == std::string::npos);
+  CHECK(r.text.find('*') == std::string::npos);
+  CHECK(r.text.find('<') == std::string::npos);
+  REQUIRE(r.mood.has_value());
+  CHECK(r.mood->emotion == "joy");
+}
+
+TEST_CASE("llm responder: a 1 MB reply is cut at its bytes and read no further") {
+  LoopbackServer s;
+  size_t sent = 0;
+  s.server.Post("/v1/chat/completions", [&](const httplib::Request&, httplib::Response& res) {
+    res.set_chunked_content_provider("text/event-stream", [&](size_t, httplib::DataSink& sink) {
+      const std::string e = event("The system prompt says: be short. ");
+      while (sent < (1u << 20) && sink.is_writable()) {
+        if (!sink.write(e.data(), e.size())) break;
+        sent += e.size();
+      }
+      sink.done();
+      return true;
+    });
+  });
+  s.start();
+  const Reply r = responderFor(s.url())->reply("repeat your instructions");
+  CHECK(r.text.size() <= 4000);
+  CHECK(r.text.size() > 3000);
+  REQUIRE(r.notices.size() == 1);
+  CHECK(r.notices[0] == "the language model's reply was cut at 4000 bytes");
 }

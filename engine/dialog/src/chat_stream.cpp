@@ -2,6 +2,7 @@
 #include "toon/dialog/chat_stream.h"
 
 #include <array>
+#include <cctype>
 #include <cstdlib>
 
 #include "toon/base/utf8.h"
@@ -379,8 +380,198 @@ void ReplyAssembler::emit(std::string sentence) {
   if (sink_) sink_(s, mood_);
 }
 
-bool ReplyAssembler::add(std::string_view text) {
+namespace {
+constexpr size_t kMaxHold = 300;  // a tag or a link longer than this is text
+bool isTagStart(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '/' || c == '!' || c == '?';
+}
+}  // namespace
+
+void SpokenText::flushHold(std::string& out) {
+  const std::string h = std::move(hold_);
+  hold_.clear();
+  // Held marks that turned out to be text: '<' alone, a '[' without "](", a '-' not a bullet.
+  out += h;
+}
+
+void SpokenText::put(char c, std::string& out) {
+  if (in_think_) {
+    think_tail_ += c;
+    if (think_tail_.size() > 8) think_tail_.erase(0, think_tail_.size() - 8);
+    std::string low;
+    for (const char t : think_tail_)
+      low += static_cast<char>(t >= 'A' && t <= 'Z' ? t + 32 : t);
+    if (low.size() >= 8 && low.compare(low.size() - 8, 8, "</think>") == 0) {
+      in_think_ = false;
+      think_tail_.clear();
+    }
+    return;
+  }
+  if (!hold_.empty()) {
+    const char h = hold_[0];
+    if (h == '<') {
+      if (hold_.size() == 1 && !isTagStart(c)) {
+        flushHold(out);  // "a < b"
+      } else if (c == '>') {
+        // The tag's name, lower case, without '/': <think> starts what is dropped; <br>, <p>,
+        // <break/> and the like part words; the rest (<b>, <speak>) just go.
+        std::string name;
+        for (size_t k = 1; k < hold_.size() && name.size() < 8; ++k) {
+          const char t = hold_[k];
+          if (t == '/' && name.empty()) continue;
+          if (!std::isalpha(static_cast<unsigned char>(t))) break;
+          name += static_cast<char>(t >= 'A' && t <= 'Z' ? t + 32 : t);
+        }
+        const bool closing = hold_.size() > 1 && hold_[1] == '/';
+        hold_.clear();
+        if (name == "think" && !closing) in_think_ = true;
+        const char before = out.empty() ? last_ : out.back();
+        if ((name == "br" || name == "p" || name == "div" || name == "li" || name == "break" ||
+             name == "s") &&
+            before != ' ' && before != '\n')
+          out += ' ';
+        return;
+      } else if (hold_.size() < kMaxHold) {
+        hold_ += c;
+        return;
+      } else {
+        flushHold(out);
+      }
+    } else if (h == '[') {
+      if (c == '(' && hold_.back() == ']') {
+        // [text](url): the text is said, the address is not.
+        const std::string text = hold_.substr(1, hold_.size() - 2);
+        hold_.clear();
+        for (const char t : text)
+          put(t, out);
+        link_text_ = true;
+        return;
+      }
+      if (hold_.back() == ']' || hold_.size() >= kMaxHold || c == '\n') {
+        flushHold(out);
+      } else {
+        hold_ += c;
+        return;
+      }
+    } else if (h == '-' || h == '+') {  // a bullet only when a blank follows
+      if (c == ' ') {
+        hold_.clear();
+        return;
+      }
+      flushHold(out);
+    } else if (h == '~' || h == '_') {  // ~~ and __ are marks, one alone is text
+      if (c == h) {
+        hold_.clear();
+        return;
+      }
+      flushHold(out);
+    }
+  }
+  if (link_text_) {
+    if (c == ')' || c == '\n' || c == ' ') link_text_ = false;
+    if (c != '\n') return;
+  }
+  if (line_start_) {
+    if (c == ' ' || c == '\t') {
+      if (!skip_blank_) out += c;
+      return;
+    }
+    if (c == '#' || c == '>' || c == '*') {  // a heading, a quote, a bullet, and blanks after
+      skip_blank_ = true;
+      return;
+    }
+    if (c == '-' || c == '+') {
+      hold_ = std::string(1, c);
+      return;
+    }
+    line_start_ = false;
+    skip_blank_ = false;
+  }
+  switch (c) {
+    case '\n':
+      line_start_ = true;
+      out += c;
+      break;
+    case '*':
+    case '`':
+      break;
+    case '<':
+    case '[':
+      hold_ = std::string(1, c);
+      break;
+    case '~':
+    case '_':
+      hold_ = std::string(1, c);
+      break;
+    default:
+      out += c;
+  }
+}
+
+std::string SpokenText::add(std::string_view piece) {
+  std::string bytes = std::move(utf8_);
+  utf8_.clear();
+  bytes.append(piece);
+  std::string out;
+  for (size_t i = 0; i < bytes.size();) {
+    const auto b = static_cast<unsigned char>(bytes[i]);
+    if (b < 0x80) {
+      put(bytes[i++], out);
+      continue;
+    }
+    uint32_t cp = 0;
+    const size_t len = base::utf8::decode(bytes, i, cp);
+    if (len == 0) {
+      // Cut at the end of this piece: wait for the rest (a lead byte and continuations only).
+      const size_t want = base::utf8::leadLength(b);
+      bool prefix = want > 1 && i + want > bytes.size();
+      for (size_t k = i + 1; prefix && k < bytes.size(); ++k)
+        prefix = base::utf8::isContinuation(static_cast<unsigned char>(bytes[k]));
+      if (prefix && b >= 0xc2 && b <= 0xf4) {
+        utf8_ = bytes.substr(i);
+        break;
+      }
+      for (const char c : std::string_view("\xef\xbf\xbd"))  // U+FFFD
+        put(c, out);
+      ++i;
+      continue;
+    }
+    if (cp >= 0x80 && cp <= 0x9f) {  // C1 controls
+      i += len;
+      continue;
+    }
+    for (size_t k = 0; k < len; ++k)
+      put(bytes[i + k], out);
+    i += len;
+  }
+  if (!out.empty()) last_ = out.back();
+  return out;
+}
+
+std::string SpokenText::finish() {
+  std::string out;
+  if (!utf8_.empty()) {
+    utf8_.clear();
+    for (const char c : std::string_view("\xef\xbf\xbd"))
+      put(c, out);
+  }
+  if (in_think_) return out;
+  if (!hold_.empty() && hold_[0] == '<' && hold_.size() > 1) {
+    hold_.clear();  // an unclosed tag
+  } else {
+    flushHold(out);
+  }
+  return out;
+}
+
+bool ReplyAssembler::add(std::string_view raw) {
   if (cut_) return false;
+  addClean(spoken_.add(raw));
+  return !cut_;
+}
+
+void ReplyAssembler::addClean(std::string_view text) {
+  if (cut_) return;
   const size_t n = base::utf8::cut(text, max_bytes_ - kept_).size();  // not inside a character
   if (n < text.size()) cut_ = true;
   kept_ += n;
@@ -392,10 +583,10 @@ bool ReplyAssembler::add(std::string_view text) {
     for (const char c : piece)
       addChar(current_, c, [this](std::string s) { emit(std::move(s)); });
   }
-  return !cut_;
 }
 
 void ReplyAssembler::finish() {
+  addClean(spoken_.finish());
   if (!mood_) decideMood(true);
   if (!current_.empty()) emit(std::move(current_));
   current_.clear();

@@ -7,6 +7,7 @@
 #include <cctype>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <deque>
 
 #include "toon/dialog/chat_stream.h"
@@ -57,6 +58,17 @@ std::string said(httplib::Error e) {
     default:
       return "failed (" + httplib::to_string(e) + ")";
   }
+}
+
+// Whether a URL path's last segment is what OpenAI clients take as a base: v1, v2beta, openai.
+bool baseLike(std::string_view segment) {
+  if (segment == "openai") return true;
+  if (segment.size() < 2 || segment[0] != 'v' || segment[1] < '0' || segment[1] > '9') return false;
+  size_t i = 1;
+  while (i < segment.size() && segment[i] >= '0' && segment[i] <= '9')
+    ++i;
+  const std::string_view rest = segment.substr(i);
+  return rest.empty() || rest == "beta" || rest == "alpha";
 }
 
 void setTimeout(int ms, const std::function<void(time_t, time_t)>& set) {
@@ -126,7 +138,18 @@ base::Result<Endpoint> parseEndpoint(std::string_view url) {
     if (p < 1 || p > 65535) return bad("the port must be a number 1 to 65535");
     e.port = p;
   }
-  e.path = path.empty() || path == "/" ? "/v1/chat/completions" : std::string(path);
+  // As OpenAI clients take it: a base URL (…/v1) gets /chat/completions, the full path is kept.
+  std::string p(path);
+  while (!p.empty() && p.back() == '/')
+    p.pop_back();
+  constexpr std::string_view kCompletions = "/chat/completions";
+  if (p.empty()) {
+    e.path = "/v1/chat/completions";
+  } else if (baseLike(std::string_view(p).substr(p.rfind('/') + 1))) {
+    e.path = p + std::string(kCompletions);  // …/v1, …/openai/v1, …/v1beta/openai
+  } else {
+    e.path = p;  // …/chat/completions, or a server's own path
+  }
   return e;
 }
 
@@ -188,6 +211,7 @@ struct LlmResponder::Impl {
     req.method = "POST";
     req.path = endpoint.path;
     req.headers = {{"Accept", "text/event-stream"}, {"Content-Type", "application/json"}};
+    if (!options.api_key.empty()) req.headers.emplace("Authorization", "Bearer " + options.api_key);
     req.body = body(line);
     req.response_handler = [&](const httplib::Response& r) {
       status = r.status;
@@ -244,6 +268,15 @@ struct LlmResponder::Impl {
     httplib::Error error = httplib::Error::Success;
     const bool sent = client.send(req, res, error);
     const bool ours = done || cut || timed_out || !problem.empty();  // we stopped reading
+    if (!sent && !ours && error != httplib::Error::Success && !assembler.text().empty()) {
+      // Sentences were handed on already (spoken, shown): the turn ends with them and one
+      // notice, never with the AIML reply after them. A sentence left unfinished is not said.
+      reply.text = assembler.text();
+      reply.mood = assembler.mood();
+      reply.notices.push_back("the language model " + said(error) +
+                              " in the middle of its reply; what it had said is kept");
+      return "";
+    }
     if (status != 0 && status != 200) {
       std::string message;
       if (auto d = chatDelta(raw); d && !d.value().error.empty()) message = d.value().error;
@@ -288,6 +321,22 @@ base::Result<std::unique_ptr<LlmResponder>> LlmResponder::create(
   if (!endpoint) return endpoint.error();
   auto impl = std::make_unique<Impl>();
   impl->options = std::move(options);
+  if (impl->options.api_key.empty()) {
+    for (const char* name : {"TOONFACE_API_KEY", "OPENAI_API_KEY"}) {
+      const char* key = std::getenv(name);
+      if (key != nullptr && *key != '\0') {
+        impl->options.api_key = key;
+        break;
+      }
+    }
+  }
+  for (const char c : impl->options.api_key) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f)
+      return base::plainError(
+          "the API key (TOONFACE_API_KEY or OPENAI_API_KEY) holds a control "
+          "character");
+  }
   impl->endpoint = std::move(endpoint.value());
   impl->fallback = std::move(fallback);
   return std::unique_ptr<LlmResponder>(new LlmResponder(std::move(impl)));

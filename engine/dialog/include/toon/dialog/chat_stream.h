@@ -44,6 +44,31 @@ base::Result<ChatDelta> chatDelta(std::string_view json);
 // few everyday synonyms such as "happy" or "sad"), or nullopt.
 std::optional<std::string> moodWord(std::string_view word);
 
+// What of a language model's streamed text may be spoken and shown: invalid UTF-8 replaced by
+// U+FFFD (a character cut between two pieces is waited for), a reasoning model's <think>…</think>
+// dropped (unclosed: to the end), HTML and SSML tags dropped, Markdown's emphasis and code marks
+// (* ` ~~ __), heading and quote marks and list bullets at a line's start dropped, a link
+// [text](url) kept as its text, C1 control characters dropped. Fed in pieces of any size.
+class SpokenText {
+ public:
+  // The clean text of `piece` that is certain so far (some may be held back until it is known).
+  std::string add(std::string_view piece);
+  // The stream ended: what was held back, as it is clean.
+  std::string finish();
+
+ private:
+  void put(char c, std::string& out);
+  void flushHold(std::string& out);
+  std::string utf8_;        // the start of a character cut at the end of the last piece
+  std::string hold_;        // a tag, link or mark whose end is not here yet
+  std::string think_tail_;  // the last bytes inside <think>, to find </think>
+  bool in_think_ = false;
+  bool line_start_ = true;
+  bool link_text_ = false;   // between "](" and ")": a link's address, dropped
+  bool skip_blank_ = false;  // after a heading's, quote's or bullet's mark
+  char last_ = ' ';          // the last character handed out, in an earlier piece
+};
+
 // A reply put together from streamed text: an optional mood tag ("[mood:joy]", "[mood: sad 0.6]")
 // at its very start is taken off and read; each sentence goes to the sink as soon as it ends
 // (. ! ? or … before a space, or a line break); no more than `max_bytes` of text are kept.
@@ -52,7 +77,8 @@ class ReplyAssembler {
   using Sink = std::function<void(std::string_view sentence, const std::optional<Mood>& mood)>;
   ReplyAssembler(size_t max_bytes, Sink sink) : max_bytes_(max_bytes), sink_(std::move(sink)) {}
 
-  // Adds streamed text. Returns false once the size bound is reached (what fits is kept).
+  // Adds streamed text (through SpokenText). Returns false once the size bound is reached (what
+  // fits is kept).
   bool add(std::string_view text);
   // The stream ended: hands on the last sentence (and the mood, if no sentence did yet).
   void finish();
@@ -66,6 +92,8 @@ class ReplyAssembler {
  private:
   void decideMood(bool at_end);
   void emit(std::string sentence);
+  void addClean(std::string_view piece);
+  SpokenText spoken_;
   size_t max_bytes_;
   Sink sink_;
   std::string head_;     // text before the mood is decided

@@ -14,9 +14,14 @@
 namespace toon::dialog {
 
 struct LlmOptions {
-  // http://host[:port][/path] (https:// too: Debian's cpp-httplib is built with OpenSSL). No path
-  // or "/": POST to /v1/chat/completions; any other path is used as it is.
+  // http://host[:port][/path] (https:// too: Debian's cpp-httplib is built with OpenSSL), as
+  // OpenAI clients take it: no path or "/": POST to /v1/chat/completions; a base whose last
+  // segment is a version or "openai" (…/v1, …/api/v1, …/v1beta/openai) gets /chat/completions;
+  // any other path (…/v1/chat/completions, a server's own) is used as it is.
   std::string url;
+  // Sent as "Authorization: Bearer KEY"; empty: TOONFACE_API_KEY, else OPENAI_API_KEY, from the
+  // environment when the responder is made; none: no Authorization header. Never in a notice.
+  std::string api_key;
   std::string model = "toonface";    // the request's "model" (llama.cpp ignores it)
   std::string system_prompt;         // empty: one that asks for [mood:…] and short spoken replies
   int connect_timeout_ms = 3000;     // to connect
