@@ -35,8 +35,8 @@ std::string readText(const std::string& path) {
 }
 
 // The shares of acceptable replies the bundled bot must keep (measured: see the closing note).
-constexpr double kWrittenForFloor = 0.90;
-constexpr double kHeldOutFloor = 0.80;
+constexpr double kWrittenForFloor = 0.95;
+constexpr double kHeldOutFloor = 0.92;
 
 }  // namespace
 
