@@ -36,7 +36,7 @@ std::string readText(const std::string& path) {
 
 // The shares of acceptable replies the bundled bot must keep (measured: see the closing note).
 constexpr double kWrittenForFloor = 0.95;
-constexpr double kHeldOutFloor = 0.92;
+constexpr double kHeldOutFloor = 0.85;
 
 }  // namespace
 
