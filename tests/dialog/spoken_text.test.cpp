@@ -37,6 +37,7 @@ TEST_CASE("spoken text: a reasoning model's <think> block is dropped, closed or 
   CHECK(spoken("<THINK>hmm</Think> Hi.") == " Hi.");
   CHECK(spoken("Hi. <think>and then it never ends") == "Hi. ");
   CHECK(spoken("[mood:joy] <think>x</think>Yes.") == "[mood:joy] Yes.");
+  CHECK(spoken("<thinking>Plan: be kind.</thinking>Of course!") == "Of course!");
 }
 
 TEST_CASE("spoken text: HTML and SSML tags go, the words between them stay") {

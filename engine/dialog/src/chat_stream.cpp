@@ -396,12 +396,13 @@ void SpokenText::flushHold(std::string& out) {
 
 void SpokenText::put(char c, std::string& out) {
   if (in_think_) {
-    think_tail_ += c;
-    if (think_tail_.size() > 8) think_tail_.erase(0, think_tail_.size() - 8);
-    std::string low;
-    for (const char t : think_tail_)
-      low += static_cast<char>(t >= 'A' && t <= 'Z' ? t + 32 : t);
-    if (low.size() >= 8 && low.compare(low.size() - 8, 8, "</think>") == 0) {
+    think_tail_ += static_cast<char>(c >= 'A' && c <= 'Z' ? c + 32 : c);
+    if (think_tail_.size() > 11) think_tail_.erase(0, think_tail_.size() - 11);
+    const auto ends = [&](std::string_view tag) {
+      return think_tail_.size() >= tag.size() &&
+             think_tail_.compare(think_tail_.size() - tag.size(), tag.size(), tag) == 0;
+    };
+    if (ends("</think>") || ends("</thinking>")) {
       in_think_ = false;
       think_tail_.clear();
     }
@@ -424,7 +425,7 @@ void SpokenText::put(char c, std::string& out) {
         }
         const bool closing = hold_.size() > 1 && hold_[1] == '/';
         hold_.clear();
-        if (name == "think" && !closing) in_think_ = true;
+        if ((name == "think" || name == "thinking") && !closing) in_think_ = true;
         const char before = out.empty() ? last_ : out.back();
         if ((name == "br" || name == "p" || name == "div" || name == "li" || name == "break" ||
              name == "s") &&

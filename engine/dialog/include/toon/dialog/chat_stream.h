@@ -46,9 +46,9 @@ std::optional<std::string> moodWord(std::string_view word);
 
 // What of a language model's streamed text may be spoken and shown: invalid UTF-8 replaced by
 // U+FFFD (a character cut between two pieces is waited for), a reasoning model's <think>…</think>
-// dropped (unclosed: to the end), HTML and SSML tags dropped, Markdown's emphasis and code marks
-// (* ` ~~ __), heading and quote marks and list bullets at a line's start dropped, a link
-// [text](url) kept as its text, C1 control characters dropped. Fed in pieces of any size.
+// (or <thinking>) dropped (unclosed: to the end), HTML and SSML tags dropped, Markdown's emphasis
+// and code marks (* ` ~~ __), heading and quote marks and list bullets at a line's start dropped,
+// a link [text](url) kept as its text, C1 control characters dropped. Fed in pieces of any size.
 class SpokenText {
  public:
   // The clean text of `piece` that is certain so far (some may be held back until it is known).
@@ -61,7 +61,7 @@ class SpokenText {
   void flushHold(std::string& out);
   std::string utf8_;        // the start of a character cut at the end of the last piece
   std::string hold_;        // a tag, link or mark whose end is not here yet
-  std::string think_tail_;  // the last bytes inside <think>, to find </think>
+  std::string think_tail_;  // the last bytes inside <think>, lower case, to find its end
   bool in_think_ = false;
   bool line_start_ = true;
   bool link_text_ = false;   // between "](" and ")": a link's address, dropped
