@@ -340,6 +340,7 @@ def attack_never_close(port, stop, notes, max_sessions=8):
     for t in threads:
         t.start()
     stop.wait(ATTACK_SECONDS + 12)  # (its whole time: those told full are cut by close_seconds)
+    stop.set()  # (the sessions in a slot are held, not cut: their idle close comes later)
     for t in threads:
         t.join(5)
     notes['sessions'] = len(clients)
