@@ -39,14 +39,14 @@ fap::ExpressionSets Conversion::sets() const {
   return s;
 }
 
-fap::Result<Conversion> convertTemplates(const std::string& folder, const face::Face& face,
-                                         const face::Rig& rig, const RetargetOptions& options) {
+base::Result<Conversion> convertTemplates(const std::string& folder, const face::Face& face,
+                                          const face::Rig& rig, const RetargetOptions& options) {
   // index.txt: "TARGET POSE" per line. It and the poses it names are read only from the folder.
   const std::string index_path = folder + "/index.txt";
-  const fap::Result<std::string> at = base::resolveInside(folder, "index.txt");
-  if (!at) return fap::Error{index_path, 0, 0, at.error().message};
-  const fap::Result<std::string> index_text = base::readFileBounded(at.value(), kMaxIndexBytes);
-  if (!index_text) return fap::Error{index_path, 0, 0, index_text.error().message};
+  const base::Result<std::string> at = base::resolveInside(folder, "index.txt");
+  if (!at) return base::Error{index_path, 0, 0, at.error().message};
+  const base::Result<std::string> index_text = base::readFileBounded(at.value(), kMaxIndexBytes);
+  if (!index_text) return base::Error{index_path, 0, 0, index_text.error().message};
   std::vector<std::pair<std::string, std::string>> index;
   base::text::LineSource lines(index_text.value(), index_path);
   while (const std::optional<std::string_view> line = lines.next()) {
@@ -55,30 +55,30 @@ fap::Result<Conversion> convertTemplates(const std::string& folder, const face::
     base::text::Tokens t(*line);
     const std::string target(t.next()), pose(t.next());
     if (pose.empty() || !t.next().empty()) {
-      return fap::Error{index_path, number, 1, "expected 'TARGET POSE', e.g. 'PP B_M_P'"};
+      return base::Error{index_path, number, 1, "expected 'TARGET POSE', e.g. 'PP B_M_P'"};
     }
     if (!fap::visemeByName(target) && !fap::expressionByName(target)) {
-      return fap::Error{index_path, number, 1,
-                        "'" + target + "' is neither an MPEG-4 viseme nor an expression"};
+      return base::Error{index_path, number, 1,
+                         "'" + target + "' is neither an MPEG-4 viseme nor an expression"};
     }
     if (index.size() >= kMaxIndexEntries) {
-      return fap::Error{index_path, number, 1,
-                        "more than " + std::to_string(kMaxIndexEntries) + " targets"};
+      return base::Error{index_path, number, 1,
+                         "more than " + std::to_string(kMaxIndexEntries) + " targets"};
     }
     index.emplace_back(target, pose);
   }
   if (lines.error()) return *lines.error();
   // A pose is a file of the folder: "B_M_P" → B_M_P.curves, never a path out of it.
-  auto readPose = [&](const std::string& pose) -> fap::Result<CurveSet> {
+  auto readPose = [&](const std::string& pose) -> base::Result<CurveSet> {
     const std::string shown = folder + "/" + pose + ".curves";
     if (pose.find('/') != std::string::npos) {
-      return fap::Error{shown, 0, 0, "a pose is a name, not a path: '" + pose + "'"};
+      return base::Error{shown, 0, 0, "a pose is a name, not a path: '" + pose + "'"};
     }
-    const fap::Result<std::string> path = base::resolveInside(folder, pose + ".curves");
-    if (!path) return fap::Error{shown, 0, 0, path.error().message};
-    fap::Result<CurveSet> set = readCurveSet(path.value());
+    const base::Result<std::string> path = base::resolveInside(folder, pose + ".curves");
+    if (!path) return base::Error{shown, 0, 0, path.error().message};
+    base::Result<CurveSet> set = readCurveSet(path.value());
     if (!set) {
-      fap::Error e = set.error();
+      base::Error e = set.error();
       e.file = shown;
       return e;
     }
@@ -94,8 +94,8 @@ fap::Result<Conversion> convertTemplates(const std::string& folder, const face::
     auto set = readPose(pose);
     if (!set) return set.error();
     if (!sameLayout(set.value(), neutral.value())) {
-      return fap::Error{folder + "/" + pose + ".curves", 0, 0,
-                        "its curves or patches differ from neutral.curves"};
+      return base::Error{folder + "/" + pose + ".curves", 0, 0,
+                         "its curves or patches differ from neutral.curves"};
     }
     poses.emplace(pose, std::move(set.value()));
   }
@@ -160,10 +160,10 @@ MouthFit mouthFit(const face::Rig& rig, const Conversion& c, const ConvertedExpr
   return f;
 }
 
-fap::Result<ConversionSummary> writeConversion(const std::string& folder, const Conversion& c,
-                                               const face::Rig& rig,
-                                               const std::string& templates_name,
-                                               const std::string& face_name) {
+base::Result<ConversionSummary> writeConversion(const std::string& folder, const Conversion& c,
+                                                const face::Rig& rig,
+                                                const std::string& templates_name,
+                                                const std::string& face_name) {
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);
   std::vector<fap::ExpressionLine> visemes, emotions;
@@ -183,10 +183,10 @@ fap::Result<ConversionSummary> writeConversion(const std::string& folder, const 
   }
   for (const auto& [name, lines] :
        {std::pair{"visemes.expr", &visemes}, {"emotions.expr", &emotions}}) {
-    if (fap::Status s = fap::writeExpressionLines(folder + "/" + name, *lines); !s)
+    if (base::Status s = fap::writeExpressionLines(folder + "/" + name, *lines); !s)
       return s.error();
   }
-  if (fap::Status s = base::writeFileAtomic(folder + "/index.txt", index); !s) return s.error();
+  if (base::Status s = base::writeFileAtomic(folder + "/index.txt", index); !s) return s.error();
   summary.visemes = visemes.size();
   summary.emotions = emotions.size();
   return summary;

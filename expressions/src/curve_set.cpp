@@ -27,13 +27,13 @@ constexpr size_t kMaxCurveSetBytes = size_t{16} << 20;
 struct Reader {
   text::LineSource lines;
   std::string file;
-  fap::Error error(int column, const std::string& what) const {
-    return fap::Error{file, lines.lineNumber(), column, what};
+  base::Error error(int column, const std::string& what) const {
+    return base::Error{file, lines.lineNumber(), column, what};
   }
 };
 
 // The next token as an integer in lo..hi; `what` names it in the error.
-fap::Result<int> integer(const Reader& r, text::Tokens& t, const char* what, int lo, int hi) {
+base::Result<int> integer(const Reader& r, text::Tokens& t, const char* what, int lo, int hi) {
   const std::string_view tok = t.next();
   const std::optional<int64_t> v = text::parseInteger(tok);
   if (tok.empty() || !v || *v < lo || *v > hi) {
@@ -45,16 +45,16 @@ fap::Result<int> integer(const Reader& r, text::Tokens& t, const char* what, int
 }
 
 // Ok where the line has no more tokens.
-fap::Status endOfLine(const Reader& r, text::Tokens& t) {
+base::Status endOfLine(const Reader& r, text::Tokens& t) {
   const std::string_view extra = t.next();
   if (!extra.empty()) return r.error(t.column(), "unexpected " + text::quoted(extra));
-  return fap::Ok{};
+  return base::Ok{};
 }
 
 // A point line (its first coordinate `x`, the token `word` at `word_column`, already read): three
 // coordinates appended to `current` (null: the line is not inside a curve).
-fap::Status readPoint(const Reader& r, text::Tokens& t, std::string_view word, int word_column,
-                      double x, const CurveSet& set, Curve* current) {
+base::Status readPoint(const Reader& r, text::Tokens& t, std::string_view word, int word_column,
+                       double x, const CurveSet& set, Curve* current) {
   if (current == nullptr) return r.error(word_column, "a point outside any curve");
   if (static_cast<int>(current->points.size()) >= set.samples) {
     return r.error(word_column, "curve " + std::to_string(current->id) + " has more than " +
@@ -78,12 +78,12 @@ fap::Status readPoint(const Reader& r, text::Tokens& t, std::string_view word, i
   }
   if (auto s = endOfLine(r, t); !s) return s.error();
   current->points.push_back(p);
-  return fap::Ok{};
+  return base::Ok{};
 }
 
 // The rest of a "curve ID open|closed [NAME]" line; `ids` holds the ids defined so far.
-fap::Result<Curve> readCurve(const Reader& r, text::Tokens& t, int word_column, const CurveSet& set,
-                             std::set<int>& ids) {
+base::Result<Curve> readCurve(const Reader& r, text::Tokens& t, int word_column,
+                              const CurveSet& set, std::set<int>& ids) {
   if (set.samples == 0) return r.error(word_column, "'samples' must come before the curves");
   if (static_cast<int>(set.curves.size()) >= kMaxCurves) {
     return r.error(word_column, "more than " + std::to_string(kMaxCurves) + " curves");
@@ -108,8 +108,8 @@ fap::Result<Curve> readCurve(const Reader& r, text::Tokens& t, int word_column, 
 
 // The rest of a "patch NAME [region R] [a A] [rows N] curves C0 C1 C2 C3" line; `grid` (rows ×
 // samples of the patches so far) grows by the patch's.
-fap::Result<Patch> readPatch(const Reader& r, text::Tokens& t, int word_column, const CurveSet& set,
-                             int64_t& grid) {
+base::Result<Patch> readPatch(const Reader& r, text::Tokens& t, int word_column,
+                              const CurveSet& set, int64_t& grid) {
   if (static_cast<int>(set.patches.size()) >= kMaxPatches) {
     return r.error(word_column, "more than " + std::to_string(kMaxPatches) + " patches");
   }
@@ -162,8 +162,8 @@ fap::Result<Patch> readPatch(const Reader& r, text::Tokens& t, int word_column, 
 }
 
 // The rest of a "landmark POINT curve ID sample J" line.
-fap::Result<Landmark> readLandmark(const Reader& r, text::Tokens& t, int word_column,
-                                   const CurveSet& set) {
+base::Result<Landmark> readLandmark(const Reader& r, text::Tokens& t, int word_column,
+                                    const CurveSet& set) {
   if (static_cast<int>(set.landmarks.size()) >= kMaxLandmarks) {
     return r.error(word_column, "more than " + std::to_string(kMaxLandmarks) + " landmarks");
   }
@@ -193,7 +193,7 @@ const Curve* CurveSet::curve(int id) const {
   return nullptr;
 }
 
-fap::Result<CurveSet> parseCurveSet(std::string_view input, std::string_view file) {
+base::Result<CurveSet> parseCurveSet(std::string_view input, std::string_view file) {
   Reader r{text::LineSource(input, file), std::string(file)};
   CurveSet set;
   bool have_header = false;
@@ -263,13 +263,13 @@ fap::Result<CurveSet> parseCurveSet(std::string_view input, std::string_view fil
                           std::to_string(set.samples));
   }
   if (!have_header)
-    return fap::Error{r.file, 1, 1, "empty: expected the header 'toonface-curves 1'"};
+    return base::Error{r.file, 1, 1, "empty: expected the header 'toonface-curves 1'"};
   if (set.patches.empty()) return r.error(1, "no patches");
   return set;
 }
 
-fap::Result<CurveSet> readCurveSet(const std::string& path) {
-  const fap::Result<std::string> text = base::readFileBounded(path, kMaxCurveSetBytes);
+base::Result<CurveSet> readCurveSet(const std::string& path) {
+  const base::Result<std::string> text = base::readFileBounded(path, kMaxCurveSetBytes);
   if (!text) return text.error();
   return parseCurveSet(text.value(), path);
 }

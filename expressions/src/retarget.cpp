@@ -236,8 +236,8 @@ void nearestMatch(const CurveSet& neutral, const Surface& surface,
 
 }  // namespace
 
-fap::Result<Retargeter> Retargeter::create(const CurveSet& neutral, const RetargetTarget& target,
-                                           const RetargetOptions& options) {
+base::Result<Retargeter> Retargeter::create(const CurveSet& neutral, const RetargetTarget& target,
+                                            const RetargetOptions& options) {
   Retargeter r;
   r.neutral_ = neutral;
   r.neutral_surface_ = r.solver_.solve(neutral, options.v_split);
@@ -284,10 +284,10 @@ fap::Result<Retargeter> Retargeter::create(const CurveSet& neutral, const Retarg
   return r;
 }
 
-fap::Result<std::vector<glm::dvec3>> Retargeter::displacements(const CurveSet& expression) {
+base::Result<std::vector<glm::dvec3>> Retargeter::displacements(const CurveSet& expression) {
   if (!sameLayout(expression, neutral_)) {
-    return fap::Error{expression.expression, 0, 0,
-                      "not an expression of this template: its curves or patches differ"};
+    return base::Error{expression.expression, 0, 0,
+                       "not an expression of this template: its curves or patches differ"};
   }
   return displacements(solver_.solve(expression, 1));
 }

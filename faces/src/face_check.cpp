@@ -95,7 +95,7 @@ FaceReport checkFace(const Face& face) {
   for (const Object& o : face.objects)
     has_skin = has_skin || o.kind == ObjectKind::skin;
   if (!has_skin) r.problems.push_back("no skin: name the head's mesh node 'skin' (or 'head')");
-  fap::Result<Rig> rig = fap::Error{};
+  base::Result<Rig> rig = base::Error{};
   if (!required_missing.empty()) {
     std::string list;
     for (const std::string& n : required_missing)

@@ -27,7 +27,7 @@ float faceSize(const Face& face) {
 
 }  // namespace
 
-fap::Result<Face> editedFace(const Face& face, std::span<const PointMove> moves) {
+base::Result<Face> editedFace(const Face& face, std::span<const PointMove> moves) {
   // A point moved further than the whole face is a typo or an attack, not an edit.
   const float size = faceSize(face);
   for (const PointMove& m : moves) {
@@ -40,7 +40,7 @@ fap::Result<Face> editedFace(const Face& face, std::span<const PointMove> moves)
                               " m)");
     }
   }
-  fap::Result<Rig> built = buildRig(face);
+  base::Result<Rig> built = buildRig(face);
   if (!built) return built.error();
   const Rig& rig = built.value();
   std::array<glm::vec3, kRigPointCount> d{};

@@ -179,17 +179,17 @@ std::optional<glm::vec3> foremost(const Object& o, const glm::vec3& p, float rad
 
 }  // namespace
 
-fap::Result<PointTemplate> pointTemplate(std::span<const Face* const> faces) {
+base::Result<PointTemplate> pointTemplate(std::span<const Face* const> faces) {
   PointTemplate t;
-  if (faces.empty()) return fap::Error{"", 0, 0, "no faces to learn the point layout from"};
+  if (faces.empty()) return base::Error{"", 0, 0, "no faces to learn the point layout from"};
   std::array<std::map<ObjectKind, int>, kN> kinds;
   std::array<int, kN> on_surface{};
   for (const Face* f : faces) {
     for (int i = 0; i < kN; ++i) {
       if (!f->points.present[static_cast<size_t>(i)]) {
-        return fap::Error{f->name, 0, 0,
-                          "feature point " + fap::featurePointName(fap::featurePointAt(i)) +
-                              " is missing: a template face needs all 84"};
+        return base::Error{f->name, 0, 0,
+                           "feature point " + fap::featurePointName(fap::featurePointAt(i)) +
+                               " is missing: a template face needs all 84"};
       }
     }
     const AxisMap m = anchorFrame(*f);
@@ -204,7 +204,7 @@ fap::Result<PointTemplate> pointTemplate(std::span<const Face* const> faces) {
       }
     }
     const std::optional<int> skin = findObject(*f, ObjectKind::skin);
-    if (!skin) return fap::Error{f->name, 0, 0, "no skin: a template face needs one"};
+    if (!skin) return base::Error{f->name, 0, 0, "no skin: a template face needs one"};
     const Bounds b = bounds(f->objects[static_cast<size_t>(*skin)]);
     t.skin_lo += m.inverse(b.lo) / static_cast<float>(faces.size());
     t.skin_hi += m.inverse(b.hi) / static_cast<float>(faces.size());
@@ -241,19 +241,19 @@ fap::Result<PointTemplate> pointTemplate(std::span<const Face* const> faces) {
   return t;
 }
 
-fap::Result<Face> fittedFace(const Face& face, const PointTemplate& tmpl,
-                             std::span<const PointHint> hints, FitReport* report) {
+base::Result<Face> fittedFace(const Face& face, const PointTemplate& tmpl,
+                              std::span<const PointHint> hints, FitReport* report) {
   const std::optional<int> skin_i = findObject(face, ObjectKind::skin);
-  if (!skin_i) return fap::Error{face.name, 0, 0, "no skin: name the head's mesh node 'skin'"};
+  if (!skin_i) return base::Error{face.name, 0, 0, "no skin: name the head's mesh node 'skin'"};
   const Object& skin = face.objects[static_cast<size_t>(*skin_i)];
-  if (skin.indices.empty()) return fap::Error{face.name, 0, 0, "the skin has no triangles"};
+  if (skin.indices.empty()) return base::Error{face.name, 0, 0, "the skin has no triangles"};
   std::array<std::optional<glm::vec3>, kN> hinted;
   for (const PointHint& h : hints) {
     const std::optional<int> i = fap::featurePointIndex(h.id);
     if (!i || !std::isfinite(h.position.x) || !std::isfinite(h.position.y) ||
         !std::isfinite(h.position.z)) {
-      return fap::Error{face.name, 0, 0,
-                        "hint " + fap::featurePointName(h.id) + ": not a finite position"};
+      return base::Error{face.name, 0, 0,
+                         "hint " + fap::featurePointName(h.id) + ": not a finite position"};
     }
     hinted[static_cast<size_t>(*i)] = h.position;
   }
@@ -397,7 +397,7 @@ fap::Result<Face> fittedFace(const Face& face, const PointTemplate& tmpl,
   for (int i = 0; i < kN; ++i) {
     const glm::vec3 q = p[static_cast<size_t>(i)];
     if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) {
-      return fap::Error{face.name, 0, 0, "the fit did not converge (a point is not finite)"};
+      return base::Error{face.name, 0, 0, "the fit did not converge (a point is not finite)"};
     }
     out.points.position[static_cast<size_t>(i)] = {q.x, q.y, q.z};
     out.points.present.set(static_cast<size_t>(i));

@@ -369,9 +369,9 @@ void eyeSphereWithoutEyeball(const Face& face, const fap::FapUnits& units, int s
   centre = pupil - glm::vec3(0, 0, radius);
 }
 
-fap::Result<Face> preparedFace(const Face& face, const PrepareOptions& options,
-                               PrepareReport* report) {
-  fap::Result<Rig> rig = buildRig(face);
+base::Result<Face> preparedFace(const Face& face, const PrepareOptions& options,
+                                PrepareReport* report) {
+  base::Result<Rig> rig = buildRig(face);
   if (!rig) return rig.error();
   PrepareReport r;
   Face out = face;
@@ -457,13 +457,14 @@ fap::Result<Face> preparedFace(const Face& face, const PrepareOptions& options,
   }
   for (const Object& o : out.objects) {
     if (o.positions.size() > kMaxObjectVertices || o.indices.size() > kMaxObjectIndices) {
-      return fap::Error{face.name, 0, 0,
-                        "object '" + o.name + "' would have " + std::to_string(o.positions.size()) +
-                            " vertices once prepared; a face is read with at most " +
-                            std::to_string(kMaxObjectVertices) + " per object"};
+      return base::Error{face.name, 0, 0,
+                         "object '" + o.name + "' would have " +
+                             std::to_string(o.positions.size()) +
+                             " vertices once prepared; a face is read with at most " +
+                             std::to_string(kMaxObjectVertices) + " per object"};
     }
   }
-  if (fap::Result<Rig> again = buildRig(out); !again) return again.error();
+  if (base::Result<Rig> again = buildRig(out); !again) return again.error();
   if (report) *report = std::move(r);
   return out;
 }

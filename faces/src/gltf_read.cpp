@@ -20,7 +20,7 @@
 namespace toon::face {
 namespace {
 
-using fap::Error;
+using base::Error;
 
 // No face needs more; beyond these a file is corrupt or hostile.
 constexpr size_t kMaxVertices = kMaxObjectVertices;
@@ -90,7 +90,7 @@ class Loader {
  public:
   Loader(const tinygltf::Model& model, std::string file) : m_(model), file_(std::move(file)) {}
 
-  fap::Result<Face> load() {
+  base::Result<Face> load() {
     face_.point_object.fill(-1);
     if (m_.nodes.size() > kMaxNodes)
       return fail("has " + std::to_string(m_.nodes.size()) + " nodes; at most 100000 are read");
@@ -402,9 +402,9 @@ struct UriFiles {
       return false;
     };
     if (f.from_memory) return refuse("external files are not read for a face given as bytes");
-    const fap::Result<std::string> path = base::resolveInside(f.folder, uri);
+    const base::Result<std::string> path = base::resolveInside(f.folder, uri);
     if (!path) return refuse(path.error().message);
-    fap::Result<std::string> bytes =
+    base::Result<std::string> bytes =
         base::readFileBounded(path.value(), std::min(kMaxUriFileBytes, f.budget));
     if (!bytes) {
       return refuse(bytes.error().message +
@@ -469,8 +469,8 @@ std::optional<Error> tooDeep(std::string_view bytes, bool binary, const std::str
 }
 
 // Reads a face from the bytes of a .glb (binary) or .gltf file; `files` reads what its URIs name.
-fap::Result<Face> faceOfBytes(std::string_view bytes, bool binary, const std::string& name,
-                              UriFiles& files) {
+base::Result<Face> faceOfBytes(std::string_view bytes, bool binary, const std::string& name,
+                               UriFiles& files) {
   if (auto e = tooDeep(bytes, binary, name)) return *e;
   tinygltf::TinyGLTF gltf;
   gltf.SetImageLoader(keepImageBytes, nullptr);
@@ -504,7 +504,7 @@ fap::Result<Face> faceOfBytes(std::string_view bytes, bool binary, const std::st
   }
   if (auto e = unreadImage(model, files, name)) return *e;
   Loader loader(model, name);
-  fap::Result<Face> face = loader.load();
+  base::Result<Face> face = loader.load();
   if (face && face.value().name.empty()) {
     const size_t slash = name.find_last_of('/');
     std::string stem = name.substr(slash == std::string::npos ? 0 : slash + 1);
@@ -516,11 +516,11 @@ fap::Result<Face> faceOfBytes(std::string_view bytes, bool binary, const std::st
 
 }  // namespace
 
-fap::Result<Face> loadFace(const std::string& path) {
-  const fap::Result<bool> binary = isBinaryGltf(path);
+base::Result<Face> loadFace(const std::string& path) {
+  const base::Result<bool> binary = isBinaryGltf(path);
   if (!binary) return binary.error();
   // A folder, a FIFO, a device or a file over the cap is refused before anything is allocated.
-  const fap::Result<std::string> bytes = base::readFileBounded(path, kMaxFileBytes);
+  const base::Result<std::string> bytes = base::readFileBounded(path, kMaxFileBytes);
   if (!bytes) return bytes.error();
   UriFiles files;
   files.folder = base::folderOf(path);
@@ -529,7 +529,7 @@ fap::Result<Face> loadFace(const std::string& path) {
   return faceOfBytes(bytes.value(), binary.value(), path, files);
 }
 
-fap::Result<Face> parseFace(std::string_view bytes, const std::string& name) {
+base::Result<Face> parseFace(std::string_view bytes, const std::string& name) {
   UriFiles files;
   files.from_memory = true;
   files.root = "/";

@@ -16,7 +16,7 @@
 namespace toon::face {
 namespace {
 
-using fap::Error;
+using base::Error;
 
 bool isIdentity(const glm::mat4& m) {
   return m == glm::mat4(1.0f);
@@ -250,15 +250,15 @@ void addMotionNodes(tinygltf::Model& m, tinygltf::Scene& scene, const Face& face
 
 }  // namespace
 
-fap::Status saveFace(const std::string& path, const Face& face) {
-  const fap::Result<bool> binary = isBinaryGltf(path);
+base::Status saveFace(const std::string& path, const Face& face) {
+  const base::Result<bool> binary = isBinaryGltf(path);
   if (!binary) return binary.error();
-  fap::Result<std::string> bytes = faceBytes(face, binary.value());
+  base::Result<std::string> bytes = faceBytes(face, binary.value());
   if (!bytes) return Error{path, 0, 0, bytes.error().message};
   return base::writeFileAtomic(path, bytes.value());
 }
 
-fap::Result<std::string> faceBytes(const Face& face, bool binary) {
+base::Result<std::string> faceBytes(const Face& face, bool binary) {
   tinygltf::Model m;
   m.asset.version = "2.0";
   m.asset.generator = "toonface";

@@ -176,17 +176,17 @@ glm::vec3 rigPoint(const Rig& rig, FeaturePointId id) {
 
 // The rig's points (the 84 feature points and the glabella), FAPU, pivots and the FAP → point
 // table; fails where a point the rig needs is missing.
-fap::Status bindPoints(const Face& face, Rig& rig) {
+base::Status bindPoints(const Face& face, Rig& rig) {
   for (FeaturePointId id : requiredPoints()) {
     if (!hasPoint(face, id)) {
-      return fap::Error{face.name, 0, 0,
-                        "feature point " + fap::featurePointName(id) +
-                            " is missing: add an empty node named fp." + fap::featurePointName(id) +
-                            " under the object it belongs to"};
+      return base::Error{face.name, 0, 0,
+                         "feature point " + fap::featurePointName(id) +
+                             " is missing: add an empty node named fp." +
+                             fap::featurePointName(id) + " under the object it belongs to"};
     }
   }
   auto units = fap::fapUnits(face.points);
-  if (!units) return fap::Error{face.name, 0, 0, units.error().message};
+  if (!units) return base::Error{face.name, 0, 0, units.error().message};
   rig.units = units.value();
   for (int i = 0; i < fap::kFeaturePointCount; ++i) {
     const auto& p = face.points.position[static_cast<size_t>(i)];
@@ -205,7 +205,7 @@ fap::Status bindPoints(const Face& face, Rig& rig) {
   if (hasPoint(face, {6, 3}) && hasPoint(face, {6, 4})) {
     rig.tongue_half_width = 0.5f * glm::length(rigPoint(rig, {6, 3}) - rigPoint(rig, {6, 4}));
   }
-  return fap::Ok{};
+  return base::Ok{};
 }
 
 // The projection's axis: the face's midline, behind the face by the ears' depth (or one eye
@@ -518,9 +518,9 @@ bool belowMouthLine(const Rig& rig, glm::vec2 q) {
   return q.y < mouthLineHeight(line, q.x);
 }
 
-fap::Result<Rig> buildRig(const Face& face) {
+base::Result<Rig> buildRig(const Face& face) {
   Rig rig;
-  if (fap::Status s = bindPoints(face, rig); !s) return s.error();
+  if (base::Status s = bindPoints(face, rig); !s) return s.error();
   rig.projection = cylinderProjection(face, rig);
   rig.mouth_line = mouthLine(rig);
   const std::vector<ProjectedTriangle> upper = projected(rig, upperFaceTriangles());

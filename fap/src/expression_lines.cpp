@@ -31,13 +31,13 @@ std::string cleanLabel(std::string_view label) {
   return out.substr(first, last - first + 1);
 }
 
-Result<std::vector<ExpressionLine>> parseLines(LineSource& lines, size_t max_lines) {
+base::Result<std::vector<ExpressionLine>> parseLines(LineSource& lines, size_t max_lines) {
   std::vector<ExpressionLine> out;
   const auto table = fapTable();
   while (std::optional<std::string_view> line = lines.next()) {
     if (base::text::isEmptyOrComment(*line)) continue;
     auto fail = [&](int column, std::string message) {
-      return Error{lines.file(), lines.lineNumber(), column, std::move(message)};
+      return base::Error{lines.file(), lines.lineNumber(), column, std::move(message)};
     };
     if (out.size() == max_lines) {
       return fail(1, "more than " + std::to_string(max_lines) +
@@ -102,13 +102,15 @@ Result<std::vector<ExpressionLine>> parseLines(LineSource& lines, size_t max_lin
 
 }  // namespace
 
-Result<std::vector<ExpressionLine>> parseExpressionLines(std::string_view text,
-                                                         std::string_view file, size_t max_lines) {
+base::Result<std::vector<ExpressionLine>> parseExpressionLines(std::string_view text,
+                                                               std::string_view file,
+                                                               size_t max_lines) {
   LineSource lines(text, file);
   return parseLines(lines, max_lines);
 }
 
-Result<std::vector<ExpressionLine>> readExpressionLines(const std::string& path, size_t max_lines) {
+base::Result<std::vector<ExpressionLine>> readExpressionLines(const std::string& path,
+                                                              size_t max_lines) {
   // A folder or a FIFO is refused here, before a read could fail oddly or wait for a writer.
   auto f = base::openRegularFile(path);
   if (!f) return f.error();
@@ -139,7 +141,8 @@ std::string expressionLinesText(const std::vector<ExpressionLine>& lines) {
   return out;
 }
 
-Status writeExpressionLines(const std::string& path, const std::vector<ExpressionLine>& lines) {
+base::Status writeExpressionLines(const std::string& path,
+                                  const std::vector<ExpressionLine>& lines) {
   return base::writeFileAtomic(path, expressionLinesText(lines));
 }
 

@@ -36,7 +36,7 @@ class FapParser {
  public:
   FapParser(LineSource& lines, bool fast) : lines_(lines), fast_(fast) {}
 
-  Result<Stream> parse() {
+  base::Result<Stream> parse() {
     std::optional<std::string_view> line = nextDataLine();
     if (!line) return lines_.error() ? *lines_.error() : fail(1, 1, emptyMessage());
     if (auto err = parseHeader(*line)) return *err;
@@ -75,10 +75,10 @@ class FapParser {
   }
 
  private:
-  Error fail(int line, int column, std::string message) const {
-    return Error{lines_.file(), line, column, std::move(message)};
+  base::Error fail(int line, int column, std::string message) const {
+    return base::Error{lines_.file(), line, column, std::move(message)};
   }
-  Error failHere(int column, std::string message) const {
+  base::Error failHere(int column, std::string message) const {
     return fail(lines_.lineNumber(), column, std::move(message));
   }
   std::string emptyMessage() const {
@@ -94,7 +94,7 @@ class FapParser {
 
   // "version name fps frames". The name is free text (Greta writes "2.1 name with spaces 25 N"):
   // every word between the version and the last two fields, which are the rate and the count.
-  std::optional<Error> parseHeader(std::string_view line) {
+  std::optional<base::Error> parseHeader(std::string_view line) {
     static constexpr const char* kFields[] = {"a version number (e.g. 2.1)", "a stream name",
                                               "the frame rate", "the frame count"};
     Tokens tokens(line);
@@ -144,7 +144,7 @@ class FapParser {
     return std::nullopt;
   }
 
-  std::optional<Error> parseMask(std::string_view line, Frame& frame) {
+  std::optional<base::Error> parseMask(std::string_view line, Frame& frame) {
     if (fast_ && detail::fastMask(line, frame.mask)) return std::nullopt;
     Tokens tokens(line);
     int count = 0;
@@ -171,16 +171,16 @@ class FapParser {
 
   // Reads a value line into the held frame. The fast scan handles well-formed lines; where it
   // meets anything else, or a check fails, the careful scan reads the line again and explains.
-  std::optional<Error> parseValues(std::string_view line, Frame& frame) {
+  std::optional<base::Error> parseValues(std::string_view line, Frame& frame) {
     if (fast_) {
-      std::optional<Error> err = parseValuesWith(line, frame, true);
+      std::optional<base::Error> err = parseValuesWith(line, frame, true);
       if (!err || !retry_) return err;
       retry_ = false;
     }
     return parseValuesWith(line, frame, false);
   }
 
-  std::optional<Error> parseValuesWith(std::string_view line, Frame& frame, bool fast) {
+  std::optional<base::Error> parseValuesWith(std::string_view line, Frame& frame, bool fast) {
     const size_t frame_index = stream_.frames.size();
     std::array<int64_t, kMaxValueTokens> val;
     std::array<int, kMaxValueTokens> col{};
@@ -207,7 +207,7 @@ class FapParser {
       end_column = tokens.column();
     }
     // Errors need columns, which only the careful scan knows.
-    auto failAt = [&](int column, std::string message) -> std::optional<Error> {
+    auto failAt = [&](int column, std::string message) -> std::optional<base::Error> {
       if (fast) return retry();
       return failHere(column, std::move(message));
     };
@@ -261,7 +261,7 @@ class FapParser {
 
     int k = 1;
     auto field = [&](int64_t lo, int64_t hi, const char* what,
-                     uint8_t& out) -> std::optional<Error> {
+                     uint8_t& out) -> std::optional<base::Error> {
       const auto i = static_cast<size_t>(k++);
       if (val[i] < lo || val[i] > hi) {
         return failAt(col[i], std::string(what) + " must be " + std::to_string(lo) + ".." +
@@ -270,7 +270,7 @@ class FapParser {
       out = static_cast<uint8_t>(val[i]);
       return std::nullopt;
     };
-    auto flag = [&](const char* what, bool& out) -> std::optional<Error> {
+    auto flag = [&](const char* what, bool& out) -> std::optional<base::Error> {
       uint8_t b = 0;
       if (auto err = field(0, 1, what, b)) return err;
       out = b != 0;
@@ -318,9 +318,9 @@ class FapParser {
     return std::nullopt;
   }
 
-  std::optional<Error> retry() {
+  std::optional<base::Error> retry() {
     retry_ = true;
-    return Error{};
+    return base::Error{};
   }
 
   LineSource& lines_;
@@ -338,16 +338,16 @@ void appendInt(std::string& out, int64_t v) {
 
 }  // namespace
 
-Result<Stream> parseFap(std::string_view text, std::string_view file) {
+base::Result<Stream> parseFap(std::string_view text, std::string_view file) {
   return detail::parseFapWith(text, file, true);
 }
 
-Result<Stream> detail::parseFapWith(std::string_view text, std::string_view file, bool fast) {
+base::Result<Stream> detail::parseFapWith(std::string_view text, std::string_view file, bool fast) {
   LineSource lines(text, file);
   return FapParser(lines, fast).parse();
 }
 
-Result<Stream> readFap(const std::string& path) {
+base::Result<Stream> readFap(const std::string& path) {
   // A folder or a FIFO is refused here, before a read could fail oddly or wait for a writer.
   auto f = base::openRegularFile(path);
   if (!f) return f.error();
@@ -416,7 +416,7 @@ std::string fapText(const Stream& stream) {
   return out;
 }
 
-Status writeFap(const std::string& path, const Stream& stream) {
+base::Status writeFap(const std::string& path, const Stream& stream) {
   return base::writeFileAtomic(path, fapText(stream));
 }
 

@@ -4,13 +4,13 @@
 
 #include <string_view>
 
-#include "toon/fap/result.h"
+#include "toon/base/result.h"
 #include "toon/fap/stream.h"
 
 namespace toon::fap::detail {
 
 // parseFap, with the one-pass scans of mask and value lines on (fast) or off (only the careful
 // token-by-token reader, the reference). Both give the same result for every input.
-Result<Stream> parseFapWith(std::string_view text, std::string_view file, bool fast);
+base::Result<Stream> parseFapWith(std::string_view text, std::string_view file, bool fast);
 
 }  // namespace toon::fap::detail

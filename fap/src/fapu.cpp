@@ -46,13 +46,14 @@ double unitSize(const FapUnits& units, Fapu unit) {
   return 0.0;
 }
 
-Result<FapUnits> fapUnits(const FeaturePoints& points) {
+base::Result<FapUnits> fapUnits(const FeaturePoints& points) {
   // The eight points the definitions use; the first missing one is named.
   constexpr std::array<FeaturePointId, 8> kNeeded = {
       {{3, 1}, {3, 3}, {3, 5}, {3, 6}, {9, 15}, {2, 2}, {8, 3}, {8, 4}}};
   for (FeaturePointId id : kNeeded) {
     if (!points.present[static_cast<size_t>(*featurePointIndex(id))]) {
-      return plainError("feature point " + featurePointName(id) + " is missing; FAPU need it");
+      return base::plainError("feature point " + featurePointName(id) +
+                              " is missing; FAPU need it");
     }
   }
   auto at = [&](uint8_t group, uint8_t index) -> const std::array<float, 3>& {
@@ -74,8 +75,8 @@ Result<FapUnits> fapUnits(const FeaturePoints& points) {
                 {u.mw0, "MW0 = 8.3.x - 8.4.x (left mouth corner at +x of the right one)"}};
   for (const auto& c : checks) {
     if (!(c.value > 0.0) || !std::isfinite(c.value)) {
-      return plainError(std::string("FAPU distance ") + c.what + " is " + std::to_string(c.value) +
-                        "; it must be positive");
+      return base::plainError(std::string("FAPU distance ") + c.what + " is " +
+                              std::to_string(c.value) + "; it must be positive");
     }
   }
   return u;

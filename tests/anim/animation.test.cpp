@@ -44,8 +44,8 @@ int32_t jawAt(const Animation& a, double s) {
   return fap::value(anim::sample(a, s), Fap::open_jaw);
 }
 
-fap::Result<std::vector<fap::ExpressionLine>> lines(const std::string& path) {
-  if (path != "faces.expr") return fap::Error{path, 0, 0, "no such file"};
+base::Result<std::vector<fap::ExpressionLine>> lines(const std::string& path) {
+  if (path != "faces.expr") return base::Error{path, 0, 0, "no such file"};
   std::string z;
   for (int i = 0; i < 68; ++i)
     z += (i ? " 0" : "0");

@@ -8,7 +8,7 @@
 #include <iterator>
 #include <string>
 
-#include "toon/fap/result.h"
+#include "toon/base/result.h"
 
 namespace toon::test {
 
@@ -26,7 +26,7 @@ inline std::string fileText(const std::string& path) {
 template <class R>
 void checkError(const R& result, int line, int column, const std::string& fragment) {
   REQUIRE_FALSE(result.ok());
-  const fap::Error& e = result.error();
+  const base::Error& e = result.error();
   INFO(e.text());
   CHECK(e.line == line);
   CHECK(e.column == column);

@@ -8,8 +8,8 @@
 #include "toon/anim/animation.h"
 
 namespace {
-toon::fap::Result<std::vector<toon::fap::ExpressionLine>> lines(const std::string& path) {
-  if (path != "a.expr") return toon::fap::Error{path, 0, 0, "no such file"};
+toon::base::Result<std::vector<toon::fap::ExpressionLine>> lines(const std::string& path) {
+  if (path != "a.expr") return toon::base::Error{path, 0, 0, "no such file"};
   std::string z;
   for (int i = 0; i < 68; ++i)
     z += (i ? " 5" : "0");

@@ -509,19 +509,19 @@ struct FakeFfmpeg {
 };
 
 // Writes up to `frames` small frames into a sink for `path`, then finishes; the first error.
-fap::Result<std::string> encode(const std::string& path, int frames, bool audio = false) {
+base::Result<std::string> encode(const std::string& path, int frames, bool audio = false) {
   render::VideoFormat format{64, 48, 25.0, {}, {}};
   if (audio) {
     format.write_audio = [](const std::string& wav) {
       std::ofstream(wav) << "RIFF not really";
-      return fap::Status(fap::Ok{});
+      return base::Status(base::Ok{});
     };
   }
   auto sink = render::FrameSink::open(path, format, render::SinkKind::video);
   if (!sink) return sink.error();
   const std::vector<uint8_t> rgb(64 * 48 * 3, 128);
   for (int k = 0; k < frames; ++k) {
-    if (fap::Status s = sink.value()->write(rgb); !s) return s.error();
+    if (base::Status s = sink.value()->write(rgb); !s) return s.error();
   }
   return sink.value()->finish();
 }

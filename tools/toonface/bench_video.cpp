@@ -158,7 +158,7 @@ int benchVideo(Args& args) {
     auto sink = render::FrameSink::open(out, format, render::SinkKind::video);
     if (!sink) return fail(sink.error().text());
     for (const std::vector<uint8_t>& frame : kept) {
-      if (fap::Status s = sink.value()->write(frame); !s) return fail(s.error().text());
+      if (base::Status s = sink.value()->write(frame); !s) return fail(s.error().text());
     }
     if (auto done = sink.value()->finish(); !done) return fail(done.error().text());
     encode_s.push_back(base::secondsSince(start));

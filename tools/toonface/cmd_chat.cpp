@@ -98,11 +98,11 @@ int run(Args& args) {
   }
   const app::Notify say = [&args](const std::string& n) { notice(args, n); };
   if (!headless) {
-    fap::Status s = app::chatInWindow(*chat.value(), say);
+    base::Status s = app::chatInWindow(*chat.value(), say);
     if (s) return 0;
     std::fprintf(stderr, "toonface chat: %s; going on headless\n", s.error().text().c_str());
   }
-  if (fap::Status s = app::chatHeadless(*chat.value(), std::cin, stdout, say); !s) {
+  if (base::Status s = app::chatHeadless(*chat.value(), std::cin, stdout, say); !s) {
     std::fprintf(stderr, "toonface chat: %s\n", s.error().text().c_str());
     return 1;
   }

@@ -51,7 +51,7 @@ int run(Args& args) {
   }
   // The face tab proposes points from the bundled faces' layout where it can be read.
   if (auto t = bundledPointTemplate(); t) editor.value().setPointTemplate(std::move(t.value()));
-  if (fap::Status s = app::editInWindow(editor.value(), script); !s) {
+  if (base::Status s = app::editInWindow(editor.value(), script); !s) {
     std::fprintf(stderr, "%s: %s\n", args.program().c_str(), s.error().text().c_str());
     return 1;
   }

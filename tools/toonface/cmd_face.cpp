@@ -138,7 +138,7 @@ int check(Args& args) {
     auto face = face::loadFace(path);
     if (!face) {
       if (json) {
-        const fap::Error& e = face.error();
+        const base::Error& e = face.error();
         std::printf("{\"face\": %s, \"animatable\": false, \"error\": %s}",
                     base::jsonString(path).c_str(), base::jsonString(e.text()).c_str());
       } else {
@@ -242,7 +242,7 @@ int edit(Args& args) {
     std::fprintf(stderr, "%s\n", edited.error().text().c_str());
     return 1;
   }
-  if (fap::Status saved = face::saveFace(*out, edited.value()); !saved) {
+  if (base::Status saved = face::saveFace(*out, edited.value()); !saved) {
     std::fprintf(stderr, "%s\n", saved.error().text().c_str());
     return 1;
   }
@@ -271,7 +271,7 @@ int prepare(Args& args) {
     std::fprintf(stderr, "%s\n", prepared.error().text().c_str());
     return 1;
   }
-  if (fap::Status saved = face::saveFace(*out, prepared.value()); !saved) {
+  if (base::Status saved = face::saveFace(*out, prepared.value()); !saved) {
     std::fprintf(stderr, "%s\n", saved.error().text().c_str());
     return 1;
   }
@@ -304,7 +304,7 @@ int fitReport() {
       std::fprintf(stderr, "%s\n", tmpl.error().text().c_str());
       return 1;
     }
-    const fap::Result<fap::FapUnits> units = fap::fapUnits(truth.value().points);
+    const base::Result<fap::FapUnits> units = fap::fapUnits(truth.value().points);
     if (!units) {
       std::fprintf(stderr, "%s: %s\n", path.c_str(), units.error().message.c_str());
       return 1;
@@ -391,7 +391,7 @@ int fit(Args& args) {
     std::fprintf(stderr, "%s\n", fitted.error().text().c_str());
     return 1;
   }
-  if (fap::Status saved = face::saveFace(*out, fitted.value()); !saved) {
+  if (base::Status saved = face::saveFace(*out, fitted.value()); !saved) {
     std::fprintf(stderr, "%s\n", saved.error().text().c_str());
     return 1;
   }

@@ -33,7 +33,7 @@ constexpr std::string_view kHelp =
     "expression lines, 68 integers per line. See docs/formats.md. FILE may be - (standard input);\n"
     "--json prints info and check as JSON.\n";
 
-void printError(const fap::Error& e) {
+void printError(const base::Error& e) {
   std::fprintf(stderr, "%s\n", e.text().c_str());
 }
 
@@ -151,7 +151,7 @@ int check(Args& args) {
       if (loaded) {
         std::printf(", \"frames\": %zu}", loaded.value().stream.frames.size());
       } else {
-        const fap::Error& e = loaded.error();
+        const base::Error& e = loaded.error();
         std::printf(", \"line\": %d, \"column\": %d, \"error\": %s}", e.line, e.column,
                     base::jsonString(e.message).c_str());
       }
@@ -200,7 +200,7 @@ int convert(Args& args) {
   }
   fap::Stream& s = loaded.value().stream;
   if (name) s.name = *name;
-  if (fap::Status saved = anim::writeFapStream(*out, out_format, s); !saved) {
+  if (base::Status saved = anim::writeFapStream(*out, out_format, s); !saved) {
     printError(saved.error());
     return 1;
   }

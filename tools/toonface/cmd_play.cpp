@@ -108,7 +108,7 @@ int run(Args& args) {
   app::WindowJob job;
   job.title = "toonface play " + std::filesystem::path(*file).filename().string();
   job.duration = duration;
-  if (fap::Status s = app::playInWindow(*scene, sampler, clock, job); !s) {
+  if (base::Status s = app::playInWindow(*scene, sampler, clock, job); !s) {
     std::fprintf(stderr, "%s: %s\n", args.program().c_str(), s.error().text().c_str());
     return 1;
   }

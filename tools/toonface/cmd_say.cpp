@@ -147,7 +147,7 @@ int say(Args& args) {
     return 0;
   }
   // Live: the audio device's position is the clock.
-  if (fap::Status s =
+  if (base::Status s =
           app::sayInWindow(*scene, animator, t.spoken, t.mood, t.mood_intensity, null_audio,
                            [&args](const std::string& n) { notice(args, n); });
       !s) {

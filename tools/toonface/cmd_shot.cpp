@@ -40,7 +40,7 @@ std::optional<app::Camera> openCamera(const Args& args, const app::Scene& scene,
 }
 
 bool save(const std::string& path, const render::Image& image) {
-  if (fap::Status s = render::writeImage(path, image); !s) {
+  if (base::Status s = render::writeImage(path, image); !s) {
     std::fprintf(stderr, "%s\n", s.error().text().c_str());
     return false;
   }

@@ -66,7 +66,7 @@ int convert(Args& args) {
       c.value().retarget_ms, w.worst_mean, w.worst_max);
   if (morphs) {
     const face::Face with = expr::faceWithMorphTargets(scene->face, scene->rig, c.value());
-    if (fap::Status s = face::saveFace(*morphs, with); !s) {
+    if (base::Status s = face::saveFace(*morphs, with); !s) {
       std::fprintf(stderr, "%s\n", s.error().text().c_str());
       return 1;
     }
@@ -90,7 +90,7 @@ int convert(Args& args) {
     labels.push_back(e.target + " fap");
   }
   const render::Image image = app::sheetOf(camera.value(), cells, labels, 8);
-  if (fap::Status s = render::writeImage(*sheet, image); !s) {
+  if (base::Status s = render::writeImage(*sheet, image); !s) {
     std::fprintf(stderr, "%s\n", s.error().text().c_str());
     return 1;
   }

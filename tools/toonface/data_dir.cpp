@@ -37,7 +37,7 @@ std::string bundledSetsPath(const std::string& face_path) {
   return dataDir() + "/expressions/sets/generic";
 }
 
-fap::Result<face::PointTemplate> bundledPointTemplate(const std::string& except) {
+base::Result<face::PointTemplate> bundledPointTemplate(const std::string& except) {
   std::vector<face::Face> faces;
   for (const std::string& p : bundledFacePaths()) {
     if (p == except) continue;

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "toon/base/result.h"
 #include "toon/face/face_fit.h"
-#include "toon/fap/result.h"
 
 namespace toon::cli {
 
@@ -28,7 +28,7 @@ std::string bundledSetsPath(const std::string& face_path = "");
 
 // The point layout `face fit` proposes from: the bundled faces' but `except` (a path; "" for
 // none).
-fap::Result<face::PointTemplate> bundledPointTemplate(const std::string& except = "");
+base::Result<face::PointTemplate> bundledPointTemplate(const std::string& except = "");
 
 // The bundled bot's folder.
 std::string bundledBotPath();

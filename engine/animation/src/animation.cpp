@@ -158,15 +158,15 @@ std::vector<Token> tokens(std::string_view line) {
 
 }  // namespace
 
-fap::Result<Animation> parseAnimation(std::string_view text, std::string_view file,
-                                      const ExpressionResolver& resolve) {
+base::Result<Animation> parseAnimation(std::string_view text, std::string_view file,
+                                       const ExpressionResolver& resolve) {
   Animation a;
   bool has_duration = false;
   // Each file is read once, however many keys name it.
-  std::map<std::string, fap::Result<std::vector<fap::ExpressionLine>>> files;
+  std::map<std::string, base::Result<std::vector<fap::ExpressionLine>>> files;
   base::text::LineSource reader(text, file);
   auto fail = [&](int column, std::string message) {
-    return fap::Error{std::string(file), reader.lineNumber(), column, std::move(message)};
+    return base::Error{std::string(file), reader.lineNumber(), column, std::move(message)};
   };
   while (const std::optional<std::string_view> next = reader.next()) {
     const std::string_view line = *next;
@@ -211,7 +211,7 @@ fap::Result<Animation> parseAnimation(std::string_view text, std::string_view fi
         const size_t at = line.find('=') + 1;
         auto parsed = fap::parseExpressionLines(line.substr(at), file);
         if (!parsed) {
-          const fap::Error& e = parsed.error();
+          const base::Error& e = parsed.error();
           return fail(e.column + static_cast<int>(at), e.message);
         }
         if (parsed.value().size() != 1) return fail(tok[2].column, "expected 68 values after '='");
@@ -247,28 +247,28 @@ fap::Result<Animation> parseAnimation(std::string_view text, std::string_view fi
   }
   if (reader.error()) return *reader.error();
   if (!has_duration)
-    return fap::Error{std::string(file), 1, 1, "the animation has no 'duration SECONDS' line"};
-  if (a.keys.empty()) return fap::Error{std::string(file), 1, 1, "the animation has no keys"};
+    return base::Error{std::string(file), 1, 1, "the animation has no 'duration SECONDS' line"};
+  if (a.keys.empty()) return base::Error{std::string(file), 1, 1, "the animation has no keys"};
   return a;
 }
 
-fap::Result<Animation> readAnimation(const std::string& path) {
-  const fap::Result<std::string> text = base::readFileBounded(path, kMaxAnimBytes);
+base::Result<Animation> readAnimation(const std::string& path) {
+  const base::Result<std::string> text = base::readFileBounded(path, kMaxAnimBytes);
   if (!text) return text.error();
   const std::string folder = base::folderOf(path);
   size_t budget = kMaxExpressionBytesTotal;
   return parseAnimation(
       text.value(), path,
-      [&](const std::string& name) -> fap::Result<std::vector<fap::ExpressionLine>> {
+      [&](const std::string& name) -> base::Result<std::vector<fap::ExpressionLine>> {
         // Only regular files in the .anim's folder; nothing else is opened, so
         // no error can show what a file outside holds.
-        const fap::Result<std::string> at = base::resolveInside(folder, name);
+        const base::Result<std::string> at = base::resolveInside(folder, name);
         if (!at) return base::plainError(at.error().message);
         const std::string shown = folder.empty() ? name : folder + "/" + name;
-        const fap::Result<std::string> bytes =
+        const base::Result<std::string> bytes =
             base::readFileBounded(at.value(), std::min(kMaxExpressionFileBytes, budget));
         if (!bytes) {
-          return fap::Error{
+          return base::Error{
               "", 0, 0,
               bytes.error().message +
                   (budget < kMaxExpressionFileBytes ? " (all the files it names together)" : "")};
@@ -301,7 +301,7 @@ std::string animationText(const Animation& a) {
   return out;
 }
 
-fap::Status writeAnimation(const std::string& path, const Animation& a) {
+base::Status writeAnimation(const std::string& path, const Animation& a) {
   return base::writeFileAtomic(path, animationText(a));
 }
 

@@ -16,22 +16,22 @@ constexpr size_t kMaxStdinBytes = size_t{256} << 20;
 constexpr std::string_view kStdinName = "<stdin>";
 constexpr std::string_view kAnimationExtension = ".anim";
 
-fap::Error unknownFormat(const std::string& path) {
-  return fap::Error{path, 0, 0, "unknown format: expected a .fap or .expr file, or -"};
+base::Error unknownFormat(const std::string& path) {
+  return base::Error{path, 0, 0, "unknown format: expected a .fap or .expr file, or -"};
 }
 
-fap::Result<std::string> readStdin() {
+base::Result<std::string> readStdin() {
   std::string text;
   char buf[1 << 16];
   size_t n = 0;
   while ((n = std::fread(buf, 1, sizeof buf, stdin)) > 0) {
     if (text.size() + n > kMaxStdinBytes) {
-      return fap::Error{std::string(kStdinName), 0, 0, "more than 256 MiB on standard input"};
+      return base::Error{std::string(kStdinName), 0, 0, "more than 256 MiB on standard input"};
     }
     text.append(buf, n);
   }
   if (std::ferror(stdin) != 0) {
-    return fap::Error{std::string(kStdinName), 0, 0, "cannot read standard input"};
+    return base::Error{std::string(kStdinName), 0, 0, "cannot read standard input"};
   }
   return text;
 }
@@ -66,7 +66,7 @@ FapSourceFormat sniffedFormat(std::string_view text) {
   return FapSourceFormat::fap;
 }
 
-fap::Result<FapStream> parseFapStream(std::string_view text, std::string_view name, double fps) {
+base::Result<FapStream> parseFapStream(std::string_view text, std::string_view name, double fps) {
   FapStream loaded;
   loaded.format = sniffedFormat(text);
   if (loaded.format == FapSourceFormat::fap) {
@@ -81,7 +81,7 @@ fap::Result<FapStream> parseFapStream(std::string_view text, std::string_view na
   return loaded;
 }
 
-fap::Result<FapStream> readFapStream(const std::string& path, double fps) {
+base::Result<FapStream> readFapStream(const std::string& path, double fps) {
   if (path == "-") {
     auto in = readStdin();
     if (!in) return in.error();
@@ -109,7 +109,7 @@ fap::Result<FapStream> readFapStream(const std::string& path, double fps) {
   return unknownFormat(path);
 }
 
-fap::Result<FapSource> readFapSource(const std::string& path, double fps) {
+base::Result<FapSource> readFapSource(const std::string& path, double fps) {
   FapSource loaded;
   if (path != "-" && fapSourceFormat(path) == FapSourceFormat::animation) {
     auto a = readAnimation(path);
@@ -130,8 +130,8 @@ fap::Result<FapSource> readFapSource(const std::string& path, double fps) {
   return loaded;
 }
 
-fap::Status writeFapStream(const std::string& path, FapSourceFormat format,
-                           const fap::Stream& stream) {
+base::Status writeFapStream(const std::string& path, FapSourceFormat format,
+                            const fap::Stream& stream) {
   if (path == "-") {
     std::string text;
     if (format == FapSourceFormat::fap) text = fap::fapText(stream);
@@ -141,9 +141,9 @@ fap::Status writeFapStream(const std::string& path, FapSourceFormat format,
     if (text.empty()) return unknownFormat(path);
     if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() ||
         std::fflush(stdout) != 0) {
-      return fap::Error{"<stdout>", 0, 0, "cannot write to standard output"};
+      return base::Error{"<stdout>", 0, 0, "cannot write to standard output"};
     }
-    return fap::Ok{};
+    return base::Ok{};
   }
   switch (format) {
     case FapSourceFormat::fap:

@@ -11,7 +11,7 @@
 
 namespace toon::app {
 
-fap::Result<Camera> Camera::open(const Scene& scene, const render::RenderOptions& options) {
+base::Result<Camera> Camera::open(const Scene& scene, const render::RenderOptions& options) {
   Camera camera;
   auto context = render::OffscreenContext::create();
   if (!context) return context.error();

@@ -39,8 +39,8 @@ std::string now(bool for_file_name) {
 
 }  // namespace
 
-fap::Result<std::unique_ptr<Chat>> Chat::open(const ChatOptions& options,
-                                              std::vector<std::string>& notices) {
+base::Result<std::unique_ptr<Chat>> Chat::open(const ChatOptions& options,
+                                               std::vector<std::string>& notices) {
   std::unique_ptr<Chat> c(new Chat());
   c->options_ = options;
   auto scene = loadScene(options.face, options.sets);
@@ -61,22 +61,22 @@ fap::Result<std::unique_ptr<Chat>> Chat::open(const ChatOptions& options,
   if (!options.log.empty()) {
     std::error_code ec;
     if (std::filesystem::is_directory(options.log, ec)) {
-      return fap::Error{options.log, 0, 0, "is a folder; --log takes a file"};
+      return base::Error{options.log, 0, 0, "is a folder; --log takes a file"};
     }
     std::ofstream probe(options.log, std::ios::app);
     if (!probe) {
-      return fap::Error{options.log, 0, 0,
-                        std::string("cannot write the conversation log: ") + std::strerror(errno)};
+      return base::Error{options.log, 0, 0,
+                         std::string("cannot write the conversation log: ") + std::strerror(errno)};
     }
   }
   return c;
 }
 
-fap::Result<talk::Turn> Chat::respond(const std::string& line, talk::TurnListener& listener) {
+base::Result<talk::Turn> Chat::respond(const std::string& line, talk::TurnListener& listener) {
   return talk::runTurn(*conversation_, line, *voice_, turn_options_, listener);
 }
 
-fap::Result<talk::Turn> Chat::respond(const std::string& line) {
+base::Result<talk::Turn> Chat::respond(const std::string& line) {
   talk::TurnListener none;
   return respond(line, none);
 }
@@ -94,10 +94,10 @@ void Chat::log(const talk::Turn& turn, const Notify& notice) {
   }
 }
 
-fap::Status chatHeadless(Chat& c, std::istream& in, std::FILE* out, const Notify& notice) {
+base::Status chatHeadless(Chat& c, std::istream& in, std::FILE* out, const Notify& notice) {
   std::error_code ec;
   std::filesystem::create_directories(c.options().out_dir, ec);
-  if (ec) return fap::Error{c.options().out_dir, 0, 0, "cannot make the folder: " + ec.message()};
+  if (ec) return base::Error{c.options().out_dir, 0, 0, "cannot make the folder: " + ec.message()};
   const bool video = render::ffmpegAvailable();
   const std::string& kind = c.options().take_kind;
   if (!video && kind.empty()) {
@@ -170,7 +170,7 @@ fap::Status chatHeadless(Chat& c, std::istream& in, std::FILE* out, const Notify
         r.value().sound_beside.empty() ? "" : ", sound in ", r.value().sound_beside.c_str());
     std::fflush(out);
   }
-  return fap::Ok{};
+  return base::Ok{};
 }
 
 }  // namespace toon::app

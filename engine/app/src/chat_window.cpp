@@ -27,8 +27,8 @@ struct Answering final : talk::TurnListener {
     float intensity = 0;
   };
   std::mutex mutex;
-  std::vector<Piece> pieces;                      // spoken, not yet played
-  std::optional<fap::Result<talk::Turn>> result;  // the whole turn, once answered
+  std::vector<Piece> pieces;                       // spoken, not yet played
+  std::optional<base::Result<talk::Turn>> result;  // the whole turn, once answered
   std::thread worker;
 
   // Each sentence's speech as soon as it is made, while a streamed reply is still coming.
@@ -52,7 +52,7 @@ struct Answering final : talk::TurnListener {
 
 }  // namespace
 
-fap::Status chatInWindow(Chat& c, const Notify& say) {
+base::Status chatInWindow(Chat& c, const Notify& say) {
   auto window = render::Window::create("toonface chat", 900, 700);
   if (!window) return window.error();
   render::Window& win = *window.value();
@@ -101,7 +101,7 @@ fap::Status chatInWindow(Chat& c, const Notify& say) {
     });
     if (answering) {
       std::vector<Answering::Piece> pieces;
-      std::optional<fap::Result<talk::Turn>> result;
+      std::optional<base::Result<talk::Turn>> result;
       {
         const std::lock_guard<std::mutex> lock(answering->mutex);
         pieces.swap(answering->pieces);
@@ -157,7 +157,7 @@ fap::Status chatInWindow(Chat& c, const Notify& say) {
     answering = std::make_unique<Answering>();
     answering->start(c, line);
   }
-  return fap::Ok{};
+  return base::Ok{};
 }
 
 }  // namespace toon::app

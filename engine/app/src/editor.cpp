@@ -12,7 +12,7 @@
 
 namespace toon::app {
 
-fap::Result<Editor> Editor::open(const std::string& face_path, const std::string& sets_folder) {
+base::Result<Editor> Editor::open(const std::string& face_path, const std::string& sets_folder) {
   Editor e;
   auto scene = loadScene(face_path, sets_folder);
   if (!scene) return scene.error();
@@ -88,7 +88,7 @@ void Editor::setFap(fap::Fap fap, int32_t value) {
   fap::setValue(doc_.expression, fap, value);
 }
 
-fap::Status Editor::applyLibrary(const std::string& name, float weight, bool blend) {
+base::Status Editor::applyLibrary(const std::string& name, float weight, bool blend) {
   const fap::Frame* entry = nullptr;
   if (auto v = fap::visemeByName(name)) entry = &scene_.sets.visemes[static_cast<size_t>(*v)];
   if (auto x = fap::expressionByName(name)) entry = &scene_.sets.emotions[static_cast<size_t>(*x)];
@@ -101,7 +101,7 @@ fap::Status Editor::applyLibrary(const std::string& name, float weight, bool ble
         static_cast<int32_t>(std::lround(blend ? doc_.expression.values[f] + v : v));
     doc_.expression.mask.set(f);
   }
-  return fap::Ok{};
+  return base::Ok{};
 }
 
 void Editor::resetExpression() {
@@ -116,7 +116,7 @@ glm::vec3 Editor::pointOffset(fap::FeaturePointId point) const {
   return glm::vec3(0.0f);
 }
 
-fap::Status Editor::movePoint(fap::FeaturePointId point, glm::vec3 offset) {
+base::Status Editor::movePoint(fap::FeaturePointId point, glm::vec3 offset) {
   const auto index = fap::featurePointIndex(point);
   if (!index || !original_.points.present[static_cast<size_t>(*index)]) {
     return base::plainError("the face has no feature point " + fap::featurePointName(point));
@@ -131,7 +131,7 @@ fap::Status Editor::movePoint(fap::FeaturePointId point, glm::vec3 offset) {
   return rebuildFace();
 }
 
-fap::Status Editor::proposePoints() {
+base::Status Editor::proposePoints() {
   if (!template_) return base::plainError("no point layout to propose points from");
   std::vector<face::PointHint> hints;
   for (fap::FeaturePointId id : face::kFitAnchors) {
@@ -150,7 +150,7 @@ fap::Status Editor::proposePoints() {
   return rebuildFace();
 }
 
-fap::Status Editor::rebuildFace() {
+base::Status Editor::rebuildFace() {
   auto edited = face::editedFace(original_, doc_.moves);
   if (!edited) return edited.error();
   auto rig = face::buildRig(edited.value());
@@ -158,7 +158,7 @@ fap::Status Editor::rebuildFace() {
   scene_.face = std::move(edited.value());
   scene_.rig = std::move(rig.value());
   ++face_version_;
-  return fap::Ok{};
+  return base::Ok{};
 }
 
 void Editor::addKey(double t) {
@@ -205,55 +205,55 @@ void Editor::setInterpolation(anim::Interpolation interpolation) {
   doc_.animation.interpolation = interpolation;
 }
 
-fap::Status Editor::saveExpression(const std::string& path, const std::string& label) {
+base::Status Editor::saveExpression(const std::string& path, const std::string& label) {
   fap::ExpressionLine line{doc_.expression, label};
   for (size_t f = 0; f < fap::kFapCount; ++f)
     line.frame.mask.set(f);
-  if (fap::Status s = fap::writeExpressionLines(path, {line}); !s) return s;
+  if (base::Status s = fap::writeExpressionLines(path, {line}); !s) return s;
   saved_expression_.expression = doc_.expression;
-  return fap::Ok{};
+  return base::Ok{};
 }
 
-fap::Status Editor::loadExpression(const std::string& ref) {
+base::Status Editor::loadExpression(const std::string& ref) {
   const auto [file, label] = fap::parseExpressionRef(ref);
   auto lines = fap::readExpressionLines(file);
   if (!lines) return lines.error();
   const fap::ExpressionLine* l = fap::findExpression(lines.value(), label);
-  if (l == nullptr) return fap::Error{file, 0, 0, "no expression labelled '" + label + "'"};
+  if (l == nullptr) return base::Error{file, 0, 0, "no expression labelled '" + label + "'"};
   checkpoint();
   doc_.expression = l->frame;
   saved_expression_.expression = doc_.expression;
-  return fap::Ok{};
+  return base::Ok{};
 }
 
-fap::Status Editor::saveAnimation(const std::string& path) {
-  if (doc_.animation.keys.empty()) return fap::Error{path, 0, 0, "the animation has no keys"};
-  if (fap::Status s = anim::writeAnimation(path, doc_.animation); !s) return s;
+base::Status Editor::saveAnimation(const std::string& path) {
+  if (doc_.animation.keys.empty()) return base::Error{path, 0, 0, "the animation has no keys"};
+  if (base::Status s = anim::writeAnimation(path, doc_.animation); !s) return s;
   saved_animation_.animation = doc_.animation;
-  return fap::Ok{};
+  return base::Ok{};
 }
 
-fap::Status Editor::loadAnimation(const std::string& path) {
+base::Status Editor::loadAnimation(const std::string& path) {
   auto a = anim::readAnimation(path);
   if (!a) return a.error();
   checkpoint();
   doc_.animation = a.value();
   saved_animation_.animation = doc_.animation;
-  return fap::Ok{};
+  return base::Ok{};
 }
 
-fap::Status Editor::saveFace(const std::string& path) {
-  if (fap::Status s = face::saveFace(path, scene_.face); !s) return s;
+base::Status Editor::saveFace(const std::string& path) {
+  if (base::Status s = face::saveFace(path, scene_.face); !s) return s;
   saved_face_.moves = doc_.moves;
   proposed_ = false;
-  return fap::Ok{};
+  return base::Ok{};
 }
 
 // ---- scripts ----
 
-fap::Result<EditorScript> EditorScript::read(const std::string& path) {
+base::Result<EditorScript> EditorScript::read(const std::string& path) {
   // A script is a few hundred lines; a folder, a FIFO or /dev/zero is refused at once.
-  const fap::Result<std::string> text = base::readFileBounded(path, size_t{1} << 20);
+  const base::Result<std::string> text = base::readFileBounded(path, size_t{1} << 20);
   if (!text) return text.error();
   EditorScript s;
   s.path_ = path;
@@ -276,23 +276,23 @@ struct ScriptLine {
   std::vector<std::string> args;
   std::vector<int> columns;
 
-  fap::Status fail(const std::string& what, size_t arg = 0) const {
-    return fap::Error{path, number, arg < columns.size() ? columns[arg] : 1, what};
+  base::Status fail(const std::string& what, size_t arg = 0) const {
+    return base::Error{path, number, arg < columns.size() ? columns[arg] : 1, what};
   }
-  fap::Status ok() const { return fap::Ok{}; }
+  base::Status ok() const { return base::Ok{}; }
   std::optional<double> numberAt(size_t i) const {
     if (i >= args.size()) return std::nullopt;
     return base::text::parseNumber(args[i]);
   }
   bool need(size_t n) const { return args.size() == n; }
-  fap::Status wrap(fap::Status s) const {
+  base::Status wrap(base::Status s) const {
     if (s) return s;
     return fail(s.error().text());
   }
 };
 
 // The FAP tab's commands: object, fap, apply, blend, reset, save-expression, load-expression.
-std::optional<fap::Status> fapCommand(const ScriptLine& l, Editor& e, EditorView& view) {
+std::optional<base::Status> fapCommand(const ScriptLine& l, Editor& e, EditorView& view) {
   if (l.command == "object" && l.need(1)) {
     const face::ObjectKind kind = face::objectKindByName(l.args[0]);
     for (int o : e.editableObjects()) {
@@ -331,7 +331,7 @@ std::optional<fap::Status> fapCommand(const ScriptLine& l, Editor& e, EditorView
 }
 
 // The face tab's: move-point, save-face.
-std::optional<fap::Status> faceCommand(const ScriptLine& l, Editor& e, EditorView& view) {
+std::optional<base::Status> faceCommand(const ScriptLine& l, Editor& e, EditorView& view) {
   if (l.command == "move-point" && l.need(4)) {
     const auto p = fap::featurePointByName(l.args[0]);
     if (!p) return l.fail("no feature point '" + l.args[0] + "'", 0);
@@ -356,7 +356,7 @@ std::optional<fap::Status> faceCommand(const ScriptLine& l, Editor& e, EditorVie
 
 // The animation tab's: key, move-key, delete-key, duration, interpolation, time, save-animation,
 // load-animation, render-video.
-std::optional<fap::Status> animationCommand(const ScriptLine& l, Editor& e, EditorView& view) {
+std::optional<base::Status> animationCommand(const ScriptLine& l, Editor& e, EditorView& view) {
   if (l.command == "key" && l.need(1)) {
     const auto v = l.numberAt(0);
     if (!v || *v < 0 || *v > 1) return l.fail("expected a fractional time 0..1", 0);
@@ -411,7 +411,7 @@ std::optional<fap::Status> animationCommand(const ScriptLine& l, Editor& e, Edit
 }
 
 // The session's: tab, undo, redo, screenshot, quit, quit!.
-std::optional<fap::Status> sessionCommand(
+std::optional<base::Status> sessionCommand(
     const ScriptLine& l, Editor& e, EditorView& view, bool& quit,
     const std::function<void(const std::string&)>& screenshot) {
   if (l.command == "tab" && l.need(1)) {
@@ -452,13 +452,13 @@ std::optional<fap::Status> sessionCommand(
 
 }  // namespace
 
-fap::Status EditorScript::step(Editor& e, EditorView& view, bool& quit,
-                               const std::function<void(const std::string&)>& screenshot) {
+base::Status EditorScript::step(Editor& e, EditorView& view, bool& quit,
+                                const std::function<void(const std::string&)>& screenshot) {
   ScriptLine l;
   l.path = path_;
   l.number = static_cast<int>(next_) + 1;
   l.line = lines_[next_++];
-  if (base::text::isEmptyOrComment(l.line)) return fap::Ok{};
+  if (base::text::isEmptyOrComment(l.line)) return base::Ok{};
   base::text::Tokens t(l.line);
   l.command = std::string(t.next());
   for (std::string_view a = t.next(); !a.empty(); a = t.next()) {

@@ -38,7 +38,7 @@ struct Ui {
   float weight = 1.0f;
   bool ask_quit = false;
 
-  void say(const fap::Status& s, const std::string& done) { status = s ? done : s.error().text(); }
+  void say(const base::Status& s, const std::string& done) { status = s ? done : s.error().text(); }
 
   void fapPanel() {
     ImGui::TextWrapped("Facial objects: press one to edit its FAPs.");
@@ -260,7 +260,7 @@ void pointWithMouse(Editor& e, const render::Renderer& renderer, Ui& ui, EditorV
 
 // The animation as a take where view.render_video names it (through the one take writer, in the
 // window's GL context), the result said in the status line.
-fap::Status renderVideo(Editor& e, EditorView& view, Ui& ui) {
+base::Status renderVideo(Editor& e, EditorView& view, Ui& ui) {
   Take take;
   take.scene = &e.scene();
   const anim::Animation a = e.animation();
@@ -273,12 +273,12 @@ fap::Status renderVideo(Editor& e, EditorView& view, Ui& ui) {
   auto r = writeTake(take, out);
   ui.status = r ? "rendered " + r.value().path : r.error().text();
   if (!r) return r.error();
-  return fap::Ok{};
+  return base::Ok{};
 }
 
 }  // namespace
 
-fap::Status editInWindow(Editor& e, const std::string& script_path) {
+base::Status editInWindow(Editor& e, const std::string& script_path) {
   std::optional<EditorScript> script;
   if (!script_path.empty()) {
     auto s = EditorScript::read(script_path);
@@ -299,7 +299,7 @@ fap::Status editInWindow(Editor& e, const std::string& script_path) {
   Ui ui{e, view};
   face::Pose pose;
   auto last = std::chrono::steady_clock::now();
-  fap::Status status = fap::Ok{};
+  base::Status status = base::Ok{};
   bool quit = false, quit_after_frame = false, dragging = false;
   while (!quit) {
     win.poll();
@@ -341,7 +341,7 @@ fap::Status editInWindow(Editor& e, const std::string& script_path) {
         },
         kPanel);
     if (!view.render_video.empty()) {
-      const fap::Status rendered = renderVideo(e, view, ui);
+      const base::Status rendered = renderVideo(e, view, ui);
       if (!rendered && script) {
         status = rendered;
         break;
@@ -350,8 +350,8 @@ fap::Status editInWindow(Editor& e, const std::string& script_path) {
     if (script && !script->done()) {
       const int tab_before = view.tab;
       bool script_quit = false;
-      fap::Status s = script->step(e, view, script_quit,
-                                   [&](const std::string& path) { win.requestScreenshot(path); });
+      base::Status s = script->step(e, view, script_quit,
+                                    [&](const std::string& path) { win.requestScreenshot(path); });
       if (view.tab != tab_before) ui.want_tab_ = view.tab;
       if (!s) {
         status = s.error();

@@ -19,10 +19,10 @@ fap::Stream sampledStream(const Sampler& sample, double duration, double fps) {
   return stream;
 }
 
-fap::Result<OfflineResult> renderOffline(const Scene& scene, const Sampler& sample,
-                                         const OfflineJob& job) {
+base::Result<OfflineResult> renderOffline(const Scene& scene, const Sampler& sample,
+                                          const OfflineJob& job) {
   if (!(job.fps > 0) || !(job.duration >= 0) || !std::isfinite(job.duration)) {
-    return fap::Error{job.out, 0, 0, "needs a finite duration and a positive frame rate"};
+    return base::Error{job.out, 0, 0, "needs a finite duration and a positive frame rate"};
   }
   // The sink first: ffmpeg starts up while the GL context and the renderer do. The sound goes to
   // it as a WAV, which the sink places (a video's in its private temporary folder, removed with
@@ -57,7 +57,7 @@ fap::Result<OfflineResult> renderOffline(const Scene& scene, const Sampler& samp
     face::deform(scene.rig, sample(static_cast<double>(k) / job.fps), pose);
     renderer.value()->draw(pose);
     renderer.value()->readRaw(rgb);
-    if (fap::Status s = sink.value()->write(rgb); !s) return s.error();
+    if (base::Status s = sink.value()->write(rgb); !s) return s.error();
     progress.update(k + 1);
   }
   progress.finish();
@@ -66,8 +66,8 @@ fap::Result<OfflineResult> renderOffline(const Scene& scene, const Sampler& samp
   return OfflineResult{path.value(), frames};
 }
 
-fap::Status playInWindow(const Scene& scene, const Sampler& sample, const anim::Clock& clock,
-                         const WindowJob& job) {
+base::Status playInWindow(const Scene& scene, const Sampler& sample, const anim::Clock& clock,
+                          const WindowJob& job) {
   auto window = render::Window::create(job.title, job.width, job.height);
   if (!window) return window.error();
   render::RenderOptions options;
@@ -85,7 +85,7 @@ fap::Status playInWindow(const Scene& scene, const Sampler& sample, const anim::
     window.value()->show(*renderer.value());
     if (job.each_frame) job.each_frame();
   }
-  return fap::Ok{};
+  return base::Ok{};
 }
 
 bool windowAvailable() {

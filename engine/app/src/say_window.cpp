@@ -12,9 +12,9 @@ anim::AudioClock audioClock(const audio::Output& output) {
                           output.sampleRate());
 }
 
-fap::Status sayInWindow(const Scene& scene, anim::Animator animator, const talk::Spoken& spoken,
-                        std::optional<fap::Expression> mood, float intensity, bool null_audio,
-                        const std::function<void(const std::string&)>& notice) {
+base::Status sayInWindow(const Scene& scene, anim::Animator animator, const talk::Spoken& spoken,
+                         std::optional<fap::Expression> mood, float intensity, bool null_audio,
+                         const std::function<void(const std::string&)>& notice) {
   const speech::Utterance& u = spoken.utterance;
   std::string audio_notice;
   std::unique_ptr<audio::Output> output =

@@ -5,7 +5,7 @@
 
 namespace toon::app {
 
-fap::Result<Scene> loadScene(const std::string& face_path, const std::string& sets_folder) {
+base::Result<Scene> loadScene(const std::string& face_path, const std::string& sets_folder) {
   Scene scene;
   auto face = face::loadFace(face_path);
   if (!face) return face.error();

@@ -11,8 +11,8 @@
 
 namespace toon::app {
 
-fap::Result<TakeFormat> takeFormat(const std::string& path) {
-  if (path.empty()) return fap::Error{path, 0, 0, "an empty output name"};
+base::Result<TakeFormat> takeFormat(const std::string& path) {
+  if (path.empty()) return base::Error{path, 0, 0, "an empty output name"};
   if (path.back() == '/') return TakeFormat::frames;
   // The name's extension comes first: a folder (or FIFO, or device) called take.mp4 is refused by
   // the video writer, not filled with frames.
@@ -26,12 +26,12 @@ fap::Result<TakeFormat> takeFormat(const std::string& path) {
   if (ext == ".json") return TakeFormat::cues_json;
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) return TakeFormat::frames;
-  return fap::Error{path, 0, 0,
-                    "unknown output format" + (ext.empty() ? std::string() : " '" + ext + "'") +
-                        ": give .mp4, .mkv or .mov (video with sound), .wav (the sound), .fap "
-                        "(the FAP stream), .glb (animated glTF), .html (a web page that plays "
-                        "it), .tsv or .json (Rhubarb mouth cues) or a folder name ending in / "
-                        "(PNG frames + audio.wav)"};
+  return base::Error{path, 0, 0,
+                     "unknown output format" + (ext.empty() ? std::string() : " '" + ext + "'") +
+                         ": give .mp4, .mkv or .mov (video with sound), .wav (the sound), .fap "
+                         "(the FAP stream), .glb (animated glTF), .html (a web page that plays "
+                         "it), .tsv or .json (Rhubarb mouth cues) or a folder name ending in / "
+                         "(PNG frames + audio.wav)"};
 }
 
 fap::Stream fullFrameStream(const Take& take) {
@@ -44,36 +44,36 @@ fap::Stream fullFrameStream(const Take& take) {
   return stream;
 }
 
-fap::Result<TakeResult> writeTake(const Take& take, const std::string& path) {
+base::Result<TakeResult> writeTake(const Take& take, const std::string& path) {
   auto format = takeFormat(path);
   if (!format) return format.error();
   TakeResult result{path, format.value(), 0, {}};
   switch (format.value()) {
     case TakeFormat::wav:
-      if (take.sound == nullptr) return fap::Error{path, 0, 0, "this take has no sound to write"};
-      if (fap::Status s = audio::writeWav(path, *take.sound); !s) return s.error();
+      if (take.sound == nullptr) return base::Error{path, 0, 0, "this take has no sound to write"};
+      if (base::Status s = audio::writeWav(path, *take.sound); !s) return s.error();
       return result;
     case TakeFormat::fap: {
       const fap::Stream stream = fullFrameStream(take);
       result.frames = static_cast<int64_t>(stream.frames.size());
-      if (fap::Status s = fap::writeFap(path, stream); !s) return s.error();
+      if (base::Status s = fap::writeFap(path, stream); !s) return s.error();
       return result;
     }
     case TakeFormat::cues_tsv:
     case TakeFormat::cues_json:
-      if (fap::Status s = writeCues(take, path, format.value(), result); !s) return s.error();
+      if (base::Status s = writeCues(take, path, format.value(), result); !s) return s.error();
       return result;
     case TakeFormat::glb:
-      if (fap::Status s = writeGlb(take, path, result); !s) return s.error();
+      if (base::Status s = writeGlb(take, path, result); !s) return s.error();
       return result;
     case TakeFormat::html:
-      if (fap::Status s = writeHtml(take, path, result); !s) return s.error();
+      if (base::Status s = writeHtml(take, path, result); !s) return s.error();
       return result;
     case TakeFormat::video:
     case TakeFormat::frames:
       break;
   }
-  if (take.scene == nullptr) return fap::Error{path, 0, 0, "this take has no face to render"};
+  if (take.scene == nullptr) return base::Error{path, 0, 0, "this take has no face to render"};
   OfflineJob job;
   job.duration = take.duration;
   job.fps = take.fps;

@@ -48,8 +48,8 @@ fap::Viseme shownViseme(const fap::Frame& f, const fap::ExpressionSets* sets) {
 
 }  // namespace
 
-fap::Status writeCues(const Take& take, const std::string& path, TakeFormat format,
-                      TakeResult& result) {
+base::Status writeCues(const Take& take, const std::string& path, TakeFormat format,
+                       TakeResult& result) {
   // One sample per centisecond, as Rhubarb times its cues.
   const auto end_cs = static_cast<int64_t>(std::floor(take.duration * 100 + 1e-6));
   const fap::ExpressionSets* sets = take.scene != nullptr ? &take.scene->sets : nullptr;
@@ -63,7 +63,7 @@ fap::Status writeCues(const Take& take, const std::string& path, TakeFormat form
   std::string sound_name;
   if (take.sound != nullptr) {
     result.sound_beside = soundBeside(path);
-    if (fap::Status s = audio::writeWav(result.sound_beside, *take.sound); !s) return s;
+    if (base::Status s = audio::writeWav(result.sound_beside, *take.sound); !s) return s;
     sound_name = std::filesystem::path(result.sound_beside).filename().string();
   }
   const std::string text = format == TakeFormat::cues_tsv

@@ -7,7 +7,7 @@
 
 namespace toon::app {
 
-fap::Result<std::string> takeGlbBytes(const Take& take, int64_t& frames) {
+base::Result<std::string> takeGlbBytes(const Take& take, int64_t& frames) {
   if (take.scene == nullptr) return base::plainError("this take has no face to write");
   if (!(take.fps > 0) || !(take.duration >= 0)) {
     return base::plainError("needs a finite duration and a positive frame rate");
@@ -26,15 +26,15 @@ fap::Result<std::string> takeGlbBytes(const Take& take, int64_t& frames) {
   return face::faceBytes(face, true);
 }
 
-fap::Status writeGlb(const Take& take, const std::string& path, TakeResult& result) {
-  fap::Result<std::string> bytes = takeGlbBytes(take, result.frames);
-  if (!bytes) return fap::Error{path, 0, 0, bytes.error().message};
-  if (fap::Status s = base::writeFileAtomic(path, bytes.value()); !s) return s;
+base::Status writeGlb(const Take& take, const std::string& path, TakeResult& result) {
+  base::Result<std::string> bytes = takeGlbBytes(take, result.frames);
+  if (!bytes) return base::Error{path, 0, 0, bytes.error().message};
+  if (base::Status s = base::writeFileAtomic(path, bytes.value()); !s) return s;
   if (take.sound != nullptr) {
     result.sound_beside = soundBeside(path);
-    if (fap::Status s = audio::writeWav(result.sound_beside, *take.sound); !s) return s;
+    if (base::Status s = audio::writeWav(result.sound_beside, *take.sound); !s) return s;
   }
-  return fap::Ok{};
+  return base::Ok{};
 }
 
 }  // namespace toon::app

@@ -57,14 +57,14 @@ constexpr std::string_view kStyle =
 
 }  // namespace
 
-fap::Status writeHtml(const Take& take, const std::string& path, TakeResult& result) {
+base::Status writeHtml(const Take& take, const std::string& path, TakeResult& result) {
   if (!kPlayerBuilt) {
-    return fap::Error{path, 0, 0,
-                      "this toonface was built without the web player: run 'npm ci' in "
-                      "engine/web/page (tools/test does), then rebuild"};
+    return base::Error{path, 0, 0,
+                       "this toonface was built without the web player: run 'npm ci' in "
+                       "engine/web/page (tools/test does), then rebuild"};
   }
-  fap::Result<std::string> glb = takeGlbBytes(take, result.frames);
-  if (!glb) return fap::Error{path, 0, 0, glb.error().message};
+  base::Result<std::string> glb = takeGlbBytes(take, result.frames);
+  if (!glb) return base::Error{path, 0, 0, glb.error().message};
   const std::string wav = take.sound != nullptr
                               ? audio::wavBytes(*take.sound)
                               : audio::wavBytes(audio::Pcm{speech::kSampleRate, 1, {}});

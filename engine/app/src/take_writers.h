@@ -13,16 +13,16 @@ namespace toon::app {
 fap::Stream fullFrameStream(const Take& take);
 
 // Writes the take's mouth cues (TSV or JSON by `format`) to `path`; result.frames = cues.
-fap::Status writeCues(const Take& take, const std::string& path, TakeFormat format,
-                      TakeResult& result);
+base::Status writeCues(const Take& take, const std::string& path, TakeFormat format,
+                       TakeResult& result);
 
 // Writes the take as an animated .glb to `path`.
-fap::Status writeGlb(const Take& take, const std::string& path, TakeResult& result);
+base::Status writeGlb(const Take& take, const std::string& path, TakeResult& result);
 
 // Writes the take as a self-contained HTML player to `path`.
-fap::Status writeHtml(const Take& take, const std::string& path, TakeResult& result);
+base::Status writeHtml(const Take& take, const std::string& path, TakeResult& result);
 
 // The take's face with its morph targets and animation, as .glb bytes.
-fap::Result<std::string> takeGlbBytes(const Take& take, int64_t& frames);
+base::Result<std::string> takeGlbBytes(const Take& take, int64_t& frames);
 
 }  // namespace toon::app

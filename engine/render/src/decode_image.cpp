@@ -9,7 +9,7 @@
 
 namespace toon::render {
 
-fap::Result<DecodedImage> decodeImage(const std::vector<unsigned char>& bytes) {
+base::Result<DecodedImage> decodeImage(const std::vector<unsigned char>& bytes) {
   if (bytes.empty() || bytes.size() > (1u << 30)) return base::plainError("no image data");
   int w = 0, h = 0, channels = 0;
   stbi_uc* data =

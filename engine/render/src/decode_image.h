@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "toon/fap/result.h"
+#include "toon/base/result.h"
 
 namespace toon::render {
 
@@ -15,6 +15,6 @@ struct DecodedImage {
 };
 
 // Decodes encoded image bytes; fails with stb_image's reason.
-fap::Result<DecodedImage> decodeImage(const std::vector<unsigned char>& bytes);
+base::Result<DecodedImage> decodeImage(const std::vector<unsigned char>& bytes);
 
 }  // namespace toon::render

@@ -41,7 +41,7 @@ void OffscreenContext::waitForWarmUp() {
   if (warming.valid()) warming.wait();
 }
 
-fap::Result<std::unique_ptr<OffscreenContext>> OffscreenContext::create() {
+base::Result<std::unique_ptr<OffscreenContext>> OffscreenContext::create() {
   {
     std::lock_guard<std::mutex> lock(warm_mutex);
     if (warming.valid()) warming.get();

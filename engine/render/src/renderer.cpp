@@ -135,8 +135,8 @@ struct Renderer::Gl {
 namespace {
 
 // Compiles and links a program from the shared sources with `defines`; its uniforms' places.
-fap::Result<Renderer::Gl::Program> program(const char* vertex, const char* fragment,
-                                           const std::string& defines) {
+base::Result<Renderer::Gl::Program> program(const char* vertex, const char* fragment,
+                                            const std::string& defines) {
   std::string log;
   const GLuint vs = compile(GL_VERTEX_SHADER, defines, vertex, log);
   const GLuint fs = compile(GL_FRAGMENT_SHADER, defines, fragment, log);
@@ -275,9 +275,9 @@ void setEye(const Renderer::Gl::Program& p, const Renderer::Gl::Eye& eye,
 
 }  // namespace
 
-fap::Result<std::unique_ptr<Renderer>> Renderer::create(const face::Face& face,
-                                                        const face::Rig& rig,
-                                                        const RenderOptions& options) {
+base::Result<std::unique_ptr<Renderer>> Renderer::create(const face::Face& face,
+                                                         const face::Rig& rig,
+                                                         const RenderOptions& options) {
   std::unique_ptr<Renderer> r(new Renderer());
   r->options_ = options;
   r->gl_ = std::make_unique<Gl>();

@@ -9,7 +9,7 @@
 
 namespace toon::render {
 
-fap::Result<std::unique_ptr<UiBackend>> UiBackend::create(Window& window) {
+base::Result<std::unique_ptr<UiBackend>> UiBackend::create(Window& window) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();

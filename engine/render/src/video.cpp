@@ -157,8 +157,8 @@ class FfmpegSink final : public FrameSink {
     if (err_ >= 0) ::close(err_);
   }
 
-  static fap::Result<std::unique_ptr<FrameSink>> open(const std::string& path,
-                                                      const VideoFormat& f) {
+  static base::Result<std::unique_ptr<FrameSink>> open(const std::string& path,
+                                                       const VideoFormat& f) {
     std::unique_ptr<FfmpegSink> s(new FfmpegSink());
     s->path_ = path;
     s->width_ = f.width;
@@ -174,8 +174,8 @@ class FfmpegSink final : public FrameSink {
     auto temp =
         base::Temporary::createFolder((dir / ("." + t.filename().string() + ".tmp-")).string());
     if (!temp) {
-      return fap::Error{path, 0, 0,
-                        "cannot make a temporary folder beside it: " + temp.error().message};
+      return base::Error{path, 0, 0,
+                         "cannot make a temporary folder beside it: " + temp.error().message};
     }
     s->temp_.emplace(std::move(temp.value()));
     const std::string ext = fs::path(path).extension().string();
@@ -183,7 +183,7 @@ class FfmpegSink final : public FrameSink {
     std::string wav;
     if (f.write_audio) {
       wav = s->temp_->path() + "/audio.wav";
-      if (fap::Status st = f.write_audio(wav); !st) return st.error();
+      if (base::Status st = f.write_audio(wav); !st) return st.error();
     }
     char fps[32];
     std::snprintf(fps, sizeof fps, "%.6f", f.fps);
@@ -223,11 +223,11 @@ class FfmpegSink final : public FrameSink {
     argv.push_back(s->part_);
 
     int in[2], err[2];
-    if (::pipe2(in, O_CLOEXEC) != 0) return fap::Error{path, 0, 0, systemError("pipe")};
+    if (::pipe2(in, O_CLOEXEC) != 0) return base::Error{path, 0, 0, systemError("pipe")};
     if (::pipe2(err, O_CLOEXEC) != 0) {
       ::close(in[0]);
       ::close(in[1]);
-      return fap::Error{path, 0, 0, systemError("pipe")};
+      return base::Error{path, 0, 0, systemError("pipe")};
     }
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
@@ -245,10 +245,10 @@ class FfmpegSink final : public FrameSink {
       ::close(in[1]);
       ::close(err[0]);
       s->pid_ = 0;
-      return fap::Error{path, 0, 0,
-                        "cannot start ffmpeg (" + std::string(std::strerror(rc)) +
-                            "); install the Debian package ffmpeg, or write PNG frames into a "
-                            "folder instead"};
+      return base::Error{path, 0, 0,
+                         "cannot start ffmpeg (" + std::string(std::strerror(rc)) +
+                             "); install the Debian package ffmpeg, or write PNG frames into a "
+                             "folder instead"};
     }
     s->temp_->setChild(s->pid_);
     s->pipe_ = in[1];
@@ -263,10 +263,10 @@ class FfmpegSink final : public FrameSink {
     return std::unique_ptr<FrameSink>(std::move(s));
   }
 
-  fap::Status write(const std::vector<uint8_t>& rgb) override {
+  base::Status write(const std::vector<uint8_t>& rgb) override {
     if (rgb.size() != static_cast<size_t>(width_) * static_cast<size_t>(height_) * 3)
-      return fap::Error{path_, 0, 0, "frame of the wrong size"};
-    if (pid_ <= 0) return fap::Error{path_, 0, 0, "ffmpeg has already stopped"};
+      return base::Error{path_, 0, 0, "frame of the wrong size"};
+    if (pid_ <= 0) return base::Error{path_, 0, 0, "ffmpeg has already stopped"};
     rgbToYuv420(rgb, width_, height_, yuv_);
     const uint8_t* p = yuv_.data();
     size_t left = yuv_.size();
@@ -288,16 +288,16 @@ class FfmpegSink final : public FrameSink {
       left -= static_cast<size_t>(n);
     }
     ++frames_;
-    return fap::Ok{};
+    return base::Ok{};
   }
 
-  fap::Result<std::string> finish() override {
-    if (pid_ <= 0) return fap::Error{path_, 0, 0, "ffmpeg has already stopped"};
+  base::Result<std::string> finish() override {
+    if (pid_ <= 0) return base::Error{path_, 0, 0, "ffmpeg has already stopped"};
     ::close(pipe_);
     pipe_ = -1;
     const int status = reap();
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-      return fap::Error{
+      return base::Error{
           path_, 0, 0,
           howItEnded(status) + ": " + tail_.lastLines() + "; " + path_ + " is unchanged"};
     }
@@ -307,11 +307,11 @@ class FfmpegSink final : public FrameSink {
     auto target = base::saveTarget(path_);
     if (!target) return target.error();
     if (target.value().path != target_) {
-      return fap::Error{path_, 0, 0, "changed while the video was made; not replaced"};
+      return base::Error{path_, 0, 0, "changed while the video was made; not replaced"};
     }
     ::chmod(part_.c_str(), target.value().mode);
     if (::rename(part_.c_str(), target_.c_str()) != 0) {
-      return fap::Error{path_, 0, 0, systemError("cannot rename the finished video into place")};
+      return base::Error{path_, 0, 0, systemError("cannot rename the finished video into place")};
     }
     return path_;
   }
@@ -336,13 +336,13 @@ class FfmpegSink final : public FrameSink {
   }
 
   // The error for ffmpeg gone while frames were still coming.
-  fap::Error stopped() {
+  base::Error stopped() {
     ::close(pipe_);
     pipe_ = -1;
     const int status = reap();
-    return fap::Error{path_, 0, 0,
-                      howItEnded(status) + " after " + std::to_string(frames_) +
-                          " frames: " + tail_.lastLines() + "; " + path_ + " is unchanged"};
+    return base::Error{path_, 0, 0,
+                       howItEnded(status) + " after " + std::to_string(frames_) +
+                           " frames: " + tail_.lastLines() + "; " + path_ + " is unchanged"};
   }
 
   std::string path_, part_;
@@ -395,55 +395,55 @@ std::optional<std::string> notATake(const std::string& path) {
 // put there is removed. A link to a folder is written through, as with files.
 class PngFolderSink final : public FrameSink {
  public:
-  static fap::Result<std::unique_ptr<FrameSink>> open(const std::string& dir,
-                                                      const VideoFormat& f) {
+  static base::Result<std::unique_ptr<FrameSink>> open(const std::string& dir,
+                                                       const VideoFormat& f) {
     std::string name = dir;
     while (name.size() > 1 && name.back() == '/')
       name.pop_back();
     auto target = base::saveTarget(name, true);
-    if (!target) return fap::Error{dir, 0, 0, target.error().message};
+    if (!target) return base::Error{dir, 0, 0, target.error().message};
     std::unique_ptr<PngFolderSink> s(new PngFolderSink());
     s->dir_ = dir;
     s->target_ = target.value();
     if (s->target_.exists) {
-      if (auto why = notATake(s->target_.path)) return fap::Error{dir, 0, 0, *why};
+      if (auto why = notATake(s->target_.path)) return base::Error{dir, 0, 0, *why};
     }
     const fs::path t(s->target_.path);
     const fs::path parent = t.parent_path().empty() ? fs::path(".") : t.parent_path();
     std::error_code made;
     fs::create_directories(parent, made);  // as a new folder's parents were made before
-    if (made) return fap::Error{dir, 0, 0, "cannot make the folder: " + made.message()};
+    if (made) return base::Error{dir, 0, 0, "cannot make the folder: " + made.message()};
     auto temp =
         base::Temporary::createFolder((parent / ("." + t.filename().string() + ".tmp-")).string());
     if (!temp) {
-      return fap::Error{dir, 0, 0,
-                        "cannot make a temporary folder beside it: " + temp.error().message};
+      return base::Error{dir, 0, 0,
+                         "cannot make a temporary folder beside it: " + temp.error().message};
     }
     s->temp_.emplace(std::move(temp.value()));
     if (f.write_audio) {
-      if (fap::Status st = f.write_audio(s->temp_->path() + "/audio.wav"); !st) return st.error();
+      if (base::Status st = f.write_audio(s->temp_->path() + "/audio.wav"); !st) return st.error();
     }
     s->format_ = f;
     return std::unique_ptr<FrameSink>(std::move(s));
   }
 
-  fap::Status write(const std::vector<uint8_t>& rgb) override {
+  base::Status write(const std::vector<uint8_t>& rgb) override {
     char name[32];
     std::snprintf(name, sizeof name, "/frame_%05lld.png", static_cast<long long>(frames_));
-    if (fap::Status s = writeImage(temp_->path() + name, Image{format_.width, format_.height, rgb},
-                                   ImageFormat::png);
+    if (base::Status s = writeImage(temp_->path() + name, Image{format_.width, format_.height, rgb},
+                                    ImageFormat::png);
         !s) {
       return s;
     }
     ++frames_;
-    return fap::Ok{};
+    return base::Ok{};
   }
 
-  fap::Result<std::string> finish() override {
+  base::Result<std::string> finish() override {
     const std::string& tmp = temp_->path();
     // Looked at again: what the user put in the folder while the take was made stays there.
     if (auto why = notATake(target_.path); why && ::access(target_.path.c_str(), F_OK) == 0)
-      return fap::Error{dir_, 0, 0, *why};
+      return base::Error{dir_, 0, 0, *why};
     ::chmod(tmp.c_str(), target_.mode);
     // Exchanged with the older take (which the temporary's removal then takes away), or renamed
     // into place where there is none; either way a reader sees one whole take.
@@ -463,7 +463,7 @@ class PngFolderSink final : public FrameSink {
         return dir_;
       }
     }
-    return fap::Error{dir_, 0, 0, systemError("cannot move the finished frames into place")};
+    return base::Error{dir_, 0, 0, systemError("cannot move the finished frames into place")};
   }
 
  private:
@@ -495,17 +495,17 @@ class QueuedSink final : public FrameSink {
     worker_.join();
   }
 
-  fap::Status write(const std::vector<uint8_t>& rgb) override {
+  base::Status write(const std::vector<uint8_t>& rgb) override {
     std::unique_lock<std::mutex> lock(mutex_);
     changed_.wait(lock, [&] { return queued_ < kSlots || error_; });
     if (error_) return *error_;
     slots_[(head_ + queued_) % kSlots].assign(rgb.begin(), rgb.end());
     ++queued_;
     changed_.notify_all();
-    return fap::Ok{};
+    return base::Ok{};
   }
 
-  fap::Result<std::string> finish() override {
+  base::Result<std::string> finish() override {
     {
       std::unique_lock<std::mutex> lock(mutex_);
       changed_.wait(lock, [&] { return queued_ == 0 || error_; });
@@ -525,7 +525,7 @@ class QueuedSink final : public FrameSink {
       std::vector<uint8_t>& frame = slots_[head_];
       lock.unlock();  // the slot stays ours until queued_ drops
       if (prepare_) prepare_(frame);
-      fap::Status s = inner_->write(frame);
+      base::Status s = inner_->write(frame);
       lock.lock();
       if (!s) error_ = s.error();
       head_ = (head_ + 1) % kSlots;
@@ -540,7 +540,7 @@ class QueuedSink final : public FrameSink {
   std::condition_variable changed_;
   std::vector<uint8_t> slots_[kSlots];
   size_t head_ = 0, queued_ = 0;  // the oldest waiting frame's slot; how many wait
-  std::optional<fap::Error> error_;
+  std::optional<base::Error> error_;
   bool stop_ = false;
   std::thread worker_;  // last: it starts once the rest is ready
 };
@@ -562,20 +562,19 @@ bool isVideoPath(const std::string& path) {
   return ext == ".mp4" || ext == ".mkv" || ext == ".mov";
 }
 
-fap::Result<std::unique_ptr<FrameSink>> FrameSink::open(const std::string& path,
-                                                        const VideoFormat& format, SinkKind kind) {
-  auto queued =
-      [&format](
-          fap::Result<std::unique_ptr<FrameSink>> sink) -> fap::Result<std::unique_ptr<FrameSink>> {
+base::Result<std::unique_ptr<FrameSink>> FrameSink::open(const std::string& path,
+                                                         const VideoFormat& format, SinkKind kind) {
+  auto queued = [&format](base::Result<std::unique_ptr<FrameSink>> sink)
+      -> base::Result<std::unique_ptr<FrameSink>> {
     if (!sink) return sink.error();
     return std::unique_ptr<FrameSink>(
         std::make_unique<QueuedSink>(std::move(sink.value()), format.prepare));
   };
   if (kind == SinkKind::png_folder) return queued(PngFolderSink::open(path, format));
   if (!ffmpegAvailable()) {
-    return fap::Error{path, 0, 0,
-                      "ffmpeg is not installed (Debian package ffmpeg); give a folder instead of "
-                      "a video file to get PNG frames and a WAV"};
+    return base::Error{path, 0, 0,
+                       "ffmpeg is not installed (Debian package ffmpeg); give a folder instead of "
+                       "a video file to get PNG frames and a WAV"};
   }
   return queued(FfmpegSink::open(path, format));
 }

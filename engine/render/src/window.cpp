@@ -58,8 +58,8 @@ bool displayAvailable() {
   return (x != nullptr && *x != '\0') || (wl != nullptr && *wl != '\0');
 }
 
-fap::Result<std::unique_ptr<Window>> Window::create(const std::string& title, int width,
-                                                    int height) {
+base::Result<std::unique_ptr<Window>> Window::create(const std::string& title, int width,
+                                                     int height) {
   if (!displayAvailable()) {
     return base::plainError("no display (DISPLAY is not set); run headless or under xvfb-run");
   }

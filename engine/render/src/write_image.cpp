@@ -23,7 +23,7 @@ constexpr int kJpegQuality = 92;
 
 }  // namespace
 
-fap::Result<ImageFormat> imageFormat(const std::string& path) {
+base::Result<ImageFormat> imageFormat(const std::string& path) {
   if (path == "-") return ImageFormat::png;
   const size_t dot = path.find_last_of('.');
   const size_t slash = path.find_last_of('/');
@@ -35,31 +35,31 @@ fap::Result<ImageFormat> imageFormat(const std::string& path) {
     c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (ext == "png") return ImageFormat::png;
   if (ext == "jpg" || ext == "jpeg") return ImageFormat::jpeg;
-  return fap::Error{path, 0, 0,
-                    "unknown picture format: give a .png or .jpg name, or - for PNG on standard "
-                    "output"};
+  return base::Error{path, 0, 0,
+                     "unknown picture format: give a .png or .jpg name, or - for PNG on standard "
+                     "output"};
 }
 
-fap::Status writeImage(const std::string& path, const Image& image) {
+base::Status writeImage(const std::string& path, const Image& image) {
   const auto format = imageFormat(path);
   if (!format) return format.error();
   return writeImage(path, image, format.value());
 }
 
-fap::Status writeImage(const std::string& path, const Image& image, ImageFormat format) {
+base::Status writeImage(const std::string& path, const Image& image, ImageFormat format) {
   std::string bytes;
   const int ok = format == ImageFormat::png
                      ? stbi_write_png_to_func(appendTo, &bytes, image.width, image.height, 3,
                                               image.rgb.data(), image.width * 3)
                      : stbi_write_jpg_to_func(appendTo, &bytes, image.width, image.height, 3,
                                               image.rgb.data(), kJpegQuality);
-  if (ok == 0) return fap::Error{path, 0, 0, "encoding the picture failed"};
+  if (ok == 0) return base::Error{path, 0, 0, "encoding the picture failed"};
   if (path == "-") {
     if (std::fwrite(bytes.data(), 1, bytes.size(), stdout) != bytes.size() ||
         std::fflush(stdout) != 0) {
-      return fap::Error{"<stdout>", 0, 0, "cannot write the picture to standard output"};
+      return base::Error{"<stdout>", 0, 0, "cannot write the picture to standard output"};
     }
-    return fap::Ok{};
+    return base::Ok{};
   }
   return base::writeFileAtomic(path, bytes);
 }

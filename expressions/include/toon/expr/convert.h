@@ -49,10 +49,10 @@ struct ConversionSummary {
 // Writes a conversion into `folder` (made if missing), atomically: visemes.expr and emotions.expr
 // (one 68-value FAP line per viseme and expression) and index.txt (each target's pose and its
 // mouthFit, headed by the template folder's and the face file's names).
-fap::Result<ConversionSummary> writeConversion(const std::string& folder, const Conversion& c,
-                                               const face::Rig& rig,
-                                               const std::string& templates_name,
-                                               const std::string& face_name);
+base::Result<ConversionSummary> writeConversion(const std::string& folder, const Conversion& c,
+                                                const face::Rig& rig,
+                                                const std::string& templates_name,
+                                                const std::string& face_name);
 
 // The face with the retargeted shapes as morph targets, one per viseme (the avatar tools' names,
 // viseme_sil … viseme_U, with the MPEG-4 names beside them) and per expression: the skin, lips,
@@ -66,7 +66,8 @@ face::Face faceWithMorphTargets(const face::Face& face, const face::Rig& rig, co
 face::Pose retargetedPose(const face::Rig& rig, const Conversion& c, const ConvertedExpression& e);
 
 // Reads the templates in `folder` and retargets them onto the face.
-fap::Result<Conversion> convertTemplates(const std::string& folder, const face::Face& face,
-                                         const face::Rig& rig, const RetargetOptions& options = {});
+base::Result<Conversion> convertTemplates(const std::string& folder, const face::Face& face,
+                                          const face::Rig& rig,
+                                          const RetargetOptions& options = {});
 
 }  // namespace toon::expr

@@ -10,8 +10,8 @@
 
 #include <glm/glm.hpp>
 
+#include "toon/base/result.h"
 #include "toon/fap/feature_point.h"
-#include "toon/fap/result.h"
 
 namespace toon::expr {
 
@@ -53,8 +53,8 @@ struct CurveSet {
 };
 
 // Parses .curves text; errors name file:line:column and what was expected.
-fap::Result<CurveSet> parseCurveSet(std::string_view text, std::string_view file);
-fap::Result<CurveSet> readCurveSet(const std::string& path);
+base::Result<CurveSet> parseCurveSet(std::string_view text, std::string_view file);
+base::Result<CurveSet> readCurveSet(const std::string& path);
 
 // The text of a curve set: parseCurveSet(curveSetText(s)) gives back s — its layout (samples,
 // patches with their a, landmarks) exactly, its points to 9 decimals.

@@ -13,11 +13,11 @@
 
 #include <glm/glm.hpp>
 
+#include "toon/base/result.h"
 #include "toon/expr/curve_set.h"
 #include "toon/expr/pde_surface.h"
 #include "toon/face/rig.h"
 #include "toon/fap/frame.h"
-#include "toon/fap/result.h"
 
 namespace toon::expr {
 
@@ -51,12 +51,12 @@ struct Match {
 class Retargeter {
  public:
   // Aligns the neutral template to the target and finds every point's match.
-  static fap::Result<Retargeter> create(const CurveSet& neutral, const RetargetTarget& target,
-                                        const RetargetOptions& options = {});
+  static base::Result<Retargeter> create(const CurveSet& neutral, const RetargetTarget& target,
+                                         const RetargetOptions& options = {});
 
   // Per target point, the displacement that expression's motion gives it (face space, metres).
   // The expression must have the neutral's layout.
-  fap::Result<std::vector<glm::dvec3>> displacements(const CurveSet& expression);
+  base::Result<std::vector<glm::dvec3>> displacements(const CurveSet& expression);
   // The same from the expression's surface, already solved (its set must have the neutral's
   // layout).
   std::vector<glm::dvec3> displacements(const Surface& expression) const;

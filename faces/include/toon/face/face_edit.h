@@ -6,8 +6,8 @@
 
 #include <glm/glm.hpp>
 
+#include "toon/base/result.h"
 #include "toon/face/face.h"
-#include "toon/fap/result.h"
 
 namespace toon::face {
 
@@ -21,6 +21,6 @@ struct PointMove {
 // objects through their feature-point triangles, eyeballs and lids with their pupil (3.5, 3.6),
 // teeth with their points (9.8–9.11), the tongue with its own. Fails where the face has no rig,
 // and for an offset that is not finite or longer than the face's bounding-box diagonal.
-fap::Result<Face> editedFace(const Face& face, std::span<const PointMove> moves);
+base::Result<Face> editedFace(const Face& face, std::span<const PointMove> moves);
 
 }  // namespace toon::face

@@ -10,8 +10,8 @@
 
 #include <glm/glm.hpp>
 
+#include "toon/base/result.h"
 #include "toon/face/face.h"
-#include "toon/fap/result.h"
 
 namespace toon::face {
 
@@ -32,7 +32,7 @@ struct PointTemplate {
 
 // The layout of the given faces (each needs the five anchors and every point), their mean after
 // mapping each into the anchor frame; fails where a face lacks a point.
-fap::Result<PointTemplate> pointTemplate(std::span<const Face* const> faces);
+base::Result<PointTemplate> pointTemplate(std::span<const Face* const> faces);
 
 struct PointHint {
   fap::FeaturePointId id;
@@ -54,8 +54,8 @@ struct FitReport {
 // straight ahead along -Z, else the closest point), the nose tip snapped to the foremost point near
 // it, and mirror pairs made symmetric about the midline; hints are kept as given. Fails where the
 // face has no skin or a hint is not finite.
-fap::Result<Face> fittedFace(const Face& face, const PointTemplate& tmpl,
-                             std::span<const PointHint> hints, FitReport* report = nullptr);
+base::Result<Face> fittedFace(const Face& face, const PointTemplate& tmpl,
+                              std::span<const PointHint> hints, FitReport* report = nullptr);
 
 // The anchors a user clicks: the pupils, the nose tip and the lip corners.
 inline constexpr std::array<fap::FeaturePointId, 5> kFitAnchors = {

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "toon/base/result.h"
 #include "toon/face/face.h"
 #include "toon/face/rig.h"
-#include "toon/fap/result.h"
 
 namespace toon::face {
 
@@ -43,8 +43,8 @@ struct PrepareReport {
 // the face has no rig (missing feature points), saying what to add. (4) With add_teeth, where
 // the face has none and has the teeth points 9.8–9.11, a curved row of upper and of lower teeth
 // behind the lips between those heights, 0.75 × MW0 wide.
-fap::Result<Face> preparedFace(const Face& face, const PrepareOptions& options,
-                               PrepareReport* report = nullptr);
+base::Result<Face> preparedFace(const Face& face, const PrepareOptions& options,
+                                PrepareReport* report = nullptr);
 
 // The sphere a face's eye turns about and its lids lie on where it has no eyeball object: through
 // the pupil (3.5 or 3.6) and, where the face has them, its corners; else one of the iris diameter

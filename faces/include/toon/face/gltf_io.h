@@ -6,8 +6,8 @@
 #include <string>
 #include <string_view>
 
+#include "toon/base/result.h"
 #include "toon/face/face.h"
-#include "toon/fap/result.h"
 
 namespace toon::face {
 
@@ -20,20 +20,20 @@ inline constexpr size_t kMaxObjectIndices = 24'000'000;
 // and the feature points, empty nodes named "fp.G.I" whose parent is the object they belong to.
 // Malformed files (bad accessors, missing buffers, NaN positions, absurd counts) fail with the file
 // and the node or accessor at fault.
-fap::Result<Face> loadFace(const std::string& path);
+base::Result<Face> loadFace(const std::string& path);
 
 // The same from bytes in memory: binary glTF where they start with "glTF", else glTF JSON (whose
 // buffers must then be embedded as data URIs). `name` names the source in errors.
-fap::Result<Face> parseFace(std::string_view bytes, const std::string& name);
+base::Result<Face> parseFace(std::string_view bytes, const std::string& name);
 
 // Writes a face as .glb (or .gltf with embedded buffers, by extension), atomically. Every node,
 // object, material, image and feature point is written; loadFace(saved) gives the same face.
 // Morph targets are stored sparse (moved vertices only) where that is smaller, and the face's
 // animations as glTF animations: weights on the objects' nodes, rotation and translation on a
 // node above each rigidly moving object ("motion.eye.L") and above the whole face ("motion.head").
-fap::Status saveFace(const std::string& path, const Face& face);
+base::Status saveFace(const std::string& path, const Face& face);
 
 // The bytes saveFace writes: a .glb's (binary) or a .gltf's with its buffer embedded.
-fap::Result<std::string> faceBytes(const Face& face, bool binary);
+base::Result<std::string> faceBytes(const Face& face, bool binary);
 
 }  // namespace toon::face

@@ -9,11 +9,11 @@
 
 #include <glm/glm.hpp>
 
+#include "toon/base/result.h"
 #include "toon/face/face.h"
 #include "toon/face/feature_triangles.h"
 #include "toon/fap/fap_table.h"
 #include "toon/fap/fapu.h"
-#include "toon/fap/result.h"
 
 namespace toon::face {
 
@@ -89,7 +89,7 @@ struct Rig {
 
 // Builds the rig of a face: FAPU, feature-point triangles bound per vertex, rigid pivots. Fails,
 // saying what to add, where the face cannot be animated (missing feature points or objects).
-fap::Result<Rig> buildRig(const Face& face);
+base::Result<Rig> buildRig(const Face& face);
 
 // Whether a point of the projection (rig.projection of a neutral position) lies under the mouth
 // line — corner to corner along the middle of the closed lips, on along the jaw — and so belongs

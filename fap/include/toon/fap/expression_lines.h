@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "toon/fap/result.h"
+#include "toon/base/result.h"
 #include "toon/fap/stream.h"
 
 namespace toon::fap {
@@ -42,20 +42,21 @@ const ExpressionLine* findExpression(const std::vector<ExpressionLine>& lines,
 // Parses expression-line text; `file` names the source in errors. Blank lines and lines starting
 // with '#' are skipped. Fails on the first problem with file:line:column and what was expected,
 // and at the first line past `max_lines`.
-Result<std::vector<ExpressionLine>> parseExpressionLines(std::string_view text,
-                                                         std::string_view file = "<text>",
-                                                         size_t max_lines = kMaxExpressionLines);
+base::Result<std::vector<ExpressionLine>> parseExpressionLines(
+    std::string_view text, std::string_view file = "<text>",
+    size_t max_lines = kMaxExpressionLines);
 
 // Reads an expression-line file: no line over 64 KiB, at most `max_lines` lines.
-Result<std::vector<ExpressionLine>> readExpressionLines(const std::string& path,
-                                                        size_t max_lines = kMaxExpressionLines);
+base::Result<std::vector<ExpressionLine>> readExpressionLines(
+    const std::string& path, size_t max_lines = kMaxExpressionLines);
 
 // The text of expression lines, one per entry: 68 integers separated by single spaces, then
 // "  # label" where there is a label. parseExpressionLines(expressionLinesText(l)) == l.
 std::string expressionLinesText(const std::vector<ExpressionLine>& lines);
 
 // Writes expressionLinesText(lines) to path atomically.
-Status writeExpressionLines(const std::string& path, const std::vector<ExpressionLine>& lines);
+base::Status writeExpressionLines(const std::string& path,
+                                  const std::vector<ExpressionLine>& lines);
 
 // The frames of a stream as expression lines (labels empty).
 std::vector<ExpressionLine> toExpressionLines(const Stream& stream);

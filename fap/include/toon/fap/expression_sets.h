@@ -6,9 +6,9 @@
 #include <array>
 #include <string>
 
+#include "toon/base/result.h"
 #include "toon/fap/expression.h"
 #include "toon/fap/frame.h"
-#include "toon/fap/result.h"
 #include "toon/fap/viseme.h"
 
 namespace toon::fap {
@@ -21,6 +21,6 @@ struct ExpressionSets {
 // Reads FOLDER/visemes.expr (lines labelled sil, PP, …, ou) and FOLDER/emotions.expr (neutral,
 // joy, …, surprise). Labels match exactly (as the tables spell them); a missing one is an error
 // naming the file and the label.
-Result<ExpressionSets> readExpressionSets(const std::string& folder);
+base::Result<ExpressionSets> readExpressionSets(const std::string& folder);
 
 }  // namespace toon::fap

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "toon/fap/result.h"
+#include "toon/base/result.h"
 #include "toon/fap/stream.h"
 
 namespace toon::fap {
@@ -19,16 +19,16 @@ inline constexpr int64_t kMaxStreamFrames = 1'000'000;
 // FAP 1 as 4 fields, FAP 2 as 6), Greta's (69 flags, FAP 1 and FAP 2 as one field), CRLF, '#'
 // comments and trailing blanks, and a name of several words (Greta's). Unsent FAPs hold their last
 // value (see Frame). Fails on the first problem with file:line:column and what was expected.
-Result<Stream> parseFap(std::string_view text, std::string_view file = "<text>");
+base::Result<Stream> parseFap(std::string_view text, std::string_view file = "<text>");
 
 // Reads a .fap file with memory bounded by its real content (no line may exceed 64 KiB).
-Result<Stream> readFap(const std::string& path);
+base::Result<Stream> readFap(const std::string& path);
 
 // The standard text of a stream: header, then per frame a 68-flag mask line and a value line with
 // the frame number and the sent values. parseFap(fapText(s)) == s for every stream a reader made.
 std::string fapText(const Stream& stream);
 
 // Writes fapText(stream) to path atomically (a temporary file, then a rename).
-Status writeFap(const std::string& path, const Stream& stream);
+base::Status writeFap(const std::string& path, const Stream& stream);
 
 }  // namespace toon::fap

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string_view>
 
+#include "toon/base/result.h"
 #include "toon/fap/feature_point.h"
-#include "toon/fap/result.h"
 
 namespace toon::fap {
 
@@ -42,6 +42,6 @@ double unitSize(const FapUnits& units, Fapu unit);
 // Measures the FAPU distances from feature points 3.1, 3.3, 3.5, 3.6, 9.15, 2.2, 8.3, 8.4 with the
 // standard's definitions (y or x components). Fails naming the missing point, or the distance that
 // is not positive (a face upside down or mirrored).
-Result<FapUnits> fapUnits(const FeaturePoints& points);
+base::Result<FapUnits> fapUnits(const FeaturePoints& points);
 
 }  // namespace toon::fap

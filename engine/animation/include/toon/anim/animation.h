@@ -7,9 +7,9 @@
 #include <string_view>
 #include <vector>
 
+#include "toon/base/result.h"
 #include "toon/fap/expression_lines.h"
 #include "toon/fap/frame.h"
-#include "toon/fap/result.h"
 #include "toon/fap/stream.h"
 
 namespace toon::anim {
@@ -68,23 +68,23 @@ void dropBefore(TimedTrack& track, double seconds);
 
 // Finds the expression lines a .anim names: (path relative to the .anim's folder) → lines.
 using ExpressionResolver =
-    std::function<fap::Result<std::vector<fap::ExpressionLine>>(const std::string& path)>;
+    std::function<base::Result<std::vector<fap::ExpressionLine>>(const std::string& path)>;
 
 // Parses .anim text (docs/animation.md); `file` names it in errors, `resolve` reads the expression
 // files its keys name, once per distinct name. Fails on the first problem with file:line:column,
 // and at the caps of docs/formats.md: duration over 3600 s, over 10000 keys, over 256 files.
-fap::Result<Animation> parseAnimation(std::string_view text, std::string_view file,
-                                      const ExpressionResolver& resolve);
+base::Result<Animation> parseAnimation(std::string_view text, std::string_view file,
+                                       const ExpressionResolver& resolve);
 
 // Reads a .anim file (at most 16 MiB); the expression files its keys name are read only from its
 // folder or below it (no absolute path, no '..', no link out: base::resolveInside), 4 MiB each and
 // 64 MiB in all, and an error never shows the bytes of a file outside it.
-fap::Result<Animation> readAnimation(const std::string& path);
+base::Result<Animation> readAnimation(const std::string& path);
 
 // The text of an animation: keys with a source name it, the others carry their 68 values inline.
 std::string animationText(const Animation& animation);
 
 // Writes animationText(animation) atomically.
-fap::Status writeAnimation(const std::string& path, const Animation& animation);
+base::Status writeAnimation(const std::string& path, const Animation& animation);
 
 }  // namespace toon::anim

@@ -8,7 +8,7 @@
 #include <string_view>
 
 #include "toon/anim/animator.h"
-#include "toon/fap/result.h"
+#include "toon/base/result.h"
 #include "toon/fap/stream.h"
 
 namespace toon::anim {
@@ -35,13 +35,13 @@ struct FapStream {
 
 // Reads a stream from stream text (standard input's) in the format sniffedFormat sees; `name`
 // names it in errors; expression lines become frames at `fps` (frames per second).
-fap::Result<FapStream> parseFapStream(std::string_view text, std::string_view name,
-                                      double fps = 25.0);
+base::Result<FapStream> parseFapStream(std::string_view text, std::string_view name,
+                                       double fps = 25.0);
 
 // Reads a .fap file, or an .expr file as frames at `fps`; "-" reads standard input (at most
 // 256 MiB, named "<stdin>" in errors) in the format its content shows. Any other name (a .anim
 // too) is an error naming the formats read.
-fap::Result<FapStream> readFapStream(const std::string& path, double fps = 25.0);
+base::Result<FapStream> readFapStream(const std::string& path, double fps = 25.0);
 
 // A FAP source as the player plays it.
 struct FapSource {
@@ -51,11 +51,11 @@ struct FapSource {
 
 // Reads any FAP source: a .anim animation (anim::readAnimation), else readFapStream(path, fps),
 // where one expression line becomes a held frame and several a stream at `fps`.
-fap::Result<FapSource> readFapSource(const std::string& path, double fps = 25.0);
+base::Result<FapSource> readFapSource(const std::string& path, double fps = 25.0);
 
 // Writes a stream as `format` (fap or expression_lines) to a file, atomically, or to standard
 // output ("-").
-fap::Status writeFapStream(const std::string& path, FapSourceFormat format,
-                           const fap::Stream& stream);
+base::Status writeFapStream(const std::string& path, FapSourceFormat format,
+                            const fap::Stream& stream);
 
 }  // namespace toon::anim

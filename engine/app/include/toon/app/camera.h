@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "toon/app/scene.h"
+#include "toon/base/result.h"
 #include "toon/face/rig.h"
 #include "toon/fap/frame.h"
-#include "toon/fap/result.h"
 #include "toon/render/image.h"
 #include "toon/render/offscreen.h"
 #include "toon/render/renderer.h"
@@ -21,7 +21,7 @@ namespace toon::app {
 class Camera {
  public:
   // Opens EGL and builds the renderer (options: size, background, yaw); fails without EGL.
-  static fap::Result<Camera> open(const Scene& scene, const render::RenderOptions& options);
+  static base::Result<Camera> open(const Scene& scene, const render::RenderOptions& options);
 
   // The scene showing `frame` (68 FAP values in FAPU): width × height RGB.
   render::Image shoot(const fap::Frame& frame);

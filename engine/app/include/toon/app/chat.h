@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "toon/app/scene.h"
-#include "toon/fap/result.h"
+#include "toon/base/result.h"
 #include "toon/render/renderer.h"
 #include "toon/talk/responders.h"
 #include "toon/talk/turn.h"
@@ -49,13 +49,13 @@ class Chat {
  public:
   // Loads the face, the sets and the bot; a bot with errors still starts with what loaded (the
   // problems go to `notices`), a bot with nothing loaded or a missing face fails.
-  static fap::Result<std::unique_ptr<Chat>> open(const ChatOptions& options,
-                                                 std::vector<std::string>& notices);
+  static base::Result<std::unique_ptr<Chat>> open(const ChatOptions& options,
+                                                  std::vector<std::string>& notices);
 
   // The bot's answer to a (sanitised) line, spoken: a streaming responder (a chat-completions
   // endpoint) sentence by sentence as they arrive, `listener` hearing each as it is made.
-  fap::Result<talk::Turn> respond(const std::string& line, talk::TurnListener& listener);
-  fap::Result<talk::Turn> respond(const std::string& line);
+  base::Result<talk::Turn> respond(const std::string& line, talk::TurnListener& listener);
+  base::Result<talk::Turn> respond(const std::string& line);
 
   // Appends the turn to the transcript (--log), if there is one; a transcript that can no longer
   // be written is said once through `notice`.
@@ -77,9 +77,9 @@ class Chat {
 
 // Headless chat: reads lines from `in` until its end or "quit", writes replies (and each turn's
 // take path) to `out`, notices to `notice`. Fails where the output folder cannot be made.
-fap::Status chatHeadless(Chat& chat, std::istream& in, std::FILE* out, const Notify& notice);
+base::Status chatHeadless(Chat& chat, std::istream& in, std::FILE* out, const Notify& notice);
 
 // Chat in a window with sound, notices to `notice`; fails where no window can be opened.
-fap::Status chatInWindow(Chat& chat, const Notify& notice);
+base::Status chatInWindow(Chat& chat, const Notify& notice);
 
 }  // namespace toon::app

@@ -34,7 +34,7 @@ struct FapSlider {
 class Editor {
  public:
   // Opens a face (with its sets for the libraries).
-  static fap::Result<Editor> open(const std::string& face_path, const std::string& sets_folder);
+  static base::Result<Editor> open(const std::string& face_path, const std::string& sets_folder);
 
   // ---- the FAP editor ----
   // The facial objects that FAPs move, for a button each (indices into scene().face.objects).
@@ -44,13 +44,13 @@ class Editor {
   void setFap(fap::Fap fap, int32_t value);
   // Sets the expression to a library entry (viseme or expression name) at `weight`, or blends it
   // in: expression += weight × entry.
-  fap::Status applyLibrary(const std::string& name, float weight, bool blend);
+  base::Status applyLibrary(const std::string& name, float weight, bool blend);
   void resetExpression();
   const fap::Frame& expression() const { return doc_.expression; }
 
   // ---- the face editor ----
   // Moves a feature point to its loaded position + offset (metres); the face and its FAPU follow.
-  fap::Status movePoint(fap::FeaturePointId point, glm::vec3 offset);
+  base::Status movePoint(fap::FeaturePointId point, glm::vec3 offset);
   glm::vec3 pointOffset(fap::FeaturePointId point) const;
   // The layout `face fit` proposes points from (the bundled faces'); without it no proposal.
   void setPointTemplate(face::PointTemplate t) { template_ = std::move(t); }
@@ -58,7 +58,7 @@ class Editor {
   // Proposes every feature point but the five anchors (3.5, 3.6, 9.3, 8.3, 8.4), which stay where
   // they are now, as `face fit --hint` does: the proposal becomes the face the moves start from
   // (undo does not reach behind it), for the user to adjust.
-  fap::Status proposePoints();
+  base::Status proposePoints();
   const Scene& scene() const { return scene_; }
   // Bumped whenever the face's geometry changes (the window re-uploads it).
   int faceVersion() const { return face_version_; }
@@ -73,11 +73,11 @@ class Editor {
   const anim::Animation& animation() const { return doc_.animation; }
 
   // ---- files: atomic saves; each clears its part's unsaved state ----
-  fap::Status saveExpression(const std::string& path, const std::string& label);
-  fap::Status loadExpression(const std::string& path);  // FILE or FILE#LABEL
-  fap::Status saveAnimation(const std::string& path);
-  fap::Status loadAnimation(const std::string& path);
-  fap::Status saveFace(const std::string& path);
+  base::Status saveExpression(const std::string& path, const std::string& label);
+  base::Status loadExpression(const std::string& path);  // FILE or FILE#LABEL
+  base::Status saveAnimation(const std::string& path);
+  base::Status loadAnimation(const std::string& path);
+  base::Status saveFace(const std::string& path);
 
   // ---- undo ----
   // Begins an edit: the state now is what undo returns to. Slider drags call it once at the start.
@@ -90,7 +90,7 @@ class Editor {
  private:
   Editor() = default;
   void restore(const EditorSnapshot& s);
-  fap::Status rebuildFace();
+  base::Status rebuildFace();
 
   face::Face original_;
   Scene scene_;
@@ -117,12 +117,12 @@ struct EditorView {
 // between them. Errors name the script's file and line.
 class EditorScript {
  public:
-  static fap::Result<EditorScript> read(const std::string& path);
+  static base::Result<EditorScript> read(const std::string& path);
   bool done() const { return next_ >= lines_.size(); }
   // Runs the next command. `screenshot` is called for "screenshot PATH" (the window saves its
   // next frame); quit is reported through `quit`.
-  fap::Status step(Editor& editor, EditorView& view, bool& quit,
-                   const std::function<void(const std::string&)>& screenshot);
+  base::Status step(Editor& editor, EditorView& view, bool& quit,
+                    const std::function<void(const std::string&)>& screenshot);
 
  private:
   std::string path_;

@@ -6,12 +6,12 @@
 #include <string>
 
 #include "toon/app/editor.h"
-#include "toon/fap/result.h"
+#include "toon/base/result.h"
 
 namespace toon::app {
 
 // Runs the editor until the user quits, or the script ends (with or without its quit); fails where
 // the window could not open or a script command (a screenshot included) failed.
-fap::Status editInWindow(Editor& editor, const std::string& script_path = "");
+base::Status editInWindow(Editor& editor, const std::string& script_path = "");
 
 }  // namespace toon::app

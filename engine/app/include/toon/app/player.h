@@ -10,8 +10,8 @@
 #include "toon/anim/clock.h"
 #include "toon/app/scene.h"
 #include "toon/audio/wav.h"
+#include "toon/base/result.h"
 #include "toon/fap/frame.h"
-#include "toon/fap/result.h"
 #include "toon/fap/stream.h"
 #include "toon/render/renderer.h"
 #include "toon/render/video.h"
@@ -41,8 +41,8 @@ struct OfflineResult {
 };
 
 // Renders the job offscreen (EGL) frame by frame into its output.
-fap::Result<OfflineResult> renderOffline(const Scene& scene, const Sampler& sample,
-                                         const OfflineJob& job);
+base::Result<OfflineResult> renderOffline(const Scene& scene, const Sampler& sample,
+                                          const OfflineJob& job);
 
 // Whether there is a display to open a window on (DISPLAY or WAYLAND_DISPLAY set); without one,
 // the commands work headless.
@@ -57,7 +57,7 @@ struct WindowJob {
 
 // Plays in a GLFW window, sampling at the clock's time each displayed frame, until the window is
 // closed or the clock passes the duration. Fails where no window can be opened.
-fap::Status playInWindow(const Scene& scene, const Sampler& sample, const anim::Clock& clock,
-                         const WindowJob& job);
+base::Status playInWindow(const Scene& scene, const Sampler& sample, const anim::Clock& clock,
+                          const WindowJob& job);
 
 }  // namespace toon::app

@@ -10,7 +10,7 @@
 #include "toon/anim/clock.h"
 #include "toon/app/scene.h"
 #include "toon/audio/output.h"
-#include "toon/fap/result.h"
+#include "toon/base/result.h"
 #include "toon/talk/spoken.h"
 
 namespace toon::app {
@@ -23,8 +23,8 @@ anim::AudioClock audioClock(const audio::Output& output);
 // null sink where there is none, or with `null_audio`; `notice` gets the line saying which before
 // the window opens), the animator's speech layer on the device's clock, `mood` at `intensity`
 // over the speech. The window closes 0.6 s after the sound ends (or when the user closes it).
-fap::Status sayInWindow(const Scene& scene, anim::Animator animator, const talk::Spoken& spoken,
-                        std::optional<fap::Expression> mood, float intensity, bool null_audio,
-                        const std::function<void(const std::string&)>& notice);
+base::Status sayInWindow(const Scene& scene, anim::Animator animator, const talk::Spoken& spoken,
+                         std::optional<fap::Expression> mood, float intensity, bool null_audio,
+                         const std::function<void(const std::string&)>& notice);
 
 }  // namespace toon::app

@@ -4,10 +4,10 @@
 
 #include <string>
 
+#include "toon/base/result.h"
 #include "toon/face/face.h"
 #include "toon/face/rig.h"
 #include "toon/fap/expression_sets.h"
-#include "toon/fap/result.h"
 
 namespace toon::app {
 
@@ -18,6 +18,6 @@ struct Scene {
 };
 
 // Loads the face at `face_path` (.glb/.gltf), binds its rig and reads the sets in `sets_folder`.
-fap::Result<Scene> loadScene(const std::string& face_path, const std::string& sets_folder);
+base::Result<Scene> loadScene(const std::string& face_path, const std::string& sets_folder);
 
 }  // namespace toon::app

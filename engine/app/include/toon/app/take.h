@@ -11,7 +11,7 @@
 #include "toon/app/player.h"
 #include "toon/app/scene.h"
 #include "toon/audio/wav.h"
-#include "toon/fap/result.h"
+#include "toon/base/result.h"
 #include "toon/render/renderer.h"
 #include "toon/speech/synthesizer.h"
 
@@ -32,7 +32,7 @@ enum class TakeFormat {
 
 // The format of a take written to `path`; any other name is an error listing the formats (a
 // folder is never made from a name that merely lacks a known extension).
-fap::Result<TakeFormat> takeFormat(const std::string& path);
+base::Result<TakeFormat> takeFormat(const std::string& path);
 
 struct Take {
   const Scene* scene = nullptr;       // the face; needed for video and frames
@@ -56,7 +56,7 @@ struct TakeResult {
 std::string soundBeside(const std::string& path);
 
 // Writes the take to `path` in the format its name asks for.
-fap::Result<TakeResult> writeTake(const Take& take, const std::string& path);
+base::Result<TakeResult> writeTake(const Take& take, const std::string& path);
 
 // Where a take goes when the user named no output and there is no display to play it in:
 // toonface-out/STEM.mp4, or the folder toonface-out/STEM/ of PNG frames where ffmpeg is missing

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "toon/fap/result.h"
+#include "toon/base/result.h"
 
 namespace toon::render {
 
@@ -24,15 +24,15 @@ enum class ImageFormat {
 
 // The format a picture written to `path` gets, by its extension (case-insensitive); any other
 // name is an error naming the supported ones.
-fap::Result<ImageFormat> imageFormat(const std::string& path);
+base::Result<ImageFormat> imageFormat(const std::string& path);
 
 // Writes the picture as PNG or JPEG by the extension of `path` (imageFormat; atomically), or as
 // PNG to standard output where `path` is "-".
-fap::Status writeImage(const std::string& path, const Image& image);
+base::Status writeImage(const std::string& path, const Image& image);
 
 // Writes the picture in `format` whatever the name of `path` (atomically; standard output where
 // `path` is "-"): for writers that choose the format themselves, as a video's PNG frames.
-fap::Status writeImage(const std::string& path, const Image& image, ImageFormat format);
+base::Status writeImage(const std::string& path, const Image& image, ImageFormat format);
 
 // Draws ASCII text with its top-left corner at (x, y), each font pixel `scale` pixels wide, clipped
 // to the image.

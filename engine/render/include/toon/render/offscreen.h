@@ -6,14 +6,14 @@
 #include <memory>
 #include <string>
 
-#include "toon/fap/result.h"
+#include "toon/base/result.h"
 
 namespace toon::render {
 
 class OffscreenContext {
  public:
   // Makes a context current on this thread; fails saying why (no EGL, no GL 3.3).
-  static fap::Result<std::unique_ptr<OffscreenContext>> create();
+  static base::Result<std::unique_ptr<OffscreenContext>> create();
   // Starts EGL's initialisation — loading Mesa and LLVM, about a tenth of a second — on a thread of
   // its own, for a command with other work to do before it draws (speech, a face to load); the
   // next create() waits for it. Where nothing is drawn after all, waitForWarmUp() must be called

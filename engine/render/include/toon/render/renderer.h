@@ -12,10 +12,10 @@
 
 #include <glm/glm.hpp>
 
+#include "toon/base/result.h"
 #include "toon/face/deform.h"
 #include "toon/face/face.h"
 #include "toon/face/rig.h"
-#include "toon/fap/result.h"
 
 namespace toon::render {
 
@@ -51,8 +51,9 @@ void finishPicture(std::vector<uint8_t>& picture, int width, int height, AntiAli
 class Renderer {
  public:
   // Uploads the face's meshes and builds the shaders; the camera frames the face's bounds.
-  static fap::Result<std::unique_ptr<Renderer>> create(const face::Face& face, const face::Rig& rig,
-                                                       const RenderOptions& options);
+  static base::Result<std::unique_ptr<Renderer>> create(const face::Face& face,
+                                                        const face::Rig& rig,
+                                                        const RenderOptions& options);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;

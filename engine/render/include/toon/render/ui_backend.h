@@ -6,7 +6,7 @@
 
 #include <memory>
 
-#include "toon/fap/result.h"
+#include "toon/base/result.h"
 #include "toon/render/window.h"
 
 namespace toon::render {
@@ -14,7 +14,7 @@ namespace toon::render {
 class UiBackend {
  public:
   // Sets Dear ImGui up on the window (a context, its GLFW and OpenGL 3 backends).
-  static fap::Result<std::unique_ptr<UiBackend>> create(Window& window);
+  static base::Result<std::unique_ptr<UiBackend>> create(Window& window);
   ~UiBackend();
   UiBackend(const UiBackend&) = delete;
   UiBackend& operator=(const UiBackend&) = delete;

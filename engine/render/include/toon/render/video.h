@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "toon/fap/result.h"
+#include "toon/base/result.h"
 
 namespace toon::render {
 
@@ -25,7 +25,7 @@ struct VideoFormat {
   double fps = 25.0;
   // Writes the sound as a WAV file at the path given (in the video's private temporary folder,
   // or audio.wav in a PNG folder), muxed in as AAC; empty: no sound.
-  std::function<fap::Status(const std::string& wav_path)> write_audio;
+  std::function<base::Status(const std::string& wav_path)> write_audio;
   // Finishes each frame in place on the sink's own thread before it is written, so that the work
   // overlaps the drawing of the next (render::finishPicture on Renderer::readRaw's picture); empty:
   // frames come finished.
@@ -48,14 +48,14 @@ enum class SinkKind {
 class FrameSink {
  public:
   // Opens a sink of `kind` at `path`; a video without ffmpeg fails naming the Debian package.
-  static fap::Result<std::unique_ptr<FrameSink>> open(const std::string& path,
-                                                      const VideoFormat& format, SinkKind kind);
+  static base::Result<std::unique_ptr<FrameSink>> open(const std::string& path,
+                                                       const VideoFormat& format, SinkKind kind);
   virtual ~FrameSink() = default;
   // Appends one frame, width × height × 3 bytes, top row first (once the format's prepare has run
   // on it).
-  virtual fap::Status write(const std::vector<uint8_t>& rgb) = 0;
+  virtual base::Status write(const std::vector<uint8_t>& rgb) = 0;
   // Completes the output (an MP4 appears at its path only now, whole); the path written.
-  virtual fap::Result<std::string> finish() = 0;
+  virtual base::Result<std::string> finish() = 0;
 };
 
 // An RGB picture (width × height × 3, top row first) as planar YUV 4:2:0 — BT.709, studio range

@@ -9,7 +9,7 @@
 #include <type_traits>
 #include <utility>
 
-#include "toon/fap/result.h"
+#include "toon/base/result.h"
 #include "toon/render/renderer.h"
 
 namespace toon::render {
@@ -41,8 +41,8 @@ class Window {
  public:
   // Opens a window of width × height screen pixels and makes its context current on this thread;
   // fails saying why (no display, no GL 3.3).
-  static fap::Result<std::unique_ptr<Window>> create(const std::string& title, int width,
-                                                     int height);
+  static base::Result<std::unique_ptr<Window>> create(const std::string& title, int width,
+                                                      int height);
   ~Window();
   Window(const Window&) = delete;
   Window& operator=(const Window&) = delete;
@@ -67,7 +67,7 @@ class Window {
   // The next show() also saves what the window shows (face and overlay) as PNG at `path`; the
   // result of the last such save.
   void requestScreenshot(std::string path) { screenshot_path_ = std::move(path); }
-  const fap::Status& lastScreenshot() const { return screenshot_status_; }
+  const base::Status& lastScreenshot() const { return screenshot_status_; }
 
   // The framebuffer's size in pixels.
   int width() const;
@@ -89,7 +89,7 @@ class Window {
   bool dragging_ = false;
   bool mouse_blocked_ = false;
   std::string screenshot_path_;
-  fap::Status screenshot_status_ = fap::Ok{};
+  base::Status screenshot_status_ = base::Ok{};
   double last_x_ = 0, last_y_ = 0;
   friend struct WindowCallbacks;
 };
