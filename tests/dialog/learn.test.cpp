@@ -142,7 +142,7 @@ TEST_CASE("learn: a session's learned categories are capped, the oldest forgotte
   CHECK(b.say("k49") == "v");
 }
 
-TEST_CASE("learn: what one session teaches, another does not hear; it goes with its session") {
+TEST_CASE("learn: what one session teaches, another does not hear, and it goes with its session") {
   // Rosie-style: a line teaches a category; a stranger asking the question must not be told.
   const std::string teach = cat("* LIKES TO *",
                                 "<think><learn><category><pattern>WHAT DOES <eval><star/></eval> "

@@ -37,6 +37,7 @@ import time
 
 sys.dont_write_bytecode = True  # (no __pycache__ left in the source tree)
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import servekit  # noqa: E402
 import wsclient  # noqa: E402
 
 HOST = '127.0.0.1'
@@ -499,18 +500,7 @@ def start_server(args):
     """(process, port, work folder) for --serve or --transport."""
     work = pathlib.Path(tempfile.mkdtemp(prefix='toonface-hostile-'))
     if args.serve:
-        source = pathlib.Path(__file__).resolve().parents[2]
-        data = work / 'data'
-        (data / 'build-wasm' / 'web').mkdir(parents=True)
-        for d in ('faces', 'expressions', 'engine'):
-            (data / d).symlink_to(source / d)
-        for name in ('toonface_face.js', 'toonface_face.wasm'):
-            built = source / 'build-wasm' / 'web' / name
-            target = data / 'build-wasm' / 'web' / name
-            if built.is_file():
-                shutil.copy(built, target)
-            else:
-                target.write_bytes(b'\0asm\1\0\0\0' if name.endswith('.wasm') else b'export default 1;\n')
+        data = servekit.data_folder(work)
         cmd = [args.serve, 'serve', '--port', '0', '--max-sessions', str(args.max_sessions),
                '--idle', '20', '--rate', '100']
         env = dict(os.environ, TOONFACE_DATA=str(data))

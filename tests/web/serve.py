@@ -272,11 +272,7 @@ try:
     x.close()
     c.close()
 finally:
-    server.terminate()
-    try:
-        server.wait(timeout=20)
-    except subprocess.TimeoutExpired:
-        server.kill()
+    if not servekit.stop(server):
         failures.append('the server did not end on SIGTERM')
 
 # ---- --host: one notice that it is reachable ------------------------------------------------------

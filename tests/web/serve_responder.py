@@ -85,11 +85,7 @@ try:
     check('hello there' in log, 'the request carries the line')
     c.close()
 finally:
-    server.terminate()
-    try:
-        server.wait(timeout=20)
-    except subprocess.TimeoutExpired:
-        server.kill()
+    servekit.stop(server)
 
 # An endpoint that errs: the bot answers the same session's line.
 server, port = servekit.start(toonface, env, '--responder', f'http://127.0.0.1:{api}/error')
@@ -101,11 +97,7 @@ try:
           f'an endpoint that fails: the bot answers ({reply})')
     c.close()
 finally:
-    server.terminate()
-    try:
-        server.wait(timeout=20)
-    except subprocess.TimeoutExpired:
-        server.kill()
+    servekit.stop(server)
 endpoint.kill()
 endpoint.wait()
 shutil.rmtree(work, ignore_errors=True)

@@ -27,6 +27,17 @@ def data_folder(work):
     return data
 
 
+def stop(server):
+    """Ends a serve process: SIGTERM, then SIGKILL if it has not ended in 20 s; False then."""
+    server.terminate()
+    try:
+        server.wait(timeout=20)
+        return True
+    except subprocess.TimeoutExpired:
+        server.kill()
+        return False
+
+
 def start(toonface, env, *args):
     """`toonface serve --port 0 ARGS`: the process and the port it printed."""
     p = subprocess.Popen([toonface, 'serve', '--port', '0', *args], stdout=subprocess.PIPE,
