@@ -193,7 +193,10 @@ target_link_libraries(toon_transport_server PRIVATE toon::web toon_options)
 target_include_directories(toon_transport_server PRIVATE ${PROJECT_SOURCE_DIR}/engine/web/src)
 add_test(NAME web.hostile COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/web/hostile.py
   --serve $<TARGET_FILE:toonface>)
-set_tests_properties(web.hostile PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+# (Under the asan preset, freed memory would wait in ASan's quarantine and the churn's RSS grow:
+# none is kept. The release build ignores the variable.)
+set_tests_properties(web.hostile PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE ENVIRONMENT
+  "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:quarantine_size_mb=0")
 target_compile_definitions(toon_web_tests PRIVATE TOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(toon_web_tests)
 

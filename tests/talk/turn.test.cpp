@@ -22,8 +22,8 @@ Eleven twelve thirteen fourteen fifteen sixteen seventeen eighteen nineteen twen
 </aiml>
 )";
 
-std::shared_ptr<SharedBot> testBot() {
-  auto b = std::make_shared<SharedBot>();
+std::shared_ptr<dialog::SharedBot> testBot() {
+  auto b = std::make_shared<dialog::SharedBot>();
   dialog::Options o;
   o.seed = 1;
   b->bot = dialog::Bot(o);
@@ -33,7 +33,7 @@ std::shared_ptr<SharedBot> testBot() {
 }
 
 Conversation botConversation() {
-  return Conversation(std::make_unique<BotResponder>(testBot()), false);
+  return Conversation(std::make_unique<dialog::AimlResponder>(testBot()), false);
 }
 
 // Everything a listener hears, in order.

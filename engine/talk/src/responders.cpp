@@ -6,10 +6,10 @@
 
 namespace toon::talk {
 
-base::Result<std::shared_ptr<SharedBot>> loadBot(const std::string& path,
-                                                 const dialog::Options& options,
-                                                 std::vector<std::string>& notices) {
-  auto shared = std::make_shared<SharedBot>();
+base::Result<std::shared_ptr<dialog::SharedBot>> loadBot(const std::string& path,
+                                                         const dialog::Options& options,
+                                                         std::vector<std::string>& notices) {
+  auto shared = std::make_shared<dialog::SharedBot>();
   shared->bot = dialog::Bot(options);
   const dialog::LoadReport report = shared->bot.load(path);
   for (const dialog::LoadProblem& p : report.problems)
@@ -17,28 +17,6 @@ base::Result<std::shared_ptr<SharedBot>> loadBot(const std::string& path,
   if (shared->bot.categoryCount() == 0)
     return base::Error{path, 0, 0, "no AIML categories loaded: nothing to chat with"};
   return shared;
-}
-
-BotResponder::~BotResponder() {
-  const std::lock_guard<std::mutex> lock(bot_->mutex);
-  bot_->bot.forgetSession(session_);
-}
-
-std::string BotResponder::name() const {
-  return bot_->bot.property("name").value_or("bot");
-}
-
-dialog::Reply BotResponder::answer(std::string_view line, const dialog::SentenceSink& on_sentence) {
-  dialog::Reply r;
-  {
-    const std::lock_guard<std::mutex> lock(bot_->mutex);
-    r = bot_->bot.respond(session_, line);
-  }
-  if (on_sentence) {
-    for (const std::string& s : dialog::sentences(r.text))
-      on_sentence(s, r.mood);
-  }
-  return r;
 }
 
 dialog::Reply FixedReply::answer(std::string_view, const dialog::SentenceSink& on_sentence) {
@@ -52,9 +30,10 @@ dialog::Reply FixedReply::answer(std::string_view, const dialog::SentenceSink& o
   return r;
 }
 
-base::Result<std::unique_ptr<dialog::Responder>> makeResponder(const ResponderOptions& options,
-                                                               std::shared_ptr<SharedBot> bot) {
-  std::unique_ptr<dialog::Responder> responder = std::make_unique<BotResponder>(std::move(bot));
+base::Result<std::unique_ptr<dialog::Responder>> makeResponder(
+    const ResponderOptions& options, std::shared_ptr<dialog::SharedBot> bot) {
+  std::unique_ptr<dialog::Responder> responder =
+      std::make_unique<dialog::AimlResponder>(std::move(bot));
   if (options.url.empty()) return responder;
   dialog::LlmOptions llm;
   llm.url = options.url;

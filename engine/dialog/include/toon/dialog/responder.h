@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -35,10 +36,24 @@ class Responder {
   virtual Reply answer(std::string_view line, const SentenceSink& on_sentence) = 0;
 };
 
-// A loaded AIML bot with one user's session; its sentences are handed on once the reply is made.
+// A bot that several conversations answer from (serve's sessions): one graph, a lock around it
+// (answering changes it: learning, its random choices), each conversation's predicates in its own
+// Session.
+struct SharedBot {
+  Bot bot;
+  std::mutex mutex;
+};
+
+// A loaded AIML bot answering one user's session; its sentences are handed on once the reply is
+// made. What the session <learn>s goes when the responder does (Bot::forgetSession).
 class AimlResponder final : public Responder {
  public:
+  explicit AimlResponder(std::shared_ptr<SharedBot> bot) : bot_(std::move(bot)) {}
+  // A bot of its own.
   explicit AimlResponder(Bot bot);
+  ~AimlResponder() override;
+  AimlResponder(const AimlResponder&) = delete;
+  AimlResponder& operator=(const AimlResponder&) = delete;
   // The bot's "name" property, else "bot".
   std::string name() const override;
 
@@ -46,7 +61,7 @@ class AimlResponder final : public Responder {
   Reply answer(std::string_view line, const SentenceSink& on_sentence) override;
 
  private:
-  Bot bot_;
+  std::shared_ptr<SharedBot> bot_;
   Session session_;
 };
 

@@ -5,7 +5,6 @@
 #pragma once
 
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,38 +15,11 @@
 
 namespace toon::talk {
 
-// A bot every conversation answers from: one graph, a lock around it (answering changes it:
-// learning, its random choices), each conversation's predicates in its own dialog::Session.
-struct SharedBot {
-  dialog::Bot bot;
-  std::mutex mutex;
-};
-
 // Loads the bot folder (or .aiml file) at `path`. A bot with errors still loads with what it could
 // (each problem's text goes to `notices`); one with no categories at all fails, naming the path.
-base::Result<std::shared_ptr<SharedBot>> loadBot(const std::string& path,
-                                                 const dialog::Options& options,
-                                                 std::vector<std::string>& notices);
-
-// The shared bot answering one conversation (its own session); sentences are handed on once the
-// reply is made.
-class BotResponder final : public dialog::Responder {
- public:
-  explicit BotResponder(std::shared_ptr<SharedBot> bot) : bot_(std::move(bot)) {}
-  // What the conversation taught the bot goes with it.
-  ~BotResponder() override;
-  BotResponder(const BotResponder&) = delete;
-  BotResponder& operator=(const BotResponder&) = delete;
-  // The bot's "name" property, else "bot".
-  std::string name() const override;
-
- protected:
-  dialog::Reply answer(std::string_view line, const dialog::SentenceSink& on_sentence) override;
-
- private:
-  std::shared_ptr<SharedBot> bot_;
-  dialog::Session session_;
-};
+base::Result<std::shared_ptr<dialog::SharedBot>> loadBot(const std::string& path,
+                                                         const dialog::Options& options,
+                                                         std::vector<std::string>& notices);
 
 // Answers every line with the same text and mood (what `say` speaks).
 class FixedReply final : public dialog::Responder {
@@ -75,7 +47,7 @@ struct ResponderOptions {
 
 // One conversation's responder: the bot, behind the endpoint when `options` names one. Fails on
 // an endpoint URL that cannot be used (it is not contacted here).
-base::Result<std::unique_ptr<dialog::Responder>> makeResponder(const ResponderOptions& options,
-                                                               std::shared_ptr<SharedBot> bot);
+base::Result<std::unique_ptr<dialog::Responder>> makeResponder(
+    const ResponderOptions& options, std::shared_ptr<dialog::SharedBot> bot);
 
 }  // namespace toon::talk

@@ -25,7 +25,7 @@ namespace toon::web {
 // what answers beside it, the voice, and the options of a turn and of its frames.
 struct TalkSetup {
   fap::ExpressionSets sets;
-  std::shared_ptr<talk::SharedBot> bot;
+  std::shared_ptr<dialog::SharedBot> bot;
   talk::ResponderOptions responder;
   talk::EspeakVoice voice{speech::VoiceOptions{}};
   talk::TurnOptions turn = [] {
