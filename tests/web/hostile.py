@@ -99,20 +99,7 @@ def raw_upgrade(port, timeout=10, receive_buffer=None):
     return s
 
 
-def masked(opcode, payload, fin=True, length=None, mask=True):
-    n = len(payload) if length is None else length
-    head = bytes([(0x80 if fin else 0) | opcode])
-    m = 0x80 if mask else 0
-    if n < 126:
-        head += bytes([m | n])
-    elif n < 65536:
-        head += bytes([m | 126]) + struct.pack('>H', n)
-    else:
-        head += bytes([m | 127]) + struct.pack('>Q', n)
-    if not mask:
-        return head + payload
-    key = os.urandom(4)
-    return head + key + bytes(b ^ key[i % 4] for i, b in enumerate(payload))
+masked = wsclient.frame_bytes
 
 
 def ended_within(s, seconds):

@@ -9,6 +9,23 @@ import struct
 import time
 
 
+def frame_bytes(opcode, payload, fin=True, length=None, mask=True):
+    """One client frame as bytes (masked unless told not to); `length` lies about its size."""
+    n = len(payload) if length is None else length
+    head = bytes([(0x80 if fin else 0) | opcode])
+    m = 0x80 if mask else 0
+    if n < 126:
+        head += bytes([m | n])
+    elif n < 65536:
+        head += bytes([m | 126]) + struct.pack('>H', n)
+    else:
+        head += bytes([m | 127]) + struct.pack('>Q', n)
+    if not mask:
+        return head + payload
+    key = os.urandom(4)
+    return head + key + bytes(b ^ key[i % 4] for i, b in enumerate(payload))
+
+
 class Closed(Exception):
     pass
 
@@ -36,20 +53,7 @@ class Client:
 
     def frame(self, opcode, payload, fin=True, length=None, mask=True):
         """Sends one frame; `length` lies about its size when given."""
-        n = len(payload) if length is None else length
-        head = bytes([(0x80 if fin else 0) | opcode])
-        m = 0x80 if mask else 0
-        if n < 126:
-            head += bytes([m | n])
-        elif n < 65536:
-            head += bytes([m | 126]) + struct.pack('>H', n)
-        else:
-            head += bytes([m | 127]) + struct.pack('>Q', n)
-        if mask:
-            key = os.urandom(4)
-            head += key
-            payload = bytes(b ^ key[i % 4] for i, b in enumerate(payload))
-        self.sock.sendall(head + payload)
+        self.sock.sendall(frame_bytes(opcode, payload, fin, length, mask))
 
     def send(self, text):
         self.frame(1, text.encode() if isinstance(text, str) else text)
